@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(bumpsim VERSION 0.1.0 LANGUAGES CXX)
+
+# libsystemc-dev is built for C++17: the whole project stays on C++17.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+find_package(glm REQUIRED)
+# OpenImageIO through pkg-config: Debian's CMake config requires the command-line tools too.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(Catch2 2 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(model)      # functional core: polar vectors, fixed point, rotation, illumination
+add_subdirectory(tables)     # ROM tables and their generators
+add_subdirectory(tlm)        # SystemC/TLM-2.0 modules around the core
+add_subdirectory(traces)     # trace writers
+add_subdirectory(testbench)  # CLI, configuration, scenes, reports: the bumpsim executable
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,65 @@
+// Illumination in reference space: N'.L', N'.H', then Phong (eq. 2) through the diffuse and
+// specular light tables. One interface, several implementations.
+#pragma once
+
+#include "model/datapath.h"
+#include "model/polar.h"
+#include "tables/table_set.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+struct shade_result {
+    double n_dot_l = 0.0;
+    double n_dot_h = 0.0;   // 0 when the specular path is skipped
+    double diffuse = 0.0;   // diffuse light table: Ia ka + Ii kd max(0, N'.L') (ambient folded in)
+    double specular = 0.0;  // specular light table: Ii ks max(0, N'.H')^n
+    double intensity = 0.0; // diffuse + specular
+};
+
+struct illumination_options {
+    // Reproduce eqs. 28/29 as printed (erratum E8: the sin-sin term's sign flipped), for study.
+    bool printed_e8_sign = false;
+};
+
+class illumination_algorithm {
+public:
+    illumination_algorithm(const numeric_config& config, const phong_params& phong)
+        : tables_(config, phong), phong_(phong) {}
+    virtual ~illumination_algorithm() = default;
+    illumination_algorithm(const illumination_algorithm&) = delete;
+    illumination_algorithm& operator=(const illumination_algorithm&) = delete;
+
+    virtual const char* name() const = 0;
+    // l, h and n_perturbed in reference space. `h` null skips the specular path entirely
+    // (ks = 0: nothing is read or computed for it).
+    virtual shade_result shade(const polar& l, const polar* h, const polar& n_perturbed) = 0;
+
+    const op_counts& counts() const { return counts_; }
+    void reset_counts() {
+        counts_ = {};
+        tables_.reset_accesses();
+    }
+    const table_set& tables() const { return tables_; }
+    const phong_params& phong() const { return phong_; }
+
+protected:
+    table_set tables_;
+    phong_params phong_;
+    op_counts counts_;
+};
+
+const std::vector<std::string>& illumination_algorithm_names();
+// Throws std::invalid_argument for an unknown name.
+std::unique_ptr<illumination_algorithm> make_illumination(const std::string& name,
+                                                          const numeric_config& config,
+                                                          const phong_params& phong,
+                                                          const illumination_options& options = {});
+
+// An intensity as an 8-bit output level: round(clamp(I, 0, 1) * 255).
+int to_8bit(double intensity);
+
+}  // namespace bumpsim

@@ -1,0 +1,59 @@
+// Vector rotation into the reference (tangent) space of a normal N: one interface, several
+// implementations (the paper's, an exact angular one, SGI/Peercy's Cartesian one, and a
+// double-precision reference).
+//
+// Reference frame: unless a tangent is given, the frame the paper's two turns imply:
+// x' = e_theta(N), y' = e_phi(N), z' = N (rotate about z by -phi_N, then about y by -theta_N).
+// With a tangent T, x' = T made orthogonal to N and y' = N x T (Cartesian and reference only;
+// the angular algorithms always use N's spherical frame, see NOTES.md erratum E7).
+#pragma once
+
+#include "model/datapath.h"
+#include "model/polar.h"
+#include "tables/table_set.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+class rotation_algorithm {
+public:
+    explicit rotation_algorithm(const numeric_config& config) : tables_(config) {}
+    virtual ~rotation_algorithm() = default;
+    rotation_algorithm(const rotation_algorithm&) = delete;
+    rotation_algorithm& operator=(const rotation_algorithm&) = delete;
+
+    virtual const char* name() const = 0;
+    // A rotated into the reference space of n. `tangent` may be null. Never NaN or Inf:
+    // phi in [0, 2 pi), theta in [0, pi].
+    virtual polar rotate(const polar& a, const polar& n, const polar* tangent = nullptr) = 0;
+
+    // Operations performed by all calls so far.
+    const op_counts& counts() const { return counts_; }
+    void reset_counts() {
+        counts_ = {};
+        tables_.reset_accesses();
+    }
+    const table_set& tables() const { return tables_; }
+
+protected:
+    table_set tables_;
+    op_counts counts_;
+};
+
+// The names `make_rotation` accepts, in presentation order.
+const std::vector<std::string>& rotation_algorithm_names();
+// Throws std::invalid_argument for an unknown name.
+std::unique_ptr<rotation_algorithm> make_rotation(const std::string& name,
+                                                  const numeric_config& config);
+
+// The reference frame of n (see above), as rows: x', y', z'. Shared by the Cartesian and
+// reference algorithms.
+struct reference_frame {
+    glm::dvec3 t, b, n;
+};
+reference_frame frame_of(const polar& n, const polar* tangent);
+
+}  // namespace bumpsim

@@ -1,0 +1,127 @@
+#include "tables/table_set.h"
+
+#include "model/polar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace bumpsim {
+
+const char* table_name(table_id id) {
+    switch (id) {
+        case table_id::sin: return "sin";
+        case table_id::cos: return "cos";
+        case table_id::asin: return "asin";
+        case table_id::atan: return "atan";
+        case table_id::rsin: return "rsin";
+        case table_id::rcos: return "rcos";
+        case table_id::tprop: return "tprop";
+        case table_id::recip: return "recip";
+        case table_id::acos1m: return "acos1m";
+        case table_id::diffuse: return "diffuse";
+        case table_id::specular: return "specular";
+        case table_id::count_: break;
+    }
+    return "?";
+}
+
+void numeric_config::validate() const {
+    auto check = [](const char* key, int v, int lo, int hi) {
+        if (v < lo || v > hi)
+            throw std::invalid_argument(std::string(key) + " = " + std::to_string(v) +
+                                        " is out of range [" + std::to_string(lo) + ", " +
+                                        std::to_string(hi) + "]");
+    };
+    check("index_bits", index_bits, 4, 16);
+    check("entry_bits", entry_bits, 8, 32);
+    if (light_index_bits != 0) check("light_index_bits", light_index_bits, 4, 16);
+    check("datapath_bits", datapath_bits, 16, 32);
+}
+
+std::string numeric_config::describe() const {
+    if (float_mode) return "float";
+    std::ostringstream s;
+    s << index_bits << "-bit tables, " << entry_bits << "-bit entries, " << datapath_bits
+      << "-bit datapath";
+    if (light_index_bits) s << ", " << light_index_bits << "-bit light tables";
+    return s.str();
+}
+
+namespace {
+
+constexpr double quarter = 0.25;  // 90 degrees in turns
+
+// Largest magnitude of the saturating reciprocal tables: half the entry's integer range.
+double reciprocal_limit(int entry_bits) { return std::ldexp(1.0, (entry_bits + 1) / 2 - 1); }
+
+}  // namespace
+
+table_set::table_set(const numeric_config& config, const phong_params& phong) : config_(config) {
+    config_.validate();
+    const int n = config_.index_bits;
+    const int e = config_.entry_bits;
+    const int nl = config_.effective_light_index_bits();
+    const double rlim = reciprocal_limit(e);
+    using fmt = fixed_format;
+    auto put = [&](table_id id, std::string function, std::function<double(double)> f,
+                   index_map idx, fixed_format entry, std::string domain,
+                   std::function<double(double)> exact = nullptr) {
+        tables_[static_cast<int>(id)] = std::make_unique<lookup_table>(
+            table_name(id), std::move(function), std::move(f), idx, entry, std::move(domain),
+            std::move(exact));
+    };
+    // Float mode's reciprocals: exact up to a bound far beyond any angle the inputs can
+    // resolve, so that 0 * (1/0) is 0 and not NaN.
+    constexpr double float_limit = 1e15;
+    auto saturate = [](double v, double lim) { return std::clamp(v, -lim, lim); };
+
+    put(table_id::sin, "sin(2 pi x)", [](double x) { return std::sin(two_pi * x); },
+        index_map::periodic(n), fmt::for_range(e, 1.0, true), "x in turns, one period");
+    put(table_id::cos, "cos(2 pi x)", [](double x) { return std::cos(two_pi * x); },
+        index_map::periodic(n), fmt::for_range(e, 1.0, true), "x in turns, one period");
+    put(table_id::asin, "asin(x) / (2 pi), in turns",
+        [](double x) { return std::asin(std::clamp(x, -1.0, 1.0)) / two_pi; },
+        index_map::linear(n, -1.0, 1.0), fmt::for_range(e, quarter, true), "x in [-1, 1]");
+    put(table_id::atan, "atan(|x|) / (2 pi), in turns",
+        [](double x) { return std::atan(std::fabs(x)) / two_pi; },
+        index_map::minifloat(n, 512.0), fmt::for_range(e, quarter, false), "|x| in [0, 512)");
+    put(table_id::rsin, "1 / sin(2 pi x), saturated",
+        [=](double x) { return saturate(1.0 / std::sin(two_pi * x), rlim); },
+        index_map::periodic(n), fmt::for_range(e, rlim, true), "x in turns, one period",
+        [=](double x) { return saturate(1.0 / std::sin(two_pi * x), float_limit); });
+    put(table_id::rcos, "1 / cos(2 pi x), saturated",
+        [=](double x) { return saturate(1.0 / std::cos(two_pi * x), rlim); },
+        index_map::periodic(n), fmt::for_range(e, rlim, true), "x in turns, one period",
+        [=](double x) { return saturate(1.0 / std::cos(two_pi * x), float_limit); });
+    put(table_id::tprop, "1 - acos(|y|) / 90 deg (eq. 30)",
+        [](double y) { return 1.0 - std::acos(std::clamp(std::fabs(y), 0.0, 1.0)) / (pi / 2); },
+        index_map::linear(n, 0.0, 1.0), fmt::for_range(e, 1.0, false), "|y| in [0, 1]");
+    put(table_id::recip, "1 / |x|, saturated",
+        [=](double x) { return std::min(1.0 / std::fabs(x), rlim); },
+        index_map::minifloat(n, 2.0), fmt::for_range(e, rlim, false), "|x| in [0, 2)",
+        [=](double x) { return std::min(1.0 / std::fabs(x), float_limit); });
+    put(table_id::acos1m, "acos(1 - d) / (2 pi), in turns",
+        [](double d) { return std::acos(std::clamp(1.0 - d, -1.0, 1.0)) / two_pi; },
+        index_map::minifloat(n, 2.0), fmt::for_range(e, 0.5, false), "d in [0, 2]");
+
+    const double ambient = phong.ambient_intensity * phong.ka;
+    const double dmax = ambient + phong.light_intensity * phong.kd;
+    const double smax = phong.light_intensity * phong.ks;
+    const double ii = phong.light_intensity, kd = phong.kd, ks = phong.ks, sh = phong.shininess;
+    put(table_id::diffuse, "Ia ka + Ii kd max(0, x)",
+        [=](double x) { return ambient + ii * kd * std::max(0.0, x); },
+        index_map::linear(nl, -1.0, 1.0), fmt::for_range(e, std::max(dmax, 1.0), false),
+        "x = N'.L' in [-1, 1]");
+    put(table_id::specular, "Ii ks max(0, x)^n",
+        [=](double x) { return ii * ks * std::pow(std::max(0.0, x), sh); },
+        index_map::linear(nl, -1.0, 1.0), fmt::for_range(e, std::max(smax, 1.0), false),
+        "x = N'.H' in [-1, 1]");
+}
+
+void table_set::reset_accesses() {
+    for (auto& t : tables_) t->reset_accesses();
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,73 @@
+// The ROMs of the paper's units, generated for a numeric configuration.
+//
+// Angles going into and coming out of tables are in turns (1 turn = 2 pi, see model/polar.h).
+#pragma once
+
+#include "tables/lookup_table.h"
+
+#include <array>
+#include <memory>
+#include <string>
+
+namespace bumpsim {
+
+// Every table any algorithm reads. The names are the keys of the access counters in reports.
+enum class table_id : int {
+    sin,       // sin(2 pi x)                 VRU sin & cos ROM
+    cos,       // cos(2 pi x)                 VRU sin & cos ROM; IU cosine tables
+    asin,      // asin(x) in turns            VRU (eq. 7)
+    atan,      // atan(|x|) in turns          VRU (eq. 10), minifloat address
+    rsin,      // 1 / sin(2 pi x), saturated  VRU 1/sin & 1/cos ROM (eq. 10)
+    rcos,      // 1 / cos(2 pi x), saturated  VRU 1/sin & 1/cos ROM (eq. 31)
+    tprop,     // 1 - acos(|y|) / 90 deg      VRU T_prop (eq. 30)
+    recip,     // 1 / |x|, saturated          exact-angular: divisor of the atan ratio
+    acos1m,    // acos(1 - d) in turns        exact-angular: theta' from 1 - cos theta'
+    diffuse,   // Ia ka + Ii kd max(0, x)     IU diffuse light table (ambient folded in)
+    specular,  // Ii ks max(0, x)^n           IU specular light table
+    count_
+};
+constexpr int table_count = static_cast<int>(table_id::count_);
+const char* table_name(table_id id);
+
+// Phong parameters (eq. 2): I = Ia ka + Ii (kd max(0, N'.L') + ks max(0, N'.H')^n).
+// Eq. 2 as printed omits kd and the Ii on the specular term; the paper's k's sum to 1.
+struct phong_params {
+    double ambient_intensity = 1.0;  // Ia
+    double light_intensity = 1.0;    // Ii
+    double ka = 0.1;
+    double kd = 0.6;
+    double ks = 0.3;
+    double shininess = 16.0;  // n
+};
+
+// How the units compute: exact functions and unquantised arithmetic (float mode), or ROM
+// tables and fixed-point datapath words (bit-accurate mode).
+struct numeric_config {
+    bool float_mode = false;
+    int index_bits = 10;        // table address width, 4..16
+    int entry_bits = 16;        // table entry width, 8..32
+    int light_index_bits = 0;   // light tables' address width; 0 = same as index_bits
+    int datapath_bits = 32;     // adders and multipliers, 16..32 (the paper's: 32)
+
+    int effective_light_index_bits() const {
+        return light_index_bits > 0 ? light_index_bits : index_bits;
+    }
+    // Throws std::invalid_argument naming the field when a value is out of range.
+    void validate() const;
+    std::string describe() const;  // "float" or e.g. "10-bit tables, 16-bit entries, 32-bit datapath"
+};
+
+class table_set {
+public:
+    table_set(const numeric_config& config, const phong_params& phong = {});
+
+    const lookup_table& operator[](table_id id) const { return *tables_[static_cast<int>(id)]; }
+    const numeric_config& config() const { return config_; }
+    void reset_accesses();
+
+private:
+    numeric_config config_;
+    std::array<std::unique_ptr<lookup_table>, table_count> tables_;
+};
+
+}  // namespace bumpsim

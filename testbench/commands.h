@@ -1,0 +1,22 @@
+// The subcommands of the bumpsim executable. Each adds itself to the CLI11 app and, when the
+// user picks it, sets `run` to what it does. `run` returns the exit status; it throws
+// user_error for a user's mistake (main turns that into a message and exit status 2).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace bumpsim {
+
+using command_runner = std::function<int()>;
+
+void add_eval_command(CLI::App& app, command_runner& run);    // unit-level error tables (default)
+void add_rotate_command(CLI::App& app, command_runner& run);  // rotation unit on a CSV
+void add_shade_command(CLI::App& app, command_runner& run);   // illumination unit on a CSV
+void add_tables_command(CLI::App& app, command_runner& run);  // ROM contents as $readmemh files
+
+// What `bumpsim` with no subcommand runs: the main job on its built-in default.
+int run_default_job();
+
+}  // namespace bumpsim

@@ -1,0 +1,32 @@
+// bumpsim: a SystemC/TLM-2.0 architecture model of the angular bump-mapping pipeline.
+#include "testbench/commands.h"
+#include "testbench/user_error.h"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+    using namespace bumpsim;
+    CLI::App app{"bumpsim: architecture model of the angular (polar) bump-mapping pipeline"};
+    app.require_subcommand(0, 1);
+    command_runner run;
+    add_eval_command(app, run);
+    add_rotate_command(app, run);
+    add_shade_command(app, run);
+    add_tables_command(app, run);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return exit_user_error;
+    }
+    try {
+        return run ? run() : run_default_job();
+    } catch (const user_error& e) {
+        std::cerr << "bumpsim: " << e.what() << "\n";
+        return exit_user_error;
+    }
+}
