@@ -1,0 +1,1 @@
+# tests/tlm: filled in by its component
