@@ -80,7 +80,7 @@ polar paper_rotation::rotate(const polar& a, const polar& n, const polar*) {
     // eq. 31: y_k = y / cos Z; T_prop's address saturates |y_k| to [0, 1] (E5: |y_k| > 1).
     // The table takes |y_k|: the proportion is symmetric in y, the sign of y lives in phi'.
     const double y_k = dp.mul(ay, inv_cos_z, f.ratio);  // multiplier 2
-    const double prop = dp.read(table_id::tprop, y_k);
+    const double prop = dp.read(table_id::tprop, datapath::negate_if(y_k < 0.0, y_k));
 
     // eq. 20: theta' = Z + (90 - Z) theta_prop, with Z taken as the unsigned angle from +z of
     // the xz-plane point (E5: negative Z means the point lies at x < 0, |Z| from +z).
@@ -91,12 +91,47 @@ polar paper_rotation::rotate(const polar& a, const polar& n, const polar*) {
     return to_output(phi_out, theta_out);
 }
 
-// The exact rotation in angles:
-//   cos theta' = 1/2 [cos(thA - thN) + cos(thA + thN)] + 1/2 cos dphi [cos(thA - thN) - cos(thA + thN)]
-//   phi'       = atan2(sin thA sin dphi, sin thA cos dphi cos thN - cos thA sin thN)
-// with the products of sines and cosines formed by sums of table reads (product-to-sum).
-// phi' divides through a minifloat-addressed reciprocal ROM; theta' reads acos(1 - d) from a
-// minifloat-addressed ROM, which keeps its accuracy near N where acos is steep.
+// The exact rotation in angles. With x' = T.A, y' = B.A, z' = N.A:
+//   x' = sin thA cos dphi cos thN - cos thA sin thN,   y' = sin thA sin dphi,
+//   z' = cos theta' = 1/2 [cos(thA - thN) + cos(thA + thN)] + 1/2 cos dphi [cos(thA - thN) - cos(thA + thN)]
+// The products of sines and cosines are sums of table reads (product-to-sum), as in the paper's
+// unit. Both angles come from an octant-reduced atan2: phi' = atan2(y', x'), theta' = atan2(rho, z')
+// with rho = sqrt(x'^2 + y'^2) = max(|x'|, |y'|) / cos(psi), psi the reduced angle of phi'. The ratio
+// fed to the atan ROM is then always in [0, 1] and its divisor never small, so that neither angle
+// loses accuracy near +-90 deg or near N (where acos of z' would be steep).
+namespace {
+
+struct reduced_angle {
+    double angle;  // atan2(|num|, |den|) in turns, [0, 1/4]
+    double psi;    // the octant-reduced angle atan(min / max), [0, 1/8]
+    double big;    // max(|num|, |den|)
+};
+
+// One comparator, one reciprocal read, one multiply, one atan read and one subtractor (both
+// octants are computed, the comparator selects): the same count for every input. The divisor
+// is normalised first (leading-one detector and shifters: wiring), so the reciprocal ROM only
+// holds 1/m for m in [1, 2] at full entry precision.
+reduced_angle octant_atan2(datapath& dp, double num, double den) {
+    const auto& f = dp.formats();
+    const double a = std::fabs(num), b = std::fabs(den);  // sign-magnitude: wiring
+    const bool steep = dp.sub(a, b, f.value) > 0.0;         // comparator
+    const double big = steep ? a : b, small = steep ? b : a;
+    double ratio = 0.0;
+    if (big > 0.0) {
+        int e = 0;
+        const double m = 2.0 * std::frexp(big, &e);  // big = m * 2^(e-1), m in [1, 2)
+        const double shifted = std::ldexp(small, 1 - e);
+        ratio = dp.mul(shifted, dp.read(table_id::recip, m), f.ratio);
+    } else {
+        dp.mul(0.0, dp.read(table_id::recip, 1.0), f.ratio);  // both zero: angle 0, same cost
+    }
+    const double psi = dp.read(table_id::atan_octant, ratio);
+    const double complement = dp.sub(quarter, psi, f.angle);
+    return {steep ? complement : psi, psi, big};
+}
+
+}  // namespace
+
 polar exact_angular_rotation::rotate(const polar& a, const polar& n, const polar*) {
     datapath dp(tables_, counts_);
     const auto& f = dp.formats();
@@ -110,27 +145,28 @@ polar exact_angular_rotation::rotate(const polar& a, const polar& n, const polar
     // sin thA cos dphi and sin thA sin dphi, as in the paper's unit
     const double sa_cd = datapath::half(
         dp.add(dp.read(table_id::sin, x_angle), dp.read(table_id::sin, y_angle), f.value));
-    const double sa_sd = datapath::half(
+    const double y_ref = datapath::half(
         dp.sub(dp.read(table_id::cos, y_angle), dp.read(table_id::cos, x_angle), f.value));
     // cos thA sin thN = 1/2 [sin(thN + thA) + sin(thN - thA)]
     const double ca_sn = datapath::half(
         dp.add(dp.read(table_id::sin, sum_p), dp.read(table_id::sin, diff_m), f.value));
     const double cos_n = dp.read(table_id::cos, in.theta_n);
-    const double x_ref = dp.sub(dp.mul(sa_cd, cos_n, f.value), ca_sn, f.value);  // T.A
-
-    const double inv_x = dp.read(table_id::recip, x_ref);  // 1 / |T.A|, saturated
-    const double tan_phi = dp.mul(sa_sd, inv_x, f.ratio);
-    const double atan_mag = dp.read(table_id::atan, tan_phi);
-    const double phi_out = quadrant_phi(atan_mag, sa_sd < 0.0, x_ref < 0.0);
+    const double x_ref = dp.sub(dp.mul(sa_cd, cos_n, f.value), ca_sn, f.value);
 
     const double cos_m = dp.read(table_id::cos, diff_m);  // cos(thA - thN)
     const double cos_p = dp.read(table_id::cos, sum_p);   // cos(thA + thN)
     const double cos_d = dp.read(table_id::cos, dphi);
     const double even = dp.add(cos_m, cos_p, f.value);
     const double odd = dp.sub(cos_m, cos_p, f.value);
-    const double twice_cos = dp.add(even, dp.mul(odd, cos_d, f.value), f.value);  // 2 cos theta'
-    const double one_minus = datapath::half(dp.sub(2.0, twice_cos, f.value));     // 1 - cos theta'
-    const double theta_out = dp.read(table_id::acos1m, one_minus);
+    const double z_ref = datapath::half(dp.add(even, dp.mul(odd, cos_d, f.value), f.value));
+
+    const reduced_angle azimuth = octant_atan2(dp, y_ref, x_ref);
+    const double phi_out = wrap_unsigned_turns(datapath::negate_if(
+        y_ref < 0.0, x_ref < 0.0 ? 0.5 - azimuth.angle : azimuth.angle));
+    // rho = max(|x'|, |y'|) / cos(psi), psi in [0, 45 deg]: 1/cos never saturates there.
+    const double rho = dp.mul(azimuth.big, dp.read(table_id::rcos, azimuth.psi), f.value);
+    const reduced_angle polar_angle = octant_atan2(dp, rho, z_ref);
+    const double theta_out = z_ref < 0.0 ? 0.5 - polar_angle.angle : polar_angle.angle;
     return to_output(phi_out, theta_out);
 }
 

@@ -19,7 +19,7 @@ const char* table_name(table_id id) {
         case table_id::rcos: return "rcos";
         case table_id::tprop: return "tprop";
         case table_id::recip: return "recip";
-        case table_id::acos1m: return "acos1m";
+        case table_id::atan_octant: return "atan_octant";
         case table_id::diffuse: return "diffuse";
         case table_id::specular: return "specular";
         case table_id::count_: break;
@@ -72,7 +72,7 @@ table_set::table_set(const numeric_config& config, const phong_params& phong) : 
             table_name(id), std::move(function), std::move(f), idx, entry, std::move(domain),
             std::move(exact));
     };
-    // Float mode's reciprocals: exact up to a bound far beyond any angle the inputs can
+    // Float mode's 1/sin and 1/cos: exact up to a bound far beyond any angle the inputs can
     // resolve, so that 0 * (1/0) is 0 and not NaN.
     constexpr double float_limit = 1e15;
     auto saturate = [](double v, double lim) { return std::clamp(v, -lim, lim); };
@@ -98,13 +98,12 @@ table_set::table_set(const numeric_config& config, const phong_params& phong) : 
     put(table_id::tprop, "1 - acos(|y|) / 90 deg (eq. 30)",
         [](double y) { return 1.0 - std::acos(std::clamp(std::fabs(y), 0.0, 1.0)) / (pi / 2); },
         index_map::linear(n, 0.0, 1.0), fmt::for_range(e, 1.0, false), "|y| in [0, 1]");
-    put(table_id::recip, "1 / |x|, saturated",
-        [=](double x) { return std::min(1.0 / std::fabs(x), rlim); },
-        index_map::minifloat(n, 2.0), fmt::for_range(e, rlim, false), "|x| in [0, 2)",
-        [=](double x) { return std::min(1.0 / std::fabs(x), float_limit); });
-    put(table_id::acos1m, "acos(1 - d) / (2 pi), in turns",
-        [](double d) { return std::acos(std::clamp(1.0 - d, -1.0, 1.0)) / two_pi; },
-        index_map::minifloat(n, 2.0), fmt::for_range(e, 0.5, false), "d in [0, 2]");
+    put(table_id::recip, "1 / m, the mantissa of a normalised divisor",
+        [](double m) { return 1.0 / std::clamp(m, 1.0, 2.0); },
+        index_map::linear(n, 1.0, 2.0), fmt::for_range(e, 1.0, false), "m in [1, 2]");
+    put(table_id::atan_octant, "atan(x) / (2 pi), in turns",
+        [](double x) { return std::atan(std::clamp(x, 0.0, 1.0)) / two_pi; },
+        index_map::linear(n, 0.0, 1.0), fmt::for_range(e, 0.125, false), "x in [0, 1]");
 
     const double ambient = phong.ambient_intensity * phong.ka;
     const double dmax = ambient + phong.light_intensity * phong.kd;

@@ -20,8 +20,9 @@ enum class table_id : int {
     rsin,      // 1 / sin(2 pi x), saturated  VRU 1/sin & 1/cos ROM (eq. 10)
     rcos,      // 1 / cos(2 pi x), saturated  VRU 1/sin & 1/cos ROM (eq. 31)
     tprop,     // 1 - acos(|y|) / 90 deg      VRU T_prop (eq. 30)
-    recip,     // 1 / |x|, saturated          exact-angular: divisor of the atan ratio
-    acos1m,    // acos(1 - d) in turns        exact-angular: theta' from 1 - cos theta'
+    recip,     // 1 / m, m in [1, 2]          exact-angular: divisor of the atan ratio (after a
+               //                             normalising shift, as a floating divider does)
+    atan_octant,  // atan(x), x in [0, 1]     exact-angular: octant-reduced atan2
     diffuse,   // Ia ka + Ii kd max(0, x)     IU diffuse light table (ambient folded in)
     specular,  // Ii ks max(0, x)^n           IU specular light table
     count_
