@@ -36,16 +36,31 @@ bool operator==(const fixed_format& a, const fixed_format& b) {
     return a.bits == b.bits && a.frac == b.frac && a.is_signed == b.is_signed;
 }
 
+namespace {
+
+// Powers of two 2^k for k in [-128, 128]: multiplying by one is exact and much faster than
+// ldexp on a long double (quantize is the model's innermost operation).
+struct powers_of_two {
+    long double p[257];
+    powers_of_two() {
+        for (int k = -128; k <= 128; ++k) p[k + 128] = std::ldexp(1.0L, k);
+    }
+    long double operator()(int k) const { return p[k + 128]; }
+};
+const powers_of_two pow2;
+
+}  // namespace
+
 double quantize(long double x, const fixed_format& f) {
     if (std::isnan(x)) return 0.0;  // callers never pass NaN; a NaN must not escape regardless
-    const long double scaled = std::ldexp(x, f.frac);
+    const long double scaled = x * pow2(f.frac);
     const int magnitude_bits = f.is_signed ? f.bits - 1 : f.bits;
-    const long double hi = std::ldexp(1.0L, magnitude_bits) - 1.0L;
-    const long double lo = f.is_signed ? -std::ldexp(1.0L, magnitude_bits) : 0.0L;
+    const long double hi = pow2(magnitude_bits) - 1.0L;
+    const long double lo = f.is_signed ? -pow2(magnitude_bits) : 0.0L;
     long double r = std::floor(scaled + 0.5L);
     if (r > hi) r = hi;
     if (r < lo) r = lo;
-    return static_cast<double>(std::ldexp(r, -f.frac));
+    return static_cast<double>(r * pow2(-f.frac));
 }
 
 int64_t to_raw(double x, const fixed_format& f) {

@@ -89,8 +89,9 @@ const std::vector<std::string>& rotation_algorithm_names() {
 }
 
 std::unique_ptr<rotation_algorithm> make_rotation(const std::string& name,
-                                                  const numeric_config& config) {
-    if (name == "paper") return std::make_unique<paper_rotation>(config);
+                                                  const numeric_config& config,
+                                                  const rotation_options& options) {
+    if (name == "paper") return std::make_unique<paper_rotation>(config, options.printed_e1_halves);
     if (name == "exact-angular") return std::make_unique<exact_angular_rotation>(config);
     if (name == "cartesian") return std::make_unique<cartesian_rotation>(config);
     if (name == "reference") {

@@ -43,11 +43,17 @@ protected:
     op_counts counts_;
 };
 
+// Options for study: reproduce an erratum of the paper as printed (NOTES.md).
+struct rotation_options {
+    bool printed_e1_halves = false;  // paper: X = (thA + dphi) / 2, Y = (thA - dphi) / 2 (eq. 6)
+};
+
 // The names `make_rotation` accepts, in presentation order.
 const std::vector<std::string>& rotation_algorithm_names();
 // Throws std::invalid_argument for an unknown name.
 std::unique_ptr<rotation_algorithm> make_rotation(const std::string& name,
-                                                  const numeric_config& config);
+                                                  const numeric_config& config,
+                                                  const rotation_options& options = {});
 
 // The reference frame of n (see above), as rows: x', y', z'. Shared by the Cartesian and
 // reference algorithms.

@@ -49,8 +49,12 @@ polar paper_rotation::rotate(const polar& a, const polar& n, const polar*) {
     const angular_inputs in = read_inputs(dp, a, n);
 
     const double dphi = dp.sub(in.phi_a, in.phi_n, f.angle);  // adder 1
-    const double x_angle = dp.add(in.theta_a, dphi, f.angle);  // adder 2 (eq. 6, E1)
-    const double y_angle = dp.sub(in.theta_a, dphi, f.angle);  // adder 3
+    double x_angle = dp.add(in.theta_a, dphi, f.angle);  // adder 2 (eq. 6, E1)
+    double y_angle = dp.sub(in.theta_a, dphi, f.angle);  // adder 3
+    if (printed_e1_halves_) {  // eq. 6 as printed, for study: far off (NOTES.md E1)
+        x_angle = datapath::half(x_angle);
+        y_angle = datapath::half(y_angle);
+    }
     const double sin_x = dp.read(table_id::sin, x_angle);
     const double cos_x = dp.read(table_id::cos, x_angle);
     const double sin_y = dp.read(table_id::sin, y_angle);
@@ -163,8 +167,8 @@ polar exact_angular_rotation::rotate(const polar& a, const polar& n, const polar
     const reduced_angle azimuth = octant_atan2(dp, y_ref, x_ref);
     const double phi_out = wrap_unsigned_turns(datapath::negate_if(
         y_ref < 0.0, x_ref < 0.0 ? 0.5 - azimuth.angle : azimuth.angle));
-    // rho = max(|x'|, |y'|) / cos(psi), psi in [0, 45 deg]: 1/cos never saturates there.
-    const double rho = dp.mul(azimuth.big, dp.read(table_id::rcos, azimuth.psi), f.value);
+    // rho = max(|x'|, |y'|) / cos(psi), psi in [0, 45 deg]: a ROM of 1/cos over [1, sqrt 2] only.
+    const double rho = dp.mul(azimuth.big, dp.read(table_id::sec_octant, azimuth.psi), f.value);
     const reduced_angle polar_angle = octant_atan2(dp, rho, z_ref);
     const double theta_out = z_ref < 0.0 ? 0.5 - polar_angle.angle : polar_angle.angle;
     return to_output(phi_out, theta_out);

@@ -29,7 +29,7 @@ index_map index_map::minifloat(int bits, double max_value) {
     index_map m;
     m.type = kind::minifloat;
     m.bits = bits;
-    m.exp_bits = bits >= 8 ? 4 : 2;
+    m.exp_bits = bits >= 8 ? 4 : 3;  // 3 at 6-7 bits: 2 left the ratios below 2^6 subnormal
     // normal exponents k = 1 .. 2^exp_bits - 1 cover [2^emin, 2^(emin + 2^exp_bits - 1) * 2)
     const int top = static_cast<int>(std::ceil(std::log2(max_value)));
     m.emin = top - ((1 << m.exp_bits) - 1);

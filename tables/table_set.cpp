@@ -20,6 +20,7 @@ const char* table_name(table_id id) {
         case table_id::tprop: return "tprop";
         case table_id::recip: return "recip";
         case table_id::atan_octant: return "atan_octant";
+        case table_id::sec_octant: return "sec_octant";
         case table_id::diffuse: return "diffuse";
         case table_id::specular: return "specular";
         case table_id::count_: break;
@@ -104,6 +105,10 @@ table_set::table_set(const numeric_config& config, const phong_params& phong) : 
     put(table_id::atan_octant, "atan(x) / (2 pi), in turns",
         [](double x) { return std::atan(std::clamp(x, 0.0, 1.0)) / two_pi; },
         index_map::linear(n, 0.0, 1.0), fmt::for_range(e, 0.125, false), "x in [0, 1]");
+    put(table_id::sec_octant, "1 / cos(2 pi x)",
+        [](double x) { return 1.0 / std::cos(two_pi * std::clamp(x, 0.0, 0.125)); },
+        index_map::linear(n, 0.0, 0.125), fmt::for_range(e, std::sqrt(2.0), false),
+        "x in [0, 1/8] turn");
 
     const double ambient = phong.ambient_intensity * phong.ka;
     const double dmax = ambient + phong.light_intensity * phong.kd;

@@ -23,6 +23,7 @@ enum class table_id : int {
     recip,     // 1 / m, m in [1, 2]          exact-angular: divisor of the atan ratio (after a
                //                             normalising shift, as a floating divider does)
     atan_octant,  // atan(x), x in [0, 1]     exact-angular: octant-reduced atan2
+    sec_octant,   // 1 / cos(2 pi x), x in [0, 1/8]: exact-angular, rho from max(|x'|, |y'|)
     diffuse,   // Ia ka + Ii kd max(0, x)     IU diffuse light table (ambient folded in)
     specular,  // Ii ks max(0, x)^n           IU specular light table
     count_

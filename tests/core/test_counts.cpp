@@ -1,0 +1,181 @@
+// Operation counts per call: the same for every input, and those of sections 5.1 and 5.2.
+#include "model/illumination.h"
+#include "model/rotation.h"
+#include "rotation_support.h"
+
+#include <catch2/catch.hpp>
+
+using namespace bumpsim;
+using namespace bumpsim::testing;
+
+namespace {
+
+op_counts expected(uint64_t mul, uint64_t add, std::initializer_list<std::pair<table_id, uint64_t>> reads,
+                   uint64_t div = 0, uint64_t sqrt = 0) {
+    op_counts c;
+    c.multiplies = mul;
+    c.adds = add;
+    c.divides = div;
+    c.square_roots = sqrt;
+    for (auto [id, n] : reads) c.table_reads[static_cast<int>(id)] = n;
+    return c;
+}
+
+std::string describe(const op_counts& c) {
+    std::string s = std::to_string(c.multiplies) + " mul, " + std::to_string(c.adds) + " add, " +
+                    std::to_string(c.divides) + " div, " + std::to_string(c.square_roots) + " sqrt, reads";
+    for (int i = 0; i < table_count; ++i)
+        if (c.table_reads[i]) s += std::string(" ") + table_name(static_cast<table_id>(i)) + " " + std::to_string(c.table_reads[i]);
+    return s;
+}
+
+op_counts difference(const op_counts& after, const op_counts& before) {
+    op_counts d;
+    d.multiplies = after.multiplies - before.multiplies;
+    d.adds = after.adds - before.adds;
+    d.divides = after.divides - before.divides;
+    d.square_roots = after.square_roots - before.square_roots;
+    for (int i = 0; i < table_count; ++i) d.table_reads[i] = after.table_reads[i] - before.table_reads[i];
+    return d;
+}
+
+// Inputs for the count checks: random ones and every edge case.
+std::vector<rotation_input> count_inputs() {
+    auto v = random_rotation_inputs(20000, 41);
+    const auto edges = adversarial_rotation_inputs();
+    v.insert(v.end(), edges.begin(), edges.end());
+    return v;
+}
+
+// The counts of one call, checked equal for every input; also checks that the tables' own
+// access counters agree with the op counts. Returns the per-call counts.
+op_counts per_call_counts(rotation_algorithm& r) {
+    const auto inputs = count_inputs();
+    r.reset_counts();
+    op_counts first;
+    bool constant = true;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const op_counts before = r.counts();
+        (void)r.rotate(inputs[i].a, inputs[i].n);
+        const op_counts d = difference(r.counts(), before);
+        if (i == 0) first = d;
+        if (!(d == first)) {
+            constant = false;
+            UNSCOPED_INFO("input " << i << ": " << describe(d) << " vs first " << describe(first));
+            break;
+        }
+    }
+    CHECK(constant);
+    for (int i = 0; i < table_count; ++i)
+        CHECK(r.tables()[static_cast<table_id>(i)].accesses() == r.counts().table_reads[i]);
+    return first;
+}
+
+}  // namespace
+
+TEST_CASE("rotation op counts per call (section 5.1)", "[counts]") {
+    for (const numeric_config& c : {float_config(), table_config(6), table_config(10), table_config(14)}) {
+        CAPTURE(c.describe());
+        {
+            auto r = make_rotation("paper", c);
+            const op_counts want = expected(3, 8, {{table_id::sin, 2}, {table_id::cos, 2}, {table_id::asin, 1},
+                                                   {table_id::rsin, 1}, {table_id::rcos, 1}, {table_id::atan, 1},
+                                                   {table_id::tprop, 1}});
+            const op_counts got = per_call_counts(*r);
+            CAPTURE(describe(got));
+            CHECK(got == want);
+            CHECK(got.table_accesses() == 9u);
+        }
+        {
+            auto r = make_rotation("cartesian", c);
+            const op_counts got = per_call_counts(*r);
+            CAPTURE(describe(got));
+            CHECK(got == expected(12, 8, {}, 3, 1));
+        }
+        {
+            auto r = make_rotation("reference", c);
+            CHECK(per_call_counts(*r) == op_counts{});
+        }
+        {
+            // exact-angular: its own counts, whatever they are, the same for every input
+            auto r = make_rotation("exact-angular", c);
+            const op_counts got = per_call_counts(*r);
+            CAPTURE(describe(got));
+            CHECK(got.table_accesses() > 0u);
+            CHECK(got.divides == 0u);
+            CHECK(got.square_roots == 0u);
+        }
+    }
+    // reset_counts clears the op counts and the tables' counters
+    auto r = make_rotation("paper", table_config(10));
+    (void)r->rotate({1, 1}, {2, 2});
+    r->reset_counts();
+    CHECK(r->counts() == op_counts{});
+    CHECK(r->tables()[table_id::sin].accesses() == 0u);
+}
+
+namespace {
+
+// Per-shade counts, equal for every input; with or without H.
+op_counts per_shade_counts(illumination_algorithm& u, bool with_h) {
+    auto inputs = random_shade_inputs(20000, 42);
+    const auto edges = adversarial_shade_inputs();
+    inputs.insert(inputs.end(), edges.begin(), edges.end());
+    u.reset_counts();
+    op_counts first;
+    bool constant = true;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const op_counts before = u.counts();
+        (void)u.shade(inputs[i].l, with_h ? &inputs[i].h : nullptr, inputs[i].n);
+        const op_counts d = difference(u.counts(), before);
+        if (i == 0) first = d;
+        if (!(d == first)) {
+            constant = false;
+            UNSCOPED_INFO("input " << i << ": " << describe(d) << " vs first " << describe(first));
+            break;
+        }
+    }
+    CHECK(constant);
+    for (int i = 0; i < table_count; ++i)
+        CHECK(u.tables()[static_cast<table_id>(i)].accesses() == u.counts().table_reads[i]);
+    return first;
+}
+
+}  // namespace
+
+// Section 5.2 / E6: the text's 13 adders are reproduced (3 angle adders and 3 value adders
+// per dot product, and the final diffuse + specular adder), not Table 1's 11.
+TEST_CASE("illumination op counts per shade (section 5.2, E6)", "[counts]") {
+    const phong_params ph;
+    for (const numeric_config& c : {float_config(), table_config(8), table_config(12)}) {
+        CAPTURE(c.describe());
+        for (bool printed : {false, true}) {
+            illumination_options o;
+            o.printed_e8_sign = printed;
+            auto u = make_illumination("paper", c, ph, o);
+            const op_counts with_h = per_shade_counts(*u, true);
+            CAPTURE(describe(with_h));
+            CHECK(with_h == expected(2, 13, {{table_id::cos, 6}, {table_id::diffuse, 1}, {table_id::specular, 1}}));
+            const op_counts no_h = per_shade_counts(*u, false);
+            CAPTURE(describe(no_h));
+            CHECK(no_h == expected(1, 6, {{table_id::cos, 3}, {table_id::diffuse, 1}}));
+        }
+        {
+            auto u = make_illumination("kim", c, ph);
+            const op_counts got = per_shade_counts(*u, true);
+            CAPTURE(describe(got));
+            CHECK(got == expected(6, 5, {{table_id::cos, 6}, {table_id::sin, 4}, {table_id::diffuse, 1},
+                                         {table_id::specular, 1}}));
+        }
+        {
+            auto u = make_illumination("cartesian", c, ph);
+            const op_counts got = per_shade_counts(*u, true);
+            CAPTURE(describe(got));
+            CHECK(got == expected(6, 5, {{table_id::diffuse, 1}, {table_id::specular, 1}}));
+        }
+        {
+            auto u = make_illumination("reference", c, ph);
+            CHECK(per_shade_counts(*u, true) == op_counts{});
+        }
+    }
+}
