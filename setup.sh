@@ -10,6 +10,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libsystemc-dev libglm-dev libopenimageio-dev catch2
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  python3-matplotlib python3-numpy
+  libtinyobjloader-dev libtinygltf-dev xplanet-images
 )
 
 missing=()

@@ -15,6 +15,10 @@ void add_eval_command(CLI::App& app, command_runner& run);    // unit-level erro
 void add_rotate_command(CLI::App& app, command_runner& run);  // rotation unit on a CSV
 void add_shade_command(CLI::App& app, command_runner& run);   // illumination unit on a CSV
 void add_tables_command(CLI::App& app, command_runner& run);  // ROM contents as $readmemh files
+void add_sweep_command(CLI::App& app, command_runner& run);        // many runs, in parallel
+void add_sweep_merge_command(CLI::App& app, command_runner& run);  // join a sweep's shards
+void add_run_command(CLI::App& app, command_runner& run);     // one frame, SystemC pipeline
+void add_config_command(CLI::App& app, command_runner& run);  // config --dump of `run`
 
 // What `bumpsim` with no subcommand runs: the main job on its built-in default.
 int run_default_job();

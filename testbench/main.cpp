@@ -1,5 +1,6 @@
 // bumpsim: a SystemC/TLM-2.0 architecture model of the angular bump-mapping pipeline.
 #include "testbench/commands.h"
+#include "testbench/model_bug.h"
 #include "testbench/user_error.h"
 
 #include <iostream>
@@ -13,6 +14,10 @@ int main(int argc, char** argv) {
     add_rotate_command(app, run);
     add_shade_command(app, run);
     add_tables_command(app, run);
+    add_sweep_command(app, run);
+    add_sweep_merge_command(app, run);
+    add_run_command(app, run);
+    add_config_command(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -28,5 +33,9 @@ int main(int argc, char** argv) {
     } catch (const user_error& e) {
         std::cerr << "bumpsim: " << e.what() << "\n";
         return exit_user_error;
+    } catch (const std::exception& e) {  // model_bug and anything unexpected: not the user's
+        std::cerr << "bumpsim: INTERNAL ERROR (a bug in the model, please report): " << e.what()
+                  << "\n";
+        return exit_model_bug;
     }
 }

@@ -3,3 +3,6 @@ include(Catch)
 add_subdirectory(core)  # numeric core: polar, tables, rotation, illumination
 add_subdirectory(cli)   # the bumpsim executable's subcommands, end to end
 add_subdirectory(tlm)   # SystemC/TLM-2.0 modules and whole frames
+add_subdirectory(config)  # parameter registry: layers, validation, TOML round trip
+add_subdirectory(scene)  # meshes, maps, model and image files, image comparison
+add_subdirectory(sweep)   # bumpsim sweep / sweep-merge, with a fake worker

@@ -1,1 +1,18 @@
-# (filled in by its component)
+# The SystemC/TLM-2.0 modules around the core: memories, texel cache, the four units, the
+# top-level pipeline, its statistics.
+add_library(bumpsim_tlm STATIC
+  statistics.cpp
+  memory.cpp
+  texel_cache.cpp
+  texel_stream.cpp
+  fragment_batch.cpp
+  pipeline_unit.cpp
+  rasterizer.cpp
+  bump_vector_fetch.cpp
+  vector_rotation_unit.cpp
+  illumination_unit.cpp
+  pipeline.cpp
+  pipeline_stats.cpp
+)
+target_include_directories(bumpsim_tlm PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bumpsim_tlm PUBLIC bumpsim_render bumpsim_model PkgConfig::SYSTEMC)

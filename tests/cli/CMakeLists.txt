@@ -1,1 +1,11 @@
-# tests/cli: filled in by its component
+# tests/cli: the bumpsim executable's unit-level subcommands end to end (bash + coreutils + awk).
+set(cli_tests
+  rotate_worked_cases rotate_bit_accurate rotate_tangent rotate_missing_column
+  rotate_not_a_number rotate_out_of_range rotate_bad_options rotate_keeps_old_output
+  shade_small_csv shade_bad_input tables_hex eval_small)
+foreach(t IN LISTS cli_tests)
+  add_test(NAME cli.${t}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:bumpsim>
+            ${CMAKE_CURRENT_BINARY_DIR}/work/${t} ${t})
+  set_tests_properties(cli.${t} PROPERTIES TIMEOUT 120 LABELS cli)
+endforeach()

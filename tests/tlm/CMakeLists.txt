@@ -1,1 +1,15 @@
-# tests/tlm: filled in by its component
+# SystemC/TLM-2.0 tests: modules through their sockets, whole frames with closed-form answers.
+# One executable with its own sc_main (main.cpp); each TEST_CASE runs in its own process,
+# because SystemC elaborates once per process.
+add_executable(bumpsim_tlm_tests
+  main.cpp
+  test_scenes.cpp
+  test_modules.cpp
+  test_frames.cpp
+  test_run_command.cpp  # bumpsim run / config --dump as child processes
+)
+target_include_directories(bumpsim_tlm_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bumpsim_tlm_tests PRIVATE bumpsim_tlm bumpsim_run Catch2::Catch2)
+target_compile_definitions(bumpsim_tlm_tests PRIVATE BUMPSIM_EXE="$<TARGET_FILE:bumpsim>")
+add_dependencies(bumpsim_tlm_tests bumpsim)
+catch_discover_tests(bumpsim_tlm_tests TEST_PREFIX "tlm/" PROPERTIES TIMEOUT 120)

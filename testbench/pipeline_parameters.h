@@ -1,0 +1,19 @@
+// The parameters of `bumpsim run`: every key declared once (name, default, unit, description,
+// range), and the one function that turns the effective values into the pipeline's plain
+// configuration and the scene settings. The defaults are the paper's architecture.
+#pragma once
+
+#include "testbench/parameters.h"
+#include "testbench/scene.h"
+#include "tlm/pipeline_config.h"
+
+namespace bumpsim {
+
+void declare_pipeline_parameters(parameters& p);
+
+// Throws user_error naming the key for a combination the per-key ranges cannot catch (a cache
+// geometry that does not divide, a tile size that is not a power of two, ...).
+pipeline_config pipeline_config_from(const parameters& p);
+scene_settings scene_settings_from(const parameters& p);
+
+}  // namespace bumpsim

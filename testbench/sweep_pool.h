@@ -1,0 +1,29 @@
+// A pool of worker processes: each job is one `bumpsim run` into its own directory, at most
+// `parallel` at once, with a progress line on a terminal.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+struct worker_job {
+    std::string id;
+    std::vector<std::string> argv;  // argv[0] is the executable's path
+    std::string dir;                // gets stdout.txt and stderr.txt; the job's report.json
+};
+
+struct job_result {
+    bool ok = false;
+    std::string error;  // why not: exit status or signal, and the end of stderr
+};
+
+// Runs every job, starting them in list order. A job is ok when its process exits with status
+// 0 and leaves a complete DIR/report.json. A job that fails (or cannot start) does not stop
+// the others. `show_progress`: a single updating line "runs done/total, rate, ETA" on stderr
+// when stderr is a terminal; nothing otherwise.
+std::map<std::string, job_result> run_jobs(const std::vector<worker_job>& jobs, unsigned parallel,
+                                           bool show_progress);
+
+}  // namespace bumpsim

@@ -1,0 +1,270 @@
+#!/bin/bash
+# End-to-end tests of the bumpsim executable's unit-level subcommands.
+#   cli_tests.sh BUMPSIM WORKDIR TEST
+# Each TEST runs in a fresh WORKDIR; a failed check prints what was expected and exits 1.
+set -uo pipefail
+bumpsim=$1 work=$2 test=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+
+fail() { echo "FAIL ($test): $*" >&2; exit 1; }
+# awk with pi and degree helpers
+calc() { awk -v pi="$(awk 'BEGIN{printf "%.17g", atan2(0,-1)}')" "BEGIN{ $1 }"; }
+near() {  # near VALUE EXPECTED TOLERANCE WHAT
+  calc "d = $1 - $2; if (d < 0) d = -d; exit !(d <= $3)" || fail "$4: got $1, expected $2 +- $3"
+}
+field() {  # field FILE ROW COLUMN_NAME: the value in data row ROW (1-based)
+  awk -F, -v row="$2" -v name="$3" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) c = i }
+    NR == row + 1 { if (!c) exit 1; print $c }' "$1" || fail "$1 has no column $3"
+}
+deg() { calc "printf \"%.12f\", $1 * 180 / pi"; }
+rad() { calc "printf \"%.17g\", $1 * pi / 180"; }
+no_output_left() {  # no_output_left NAME: neither NAME nor a temporary NAME.tmp.* exists
+  compgen -G "$1*" >/dev/null && fail "output left behind: $(ls "$1"*)"
+  return 0
+}
+expect_user_error() {  # expect_user_error OUTPUT_NAME PATTERN... -- ARGS...
+  local out=$1; shift; local patterns=()
+  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done; shift
+  "$bumpsim" "$@" >stdout.txt 2>stderr.txt; local rc=$?
+  [ $rc -eq 2 ] || fail "exit status $rc, expected 2 for: $* (stderr: $(cat stderr.txt))"
+  for p in "${patterns[@]}"; do
+    grep -qF -- "$p" stderr.txt || fail "message lacks '$p': $(cat stderr.txt)"
+  done
+  no_output_left "$out"
+}
+
+# A = (45, 45) deg, N = (0, 0); A = (60, 50), N = (10, 30) (NOTES.md, E3 and E4); one extra
+# column that must be ignored.
+worked_csv() {
+  { echo "id,phi_a,theta_a,phi_n,theta_n"
+    echo "first,$(rad 45),$(rad 45),0,0"
+    echo "second,$(rad 60),$(rad 50),$(rad 10),$(rad 30)"; } > "$1"
+}
+
+case "$test" in
+rotate_worked_cases)
+  worked_csv in.csv
+  for alg in paper exact-angular cartesian reference; do
+    "$bumpsim" rotate --algorithm $alg --tables float --input in.csv --output $alg.csv \
+      > $alg.txt || fail "rotate $alg failed"
+    [ "$(head -1 $alg.csv)" = "phi_a,theta_a,phi_n,theta_n,phi_r,theta_r" ] ||
+      fail "$alg header: $(head -1 $alg.csv)"
+    [ "$(wc -l < $alg.csv)" -eq 3 ] || fail "$alg: $(wc -l < $alg.csv) lines, expected 3"
+    [ "$(field $alg.csv 2 phi_n)" = "$(rad 10)" ] || fail "$alg: phi_n not repeated exactly"
+  done
+  near "$(deg "$(field paper.csv 1 phi_r)")" 45 0.005 "paper phi"
+  near "$(deg "$(field paper.csv 1 theta_r)")" 53.51 0.005 "paper theta (E3)"
+  near "$(deg "$(field paper.csv 2 phi_r)")" 90.85 0.005 "paper phi (E4)"
+  # NOTES.md rounds this one to 36.24; the model's value is 36.2347 (|Z| resolution of E5)
+  near "$(deg "$(field paper.csv 2 theta_r)")" 36.2347 0.0005 "paper theta (E4)"
+  for alg in exact-angular cartesian; do
+    near "$(deg "$(field $alg.csv 1 theta_r)")" 45 1e-9 "$alg theta"
+    near "$(field $alg.csv 2 phi_r)" "$(field reference.csv 2 phi_r)" 1e-12 "$alg phi vs reference"
+    near "$(field $alg.csv 2 theta_r)" "$(field reference.csv 2 theta_r)" 1e-12 "$alg theta vs reference"
+  done
+  near "$(deg "$(field reference.csv 2 phi_r)")" 79.85 0.005 "reference phi"
+  # acos(cos 50 cos 30 + sin 50 sin 30 cos 50) = 36.5947 deg (NOTES.md rounds it to 36.60)
+  near "$(deg "$(field reference.csv 2 theta_r)")" 36.5947 0.0005 "reference theta"
+  grep -q "multiplies 3, adds 8, divides 0, square roots 0; table accesses 9" paper.txt ||
+    fail "paper op counts (section 5.1): $(cat paper.txt)"
+  grep -q "numeric configuration: float" paper.txt || fail "configuration not reported"
+  ;;
+rotate_bit_accurate)
+  worked_csv in.csv
+  "$bumpsim" rotate --algorithm exact-angular --tables 12 --entry-bits 20 --input in.csv \
+    --output out.csv > out.txt || fail "rotate failed"
+  "$bumpsim" rotate --algorithm reference --tables float --input in.csv --output ref.csv >/dev/null
+  grep -q "12-bit tables, 20-bit entries, 32-bit datapath" out.txt || fail "$(cat out.txt)"
+  t=$(field out.csv 2 theta_r) r=$(field ref.csv 2 theta_r)
+  near "$(deg "$t")" "$(deg "$r")" 0.2 "exact-angular 12-bit theta"
+  calc "d = $t - $r; exit !(d > 1e-9 || d < -1e-9)" || fail "12-bit tables gave the exact result: not quantised?"
+  ;;
+rotate_tangent)
+  # A tangent equal to e_theta(N) is the default frame: same result; e_phi(N) turns it by 90 deg.
+  n_phi=$(rad 10) n_theta=$(rad 30)
+  { echo "phi_a,theta_a,phi_n,theta_n,phi_t,theta_t"
+    echo "$(rad 60),$(rad 50),$n_phi,$n_theta,$n_phi,$(rad 120)"
+    echo "$(rad 60),$(rad 50),$n_phi,$n_theta,$(rad 100),$(rad 90)"; } > in.csv
+  worked_csv plain.csv
+  "$bumpsim" rotate --algorithm cartesian --tables float --input in.csv --output t.csv >/dev/null ||
+    fail "rotate with tangent failed"
+  "$bumpsim" rotate --algorithm cartesian --tables float --input plain.csv --output p.csv >/dev/null
+  head -1 t.csv | grep -q "phi_t,theta_t,phi_r,theta_r" || fail "tangent columns not repeated"
+  near "$(field t.csv 1 theta_r)" "$(field p.csv 2 theta_r)" 1e-12 "theta with tangent e_theta"
+  near "$(field t.csv 1 phi_r)" "$(field p.csv 2 phi_r)" 1e-12 "phi with tangent e_theta"
+  near "$(field t.csv 2 theta_r)" "$(field p.csv 2 theta_r)" 1e-12 "theta with tangent e_phi"
+  near "$(deg "$(field t.csv 2 phi_r)")" "$(calc "printf \"%.12f\", $(deg "$(field p.csv 2 phi_r)") - 90 + 360")" 1e-9 \
+    "phi with tangent e_phi: turned by -90 deg"
+  ;;
+rotate_missing_column)
+  printf 'phi_a,theta_a,phi_n\n1,1,1\n' > missing.csv
+  expect_user_error out.csv "missing.csv:1" "theta_n" -- \
+    rotate --algorithm paper --tables float --input missing.csv --output out.csv
+  ;;
+rotate_not_a_number)
+  printf 'phi_a,theta_a,phi_n,theta_n\n1,1,1,1\n1,abc,1,1\n' > bad.csv
+  expect_user_error out.csv "bad.csv:3:theta_a (column 2)" "not a number" -- \
+    rotate --algorithm paper --tables 10 --input bad.csv --output out.csv
+  printf 'phi_a,theta_a,phi_n,theta_n\n1,1,1,1\n1,1,inf,1\n' > inf.csv
+  expect_user_error out.csv "inf.csv:3:phi_n (column 3)" "not finite" -- \
+    rotate --algorithm paper --tables 10 --input inf.csv --output out.csv
+  printf 'phi_a,theta_a,phi_n,theta_n\n1,1,1,1\n1,1,1\n' > short.csv
+  expect_user_error out.csv "short.csv:3" "3 fields" -- \
+    rotate --algorithm paper --tables 10 --input short.csv --output out.csv
+  ;;
+rotate_out_of_range)
+  printf 'phi_a,theta_a,phi_n,theta_n\n1,1,1,1\n1,3.2,1,1\n' > theta.csv
+  expect_user_error out.csv "theta.csv:3:theta_a (column 2)" "out of range" -- \
+    rotate --algorithm exact-angular --tables float --input theta.csv --output out.csv
+  printf 'phi_a,theta_a,phi_n,theta_n\n1,1,1,1\n1,1,-7,1\n' > phi.csv
+  expect_user_error out.csv "phi.csv:3:phi_n (column 3)" "out of range" -- \
+    rotate --algorithm exact-angular --tables float --input phi.csv --output out.csv
+  # inside the tolerance and the wrap range: accepted, theta clamped, phi wrapped
+  printf 'phi_a,theta_a,phi_n,theta_n\n12.5,3.1415926545,0,0\n-6.28,-1e-10,0,0\n' > edge.csv
+  "$bumpsim" rotate --algorithm reference --tables float --input edge.csv --output edge_out.csv \
+    >/dev/null || fail "edge values rejected"
+  near "$(field edge_out.csv 1 theta_r)" "$(calc 'printf "%.17g", pi')" 1e-12 "theta clamped to pi"
+  near "$(field edge_out.csv 2 theta_r)" 0 1e-12 "theta clamped to 0"
+  ;;
+rotate_bad_options)
+  worked_csv in.csv
+  expect_user_error out.csv "--algorithm" -- \
+    rotate --algorithm nonsense --tables float --input in.csv --output out.csv
+  expect_user_error out.csv "--tables" -- \
+    rotate --algorithm paper --tables 17 --input in.csv --output out.csv
+  expect_user_error out.csv "--tables" -- \
+    rotate --algorithm paper --tables flaot --input in.csv --output out.csv
+  expect_user_error out.csv "--entry-bits" -- \
+    rotate --algorithm paper --tables 10 --entry-bits 33 --input in.csv --output out.csv
+  expect_user_error out.csv "nowhere.csv" -- \
+    rotate --algorithm paper --tables 10 --input nowhere.csv --output out.csv
+  ;;
+rotate_keeps_old_output)
+  # A failure half-way leaves an existing output file untouched (written atomically).
+  echo "previous contents" > out.csv
+  printf 'phi_a,theta_a,phi_n,theta_n\n1,1,1,1\n1,1,1,1\n1,x,1,1\n' > bad.csv
+  "$bumpsim" rotate --algorithm paper --tables 10 --input bad.csv --output out.csv 2>/dev/null
+  [ $? -eq 2 ] || fail "expected exit status 2"
+  [ "$(cat out.csv)" = "previous contents" ] || fail "existing output was changed"
+  [ "$(ls | grep -c 'out.csv')" -eq 1 ] || fail "temporary file left behind: $(ls)"
+  ;;
+shade_small_csv)
+  { echo "phi_l,theta_l,phi_h,theta_h,phi_np,theta_np"
+    echo "0,0,0,0,0,0"
+    echo "0,$(rad 60),0,$(rad 30),0,0"
+    echo "1,2.5,2,1.2,0.3,0.4"; } > in.csv
+  for alg in paper kim cartesian reference; do
+    "$bumpsim" shade --algorithm $alg --tables 10 --input in.csv --output $alg.csv > $alg.txt ||
+      fail "shade $alg failed"
+    [ "$(head -1 $alg.csv)" = \
+      "phi_l,theta_l,phi_h,theta_h,phi_np,theta_np,n_dot_l,n_dot_h,diffuse,specular,intensity,level" ] ||
+      fail "$alg header: $(head -1 $alg.csv)"
+    [ "$(wc -l < $alg.csv)" -eq 4 ] || fail "$alg: wrong number of rows"
+    near "$(field $alg.csv 1 n_dot_l)" 1 1e-3 "$alg N'.L' for L = N'"
+    [ "$(field $alg.csv 1 level)" = 255 ] || fail "$alg level for L = H = N'"
+    near "$(field $alg.csv 2 n_dot_l)" 0.5 2e-3 "$alg N'.L' at 60 deg"
+    # level = round(255 clamp(intensity, 0, 1)) on every row
+    awk -F, 'NR > 1 { v = $11; if (v > 1) v = 1; if (v < 0) v = 0;
+                      if ($12 != int(255 * v + 0.5)) { print "row " NR - 1 ": " $0; bad = 1 } }
+             END { exit bad }' $alg.csv || fail "$alg level != round(255 clamp(intensity))"
+  done
+  near "$(field reference.csv 2 intensity)" "$(calc 'printf "%.17g", 0.1 + 0.6 * 0.5 + 0.3 * (sqrt(3) / 2)^16')" 1e-12 \
+    "reference Phong (default parameters)"
+  grep -q "multiplies 2, adds 13, divides 0, square roots 0; table accesses 8 (cos 6, diffuse 1, specular 1)" paper.txt ||
+    fail "paper illumination counts (section 5.2): $(cat paper.txt)"
+  # E8 as printed flips the sign of the sin-sin term: at L = (0, 60 deg), N' = (0, 30 deg) the
+  # corrected N'.L' is cos 30 deg, the printed one cos 90 deg = 0.
+  { echo "phi_l,theta_l,phi_np,theta_np"; echo "0,$(rad 60),0,$(rad 30)"; } > e8.csv
+  "$bumpsim" shade --algorithm paper --tables float --no-specular --input e8.csv --output fixed.csv >/dev/null ||
+    fail "--no-specular without phi_h/theta_h failed"
+  "$bumpsim" shade --algorithm paper --tables float --no-specular --printed-e8-sign \
+    --input e8.csv --output printed.csv > printed.txt || fail "--printed-e8-sign failed"
+  near "$(field fixed.csv 1 n_dot_l)" "$(calc 'printf "%.17g", sqrt(3) / 2')" 1e-12 "E8 corrected"
+  near "$(field printed.csv 1 n_dot_l)" 0 1e-12 "E8 as printed"
+  near "$(field fixed.csv 1 specular)" 0 0 "no specular path"
+  ;;
+shade_bad_input)
+  { echo "phi_l,theta_l,phi_h,theta_h,phi_np"; echo "0,0,0,0,0"; } > missing.csv
+  expect_user_error out.csv "missing.csv:1" "theta_np" -- \
+    shade --algorithm kim --tables 8 --input missing.csv --output out.csv
+  { echo "phi_l,theta_l,phi_h,theta_h,phi_np,theta_np"; echo "0,0,0,0,0,0"; echo "0,0,0,4,0,0"; } > range.csv
+  expect_user_error out.csv "range.csv:3:theta_h (column 4)" "out of range" -- \
+    shade --algorithm kim --tables 8 --input range.csv --output out.csv
+  expect_user_error out.csv "--shininess" -- \
+    shade --algorithm paper --tables 8 --shininess 0.5 --input range.csv --output out.csv
+  expect_user_error out.csv "--ka" -- \
+    shade --algorithm paper --tables 8 --ka -1 --input range.csv --output out.csv
+  expect_user_error out.csv "--light-intensity" -- \
+    shade --algorithm paper --tables 8 --light-intensity nan --input range.csv --output out.csv
+  expect_user_error out.csv "--algorithm" -- \
+    shade --algorithm exact-angular --tables 8 --input range.csv --output out.csv
+  ;;
+tables_hex)
+  "$bumpsim" tables --index-bits 6 --entry-bits 12 --light-index-bits 5 --out hex/sub > out.txt ||
+    fail "tables failed"
+  files=$(ls hex/sub/*.hex | wc -l)
+  [ "$files" -ge 9 ] || fail "only $files .hex files"
+  [ "$(grep -c '\.hex$' out.txt)" -eq "$files" ] || fail "summary lines != files: $(cat out.txt)"
+  for t in sin cos asin atan rsin rcos tprop diffuse specular; do
+    [ -f hex/sub/$t.hex ] || fail "no $t.hex"
+  done
+  for f in hex/sub/*.hex; do
+    name=$(basename "$f" .hex)
+    case $name in diffuse|specular) n=32 bits=5 ;; *) n=64 bits=6 ;; esac
+    # one pass per file: every line a header comment or a 3-digit hex word; n words; the
+    # header names table, function, domain, index format, entry format, count, generator
+    awk -v n=$n -v bits=$bits -v name="$name" -v f="$f" '
+      /^\/\// { if (words) { print f ": comment after the data"; bad = 1 }
+                 if ($0 ~ "^// table: *" name "$") h["table"] = 1
+                 if ($0 ~ /^\/\/ function: ./) h["function"] = 1
+                 if ($0 ~ /^\/\/ domain: ./) h["domain"] = 1
+                 if ($0 ~ "^// index: *" bits "-bit address") h["index"] = 1
+                 if ($0 ~ /^\/\/ entry: *[su]12\.-?[0-9]+: .*1 LSB = 2\^/) h["entry"] = 1
+                 if ($0 ~ "^// entries: *" n " ") h["entries"] = 1
+                 if ($0 ~ /^\/\/ generator: bumpsim /) h["generator"] = 1
+                 next }
+      /^[0-9a-f][0-9a-f][0-9a-f]$/ { ++words; next }
+      { print f ":" NR ": not a 3-digit hex word: " $0; bad = 1 }
+      END { if (words != n) { print f ": " words " words, expected " n; bad = 1 }
+            split("table function domain index entry entries generator", k, " ")
+            for (i in k) if (!(k[i] in h)) { print f ": header lacks " k[i]; bad = 1 }
+            exit bad }' "$f" || fail "$f is not a well-formed table"
+  done
+  # s12.10: 1.0 = 0x400, -1.0 = 0xc00 (two's complement in 12 bits); address 16 = a quarter turn
+  grep -q '^// entry: *s12\.10:' hex/sub/sin.hex || fail "sin entry format is not s12.10"
+  word() { grep -v '^//' "$1" | sed -n "$(($2 + 1))p"; }
+  [ "$(word hex/sub/sin.hex 0)" = 000 ] || fail "sin(0)"
+  [ "$(word hex/sub/sin.hex 16)" = 400 ] || fail "sin(90 deg) = $(word hex/sub/sin.hex 16)"
+  [ "$(word hex/sub/sin.hex 48)" = c00 ] || fail "sin(270 deg) = $(word hex/sub/sin.hex 48)"
+  [ "$(word hex/sub/cos.hex 0)" = 400 ] || fail "cos(0)"
+  compgen -G "hex/sub/*.tmp.*" >/dev/null && fail "temporary files left"
+  expect_user_error hex2 "--index-bits" -- tables --index-bits 3 --out hex2
+  ;;
+eval_small)
+  "$bumpsim" eval --samples 2000 --seed 7 --json e.json > out.txt || fail "eval failed"
+  mv e.json first.json
+  "$bumpsim" eval --samples 2000 --seed 7 --json e.json > again.txt || fail "eval failed"
+  cmp -s out.txt again.txt && cmp -s first.json e.json || fail "eval is not deterministic"
+  grep -Eiq '(^|[^a-z])(nan|inf)([^a-z]|$)' out.txt e.json && fail "NaN or Inf printed: $(grep -Ei 'nan|inf' out.txt e.json)"
+  for h in "Vector rotation, lit case" "Vector rotation, whole sphere" "Illumination"; do
+    grep -q "^### $h" out.txt || fail "no block '$h'"
+  done
+  [ "$(grep -c '^| paper |' out.txt)" -eq 10 ] || fail "paper rows: $(grep -c '^| paper |' out.txt)"
+  [ "$(grep -Ec '^\| (exact-angular|cartesian|kim) \|' out.txt)" -eq 18 ] || fail "row count"
+  row() { grep "^| $1 | $2 |" out.txt | head -1 | awk -F'|' -v c="$3" '{ gsub(/ /, "", $(c + 3)); print $(c + 3) }'; }
+  # column 1 = mean, 2 = p99, 3 = max (rotation, lit block comes first)
+  calc "exit !($(row paper float 1) > 5 && $(row paper float 1) < 40)" || fail "paper float mean $(row paper float 1)"
+  calc "exit !($(row exact-angular float 3) < 1e-9)" || fail "exact-angular float max $(row exact-angular float 3)"
+  calc "exit !($(row exact-angular 8-bit 1) > $(row exact-angular 12-bit 1))" ||
+    fail "exact-angular: 8-bit tables not worse than 12-bit"
+  calc "exit !($(row cartesian 10-bit 3) < 0.1)" || fail "cartesian 10-bit max"
+  grep -q '"blocks"' e.json && grep -q '"rotation_lit"' e.json && grep -q '"illumination"' e.json ||
+    fail "JSON lacks blocks"
+  [ "$(grep -c '"p99"' e.json)" -eq 28 ] || fail "JSON rows: $(grep -c '"p99"' e.json)"
+  grep -q "bumpsim eval --samples 2000 --seed 7" out.txt || fail "command not stated"
+  ;;
+*)
+  fail "unknown test"
+  ;;
+esac
+echo "ok ($test)"

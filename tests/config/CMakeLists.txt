@@ -1,0 +1,8 @@
+# tests/config: the parameter registry (testbench/parameters.h), no SystemC.
+add_executable(test_config
+  test_parameters.cpp
+  test_config_file.cpp
+  config_test_support.cpp
+)
+target_link_libraries(test_config PRIVATE bumpsim_config Catch2::Catch2)
+catch_discover_tests(test_config PROPERTIES TIMEOUT 60)

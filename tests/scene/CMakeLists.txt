@@ -1,0 +1,27 @@
+# tests/scene, two executables so that only the file tests pay OpenImageIO's start-up (about a
+# second per process, and catch_discover_tests runs one process per TEST_CASE):
+#  test_surface: meshes, tangent frames, bump vector maps, procedural textures (bumpsim_surface);
+#  test_scene: OBJ + MTL, glTF, image files, the world map, image comparison (bumpsim_scene).
+add_executable(test_surface
+  main.cpp
+  test_mesh.cpp
+  test_tangents.cpp
+  test_bump_vector_map.cpp
+  test_procedural.cpp
+)
+target_include_directories(test_surface PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_surface PRIVATE bumpsim_surface Catch2::Catch2)
+catch_discover_tests(test_surface TEST_PREFIX "surface/" PROPERTIES TIMEOUT 60)
+
+add_executable(test_scene
+  main.cpp
+  scene_test_support.cpp
+  test_obj_loader.cpp
+  test_gltf_loader.cpp
+  test_image_files.cpp
+  test_world_map.cpp
+  test_image_compare.cpp
+)
+target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_scene PRIVATE bumpsim_scene PkgConfig::OIIO Catch2::Catch2)
+catch_discover_tests(test_scene TEST_PREFIX "scene/" PROPERTIES TIMEOUT 60)

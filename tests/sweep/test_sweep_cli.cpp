@@ -1,0 +1,147 @@
+// `bumpsim sweep` and `bumpsim sweep-merge` end to end: exit statuses, messages, --plot.
+#include "sweep_test_support.h"
+
+#include "testbench/sweep_process.h"
+#include "testbench/sweep_results.h"
+
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+using namespace bumpsim;
+using namespace bumpsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct outcome {
+    int exit_status;
+    std::string out, err;
+};
+
+outcome bumpsim_cli(const scratch_dir& dir, std::vector<std::string> args) {
+    args.insert(args.begin(), BUMPSIM_EXE);
+    const int status = run_process(args, dir / "cli.out", dir / "cli.err");
+    REQUIRE(WIFEXITED(status));
+    return {WEXITSTATUS(status), read_file(dir / "cli.out"), read_file(dir / "cli.err")};
+}
+
+}  // namespace
+
+TEST_CASE("bumpsim sweep: exit 2 with a message for a bad spec or option") {
+    scratch_dir dir;
+    write_file(dir / "bad.toml", "scene = \"plane\"\nfoo = 1\n");
+    auto r = bumpsim_cli(dir, {"sweep", dir / "bad.toml", "--out", dir / "out"});
+    CHECK(r.exit_status == 2);
+    CHECK_THAT(r.err, Catch::Contains(dir / "bad.toml" + ":2:1: foo: unknown sweep key"));
+    CHECK_FALSE(fs::exists(dir / "out/results.csv"));
+
+    write_file(dir / "spec.toml", "[grid]\n\"fake.level\" = [1, 2]\n");
+    r = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "out", "--shard", "2/2"});
+    CHECK(r.exit_status == 2);
+    CHECK_THAT(r.err, Catch::Contains("--shard 2/2: i must be less than N"));
+    r = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "out", "--jobs", "0"});
+    CHECK(r.exit_status == 2);
+    r = bumpsim_cli(dir, {"sweep-merge", dir / "nowhere", "--out", dir / "merged"});
+    CHECK(r.exit_status == 2);
+    CHECK_THAT(r.err, Catch::Contains("nowhere/manifest.json: cannot open"));
+}
+
+TEST_CASE("bumpsim sweep: exit 0 when every point is ok and 1 with error rows and shards merge") {
+    scratch_dir dir;
+    write_file(dir / "spec.toml", "[grid]\n\"fake.level\" = [1, 2, 3]\n");
+    auto r = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "out", "--worker",
+                               FAKE_WORKER, "--jobs", "2"});
+    CHECK(r.exit_status == 0);
+    CHECK_THAT(r.out,
+               Catch::Contains("sweep: 3 points: 3 runs started, 0 already done, 0 error rows"));
+    CHECK(r.err.empty());  // no progress line when stderr is not a terminal
+
+    for (const char* part : {"0/2", "1/2"}) {
+        r = bumpsim_cli(dir,
+                        {"sweep", dir / "spec.toml", "--out", dir / ("s" + std::string(1, part[0])),
+                         "--worker", FAKE_WORKER, "--shard", part});
+        CHECK(r.exit_status == 0);
+    }
+    r = bumpsim_cli(dir, {"sweep-merge", dir / "s0", dir / "s1", "--out", dir / "merged"});
+    CHECK(r.exit_status == 0);
+    CHECK_THAT(r.out, Catch::Contains("sweep-merge: 3 points from 2 shards, 0 error rows"));
+    CHECK(csv_without_host(dir / "merged/results.csv") ==
+          csv_without_host(dir / "out/results.csv"));
+
+    write_file(dir / "failing.toml", "[grid]\n\"fake.level\" = [1, 999]\n");
+    r = bumpsim_cli(dir,
+                    {"sweep", dir / "failing.toml", "--out", dir / "f", "--worker", FAKE_WORKER});
+    CHECK(r.exit_status == 1);
+    CHECK_THAT(r.out, Catch::Contains("1 error row"));
+}
+
+TEST_CASE("bumpsim sweep --plot draws the spec's plots") {
+    if (!fs::exists("/usr/bin/python3")) FAIL("/usr/bin/python3 is missing (setup.sh installs it)");
+    scratch_dir dir;
+    write_file(dir / "spec.toml", R"(
+[grid]
+"fake.level" = [10, 20, 40]
+group = ["a", "b"]
+[reference]
+set = { "fake.level" = 0 }
+[[plot]]
+x = "fake.level"
+y = "frame.cycles"
+group = "group"
+file = "cycles.png"
+[[plot]]
+preset = "image-error"
+x = "fake.level"
+)");
+    const auto r = bumpsim_cli(
+        dir, {"sweep", dir / "spec.toml", "--out", dir / "out", "--worker", FAKE_WORKER, "--plot"});
+    INFO(r.err);
+    CHECK(r.exit_status == 0);
+    for (const char* file : {"out/cycles.png", "out/plot-2.png"}) {
+        INFO(file);
+        REQUIRE(fs::exists(dir / file));
+        CHECK(read_file(dir / file).substr(0, 8) == "\x89PNG\r\n\x1a\n");
+    }
+    CHECK_THAT(r.out, Catch::Contains("plot: " + dir / "out/cycles.png"));
+}
+
+TEST_CASE("bumpsim sweep runs real bumpsim run workers on tiny frames") {
+    scratch_dir dir;
+    write_file(dir / "spec.toml", R"(
+scene = "plane"
+[set]
+"frame.width" = 16
+"frame.height" = 16
+[grid]
+"vru.algorithm" = ["paper", "cartesian"]
+[[point]]
+"vru.lanes" = 0
+[reference]
+set = { "vru.algorithm" = "reference" }
+)");
+    const auto r = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "out"});
+    INFO(r.out << r.err);
+    CHECK(r.exit_status == 1);  // the out-of-range point
+    CHECK_THAT(r.out, Catch::Contains("sweep: 3 points: 5 runs started"));
+    const auto rows = read_results_jsonl(dir / "out/results.jsonl");
+    REQUIRE(rows.size() == 3);
+    for (int i : {0, 1}) {
+        INFO("point " << i);
+        CHECK(rows[i].ok);
+        CHECK(rows[i].figures["frame.cycles"].get<int64_t>() > 0);
+        CHECK(rows[i].figures["ops.table_accesses"].get<int64_t>() > 0);
+        CHECK(rows[i].figures["max_error"].is_number_integer());
+        CHECK(rows[i].host["host.seconds"].is_number());
+    }
+    // The Cartesian unit reads fewer tables than the paper's angular one.
+    CHECK(rows[1].figures["ops.table_accesses"] < rows[0].figures["ops.table_accesses"]);
+    CHECK_FALSE(rows[2].ok);
+    CHECK_THAT(rows[2].error, Catch::Contains("exit status 2"));
+    CHECK_THAT(rows[2].error, Catch::Contains("vru.lanes"));
+    const auto manifest = read_json_file(dir / "out/manifest.json");
+    CHECK(manifest["points"][0]["config_hash"].is_string());
+    CHECK(manifest["points"][0]["config_hash"] != manifest["points"][1]["config_hash"]);
+}

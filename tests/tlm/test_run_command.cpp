@@ -1,0 +1,158 @@
+// `bumpsim run` and `bumpsim config --dump` end to end, as a user runs them (child processes:
+// no SystemC in this one).
+#include "testbench/image_files.h"
+#include "testbench/pipeline_parameters.h"
+
+#include <nlohmann/json.hpp>
+
+#undef CHECK
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+using namespace bumpsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct result {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("bumpsim_tlm_test_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+result run_bumpsim(const std::string& args, const fs::path& dir) {
+    const std::string cmd = std::string(BUMPSIM_EXE) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
+                            (dir / "stderr").string();
+    const int raw = std::system(cmd.c_str());
+    result r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(dir / "stdout");
+    r.err = slurp(dir / "stderr");
+    return r;
+}
+
+const char* small = "--set frame.width=64 --set frame.height=48 --set scene.map_size=64";
+
+const nlohmann::json& at(const nlohmann::json& j, const std::string& dotted) {
+    const nlohmann::json* node = &j;
+    std::stringstream s(dotted);
+    std::string part;
+    while (std::getline(s, part, '.')) {
+        INFO(dotted);
+        REQUIRE(node->contains(part));
+        node = &(*node)[part];
+    }
+    return *node;
+}
+
+}  // namespace
+
+TEST_CASE("bumpsim run writes frame.png and a report with every documented field", "[cli]") {
+    const fs::path dir = fresh_dir("run");
+    const result r = run_bumpsim(std::string("run --scene sphere ") + small + " --out " + (dir / "out").string(), dir);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("frame.cycles") != std::string::npos);  // the summary table
+    const image8 img = read_image8_file((dir / "out" / "frame.png").string());
+    CHECK(img.width == 64);
+    CHECK(img.height == 48);
+    const nlohmann::json j = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
+    for (const char* path : {"frame.width", "frame.height", "frame.cycles", "frame.sim_time_ns",
+                             "fragments.generated", "fragments.shaded", "throughput.fragments_per_cycle",
+                             "ops.multiplies", "ops.adds", "ops.table_accesses", "bandwidth.bytes_per_fragment",
+                             "bandwidth.gbytes_per_second", "cache.hits", "cache.misses", "host.seconds",
+                             "host.fragments_per_second"}) {
+        INFO(path);
+        CHECK(at(j, path).is_number());
+        CHECK(j["legend"].contains(path));
+    }
+    for (int t = 0; t < table_count; ++t)
+        CHECK(at(j, std::string("tables.") + table_name(static_cast<table_id>(t)) + ".accesses").is_number());
+    for (const char* m : {"bvf", "texture", "framebuffer", "depth"})
+        for (const char* f : {"bytes_read", "bytes_written"}) CHECK(at(j, std::string("memory.") + m + "." + f).is_number());
+    for (const char* u : {"rasterizer", "bvf", "vru", "iu"})
+        for (const char* f : {"busy_cycles", "utilization"}) CHECK(at(j, std::string("units.") + u + "." + f).is_number());
+    CHECK(at(j, "frame.width") == 64);
+    CHECK(at(j, "configuration.vru.algorithm") == "paper");
+    CHECK(at(j, "configuration.frame.width") == 64);
+    CHECK(j["legend"]["frame.cycles"]["unit"] == "cycles");
+    CHECK(at(j, "fragments.shaded").get<uint64_t>() > 1000);
+    CHECK(at(j, "fragments.shaded") == at(j, "units.iu.pixels_written"));
+}
+
+TEST_CASE("bumpsim run twice gives the same report apart from host timing", "[cli][determinism]") {
+    const fs::path dir = fresh_dir("twice");
+    const std::string args = std::string("run --scene plane ") + small + " --set bvf.sampling=bilinear --set cache.size=2048";
+    REQUIRE(run_bumpsim(args + " --out " + (dir / "a").string(), dir).status == 0);
+    REQUIRE(run_bumpsim(args + " --out " + (dir / "b").string(), dir).status == 0);
+    nlohmann::json a = nlohmann::json::parse(slurp(dir / "a" / "report.json"));
+    nlohmann::json b = nlohmann::json::parse(slurp(dir / "b" / "report.json"));
+    CHECK(a["host"] != nullptr);
+    a.erase("host");
+    b.erase("host");
+    CHECK(a == b);
+    CHECK(slurp(dir / "a" / "frame.png") == slurp(dir / "b" / "frame.png"));
+    CHECK(at(a, "cache.hits").get<uint64_t>() > 0);
+}
+
+TEST_CASE("bumpsim run: bad input exits 2 with a message naming the key and writes nothing", "[cli][errors]") {
+    const fs::path dir = fresh_dir("bad");
+    std::ofstream(dir / "bad.toml") << "# a comment\n[vru]\nlatency = -3\n";
+    const std::pair<std::string, std::string> cases[] = {
+        {"--set vru.latency=-1", "vru.latency"},
+        {"--set numeric.index_bits=3", "numeric.index_bits"},
+        {"--set vru.algorithm=magic", "vru.algorithm"},
+        {"--set no.such.key=1", "no.such.key"},
+        {"--set cache.size=100", "cache.size"},
+        {"--config " + (dir / "bad.toml").string(), "bad.toml:3"},
+    };
+    for (const auto& [args, named] : cases) {
+        INFO(args);
+        const fs::path out = dir / "out";
+        const result r = run_bumpsim("run " + args + " --out " + out.string(), dir);
+        CHECK(r.status == 2);
+        CHECK(r.err.find(named) != std::string::npos);
+        CHECK_FALSE(fs::exists(out / "frame.png"));
+        CHECK_FALSE(fs::exists(out / "report.json"));
+    }
+}
+
+TEST_CASE("bumpsim config --dump prints every parameter with its unit and description", "[cli][config]") {
+    const fs::path dir = fresh_dir("dump");
+    const result r = run_bumpsim("config --dump --set vru.latency=5", dir);
+    REQUIRE(r.status == 0);
+    parameters p;
+    declare_pipeline_parameters(p);
+    size_t lines = 0;
+    for (const parameter* q : p.ordered()) {
+        INFO(q->key);
+        const size_t at_key = r.out.find("\n" + q->key + " = ");
+        REQUIRE((at_key != std::string::npos || r.out.rfind(q->key + " = ", 0) == 0));
+        const size_t from = at_key == std::string::npos ? 0 : at_key + 1;
+        const std::string line = r.out.substr(from, r.out.find('\n', from) - from);
+        CHECK(line.find(q->description) != std::string::npos);
+        if (!q->unit.empty()) CHECK(line.find(q->unit) != std::string::npos);
+        ++lines;
+    }
+    CHECK(lines > 50);
+    CHECK(r.out.find("vru.latency = 5") != std::string::npos);
+}

@@ -1,0 +1,88 @@
+#include "tlm/bump_vector_fetch.h"
+
+#include <algorithm>
+
+namespace bumpsim {
+
+bump_vector_fetch::bump_vector_fetch(sc_core::sc_module_name name, const clock_domain& clock,
+                                     const unit_timing& timing, cycle_count hop_latency,
+                                     sampling_mode sampling, const cache_config& cache,
+                                     std::vector<scene_object> objects,
+                                     std::vector<mapped_texture> bump_maps,
+                                     std::vector<mapped_texture> color_maps)
+    : pipeline_unit(name, clock, timing),
+      out("out"),
+      mem("mem"),
+      tex_mem("tex_mem"),
+      hop_latency_(hop_latency),
+      sampling_(sampling),
+      objects_(std::move(objects)),
+      bump_maps_(std::move(bump_maps)),
+      color_maps_(std::move(color_maps)),
+      bump_(mem, clock, cache),
+      color_(tex_mem, clock, cache) {
+    for (const auto* maps : {&bump_maps_, &color_maps_})
+        for (const mapped_texture& m : *maps)
+            if (m.format.texel_bytes > 8) SC_REPORT_FATAL("bumpsim/bvf", "texel wider than 8 bytes");
+}
+
+uint64_t bump_vector_fetch::work_items(const fragment_batch& batch) const {
+    uint64_t n = 0;
+    for (const fragment& f : batch.fragments) {
+        const scene_object& o = objects_[f.object];
+        n += (o.bump_map >= 0 || o.color_texture >= 0) ? 1 : 0;
+    }
+    return n;
+}
+
+cycle_count bump_vector_fetch::read_taps(texel_stream& stream, const mapped_texture& map,
+                                         const sample_taps& taps, cycle_count at) {
+    cycle_count ready = 0;
+    for (int t = 0; t < taps.count; ++t) {
+        const uint64_t address = map.base + map.format.offset(taps.x[t], taps.y[t]);
+        ready = std::max(ready, stream.fetch(address, map.format.texel_bytes, texels_[t], at));
+    }
+    return ready;
+}
+
+cycle_count bump_vector_fetch::process(fragment_batch& batch, const stage_slot& slot) {
+    cycle_count ready = 0;
+    uint64_t item = 0;
+    const uint8_t* texel_ptrs[4] = {texels_[0], texels_[1], texels_[2], texels_[3]};
+    for (fragment& f : batch.fragments) {
+        const scene_object& o = objects_[f.object];
+        f.base_color = o.color;
+        if (o.bump_map < 0 && o.color_texture < 0) continue;
+        const cycle_count at = stage_.issue(slot, item++);
+        if (o.bump_map >= 0) {
+            const mapped_texture& m = bump_maps_[o.bump_map];
+            const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
+            ready = std::max(ready, read_taps(bump_, m, taps, at));
+            f.n_perturbed = filter_normal(m.format, texel_ptrs, taps);
+            ++bump_samples_;
+        }
+        if (o.color_texture >= 0) {
+            const mapped_texture& m = color_maps_[o.color_texture];
+            const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
+            ready = std::max(ready, read_taps(color_, m, taps, at));
+            f.base_color = filter_color(texel_ptrs, taps);
+            ++color_samples_;
+        }
+    }
+    return ready;
+}
+
+cycle_count bump_vector_fetch::deliver(tlm::tlm_generic_payload& payload, fragment_batch&,
+                                       cycle_count leave) {
+    return send_batch(out, clock_, payload, leave + hop_latency_);
+}
+
+void bump_vector_fetch::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
+    pipeline_unit::register_stats(g, frame_cycles, "fetching fragments");
+    g.add_counter("bump_samples", &bump_samples_, "samples", "bump vector samples (N' fetched)");
+    g.add_counter("color_samples", &color_samples_, "samples", "color texture samples");
+    g.add_counter("bump_texel_reads", &bump_.texel_reads(), "texels", "bump vector texels read (taps)");
+    g.add_counter("color_texel_reads", &color_.texel_reads(), "texels", "color texels read (taps)");
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,53 @@
+#include "tlm/illumination_unit.h"
+
+#include "model/reference_loop.h"
+#include "model/shading.h"
+
+#include <algorithm>
+
+namespace bumpsim {
+
+illumination_unit::illumination_unit(sc_core::sc_module_name name, const clock_domain& clock,
+                                     const unit_timing& timing, const std::string& algorithm,
+                                     const numeric_config& numeric, const phong_params& phong,
+                                     const illumination_options& options, int frame_width)
+    : pipeline_unit(name, clock, timing),
+      mem("mem"),
+      illumination_(make_illumination(algorithm, numeric, phong, options)),
+      specular_(specular_enabled(phong)),
+      frame_width_(frame_width) {}
+
+uint64_t illumination_unit::work_items(const fragment_batch& batch) const {
+    return batch.fragments.size();
+}
+
+cycle_count illumination_unit::process(fragment_batch& batch, const stage_slot&) {
+    for (fragment& f : batch.fragments) illuminate_fragment(*illumination_, f, specular_);
+    return 0;
+}
+
+cycle_count illumination_unit::deliver(tlm::tlm_generic_payload&, fragment_batch& batch,
+                                       cycle_count leave) {
+    cycle_count done = leave;
+    const std::vector<fragment>& fs = batch.fragments;
+    for (size_t i = 0; i < fs.size();) {
+        size_t j = i + 1;  // a run: same row, consecutive x
+        while (j < fs.size() && fs[j].y == fs[i].y && fs[j].x == fs[j - 1].x + 1) ++j;
+        run_.resize((j - i) * 4);
+        for (size_t k = i; k < j; ++k) std::copy(fs[k].pixel.begin(), fs[k].pixel.end(), &run_[(k - i) * 4]);
+        const uint64_t address = (static_cast<uint64_t>(fs[i].y) * frame_width_ + fs[i].x) * 4;
+        done = std::max(done, port_.write(mem, clock_, address, run_.data(),
+                                          static_cast<uint32_t>(run_.size()), leave));
+        pixels_written_ += j - i;
+        i = j;
+    }
+    last_write_ = std::max(last_write_, done);
+    return done;
+}
+
+void illumination_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
+    pipeline_unit::register_stats(g, frame_cycles, "fragments");
+    g.add_counter("pixels_written", &pixels_written_, "pixels", "RGBA8 pixels written to the framebuffer");
+}
+
+}  // namespace bumpsim

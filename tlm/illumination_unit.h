@@ -1,0 +1,46 @@
+// Illumination unit (IU): N'.L', N'.H', the diffuse and specular light tables (Phong with the
+// material's coefficients, model/illumination.h), times the base color; writes RGBA8 pixels to
+// the framebuffer memory through `mem`, one write per run of adjacent pixels of a batch.
+#pragma once
+
+#include "model/illumination.h"
+#include "tlm/memory.h"
+#include "tlm/pipeline_unit.h"
+
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+class illumination_unit : public pipeline_unit {
+public:
+    tlm_utils::simple_initiator_socket<illumination_unit> mem;  // framebuffer
+
+    illumination_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
+                      const std::string& algorithm, const numeric_config& numeric,
+                      const phong_params& phong, const illumination_options& options,
+                      int frame_width);
+
+    const illumination_algorithm& algorithm() const { return *illumination_; }
+    // The cycle the last pixel write completed.
+    cycle_count last_write() const { return last_write_; }
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+
+private:
+    uint64_t work_items(const fragment_batch& batch) const override;
+    cycle_count process(fragment_batch& batch, const stage_slot& slot) override;
+    cycle_count deliver(tlm::tlm_generic_payload& payload, fragment_batch& batch, cycle_count leave) override;
+
+    std::unique_ptr<illumination_algorithm> illumination_;
+    bool specular_;
+    int frame_width_;
+    memory_port port_;
+    std::vector<uint8_t> run_;
+    cycle_count last_write_ = 0;
+    uint64_t pixels_written_ = 0;
+};
+
+}  // namespace bumpsim

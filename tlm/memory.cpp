@@ -1,0 +1,87 @@
+#include "tlm/memory.h"
+
+#include <cstring>
+#include <string>
+
+namespace bumpsim {
+
+memory::memory(sc_core::sc_module_name name, const clock_domain& clock, const memory_config& config,
+               byte_count size, uint8_t fill)
+    : sc_module(name),
+      in("in"),
+      clock_(clock),
+      channel_(config.latency, config.bytes_per_cycle),
+      data_(size, fill) {
+    in.register_b_transport(this, &memory::b_transport);
+}
+
+void memory::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
+    const uint64_t address = p.get_address();
+    const uint32_t length = p.get_data_length();
+    if (p.get_byte_enable_ptr() || p.get_streaming_width() != length) {
+        p.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+        return;
+    }
+    if (address > data_.size() || length > data_.size() - address) {
+        p.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return;
+    }
+    if (p.is_read()) {
+        std::memcpy(p.get_data_ptr(), &data_[address], length);
+        bytes_read_ += length;
+        ++reads_;
+    } else if (p.is_write()) {
+        std::memcpy(&data_[address], p.get_data_ptr(), length);
+        bytes_written_ += length;
+        ++writes_;
+    } else {
+        p.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+        return;
+    }
+    delay = clock_.delay_until(channel_.access(clock_.at(delay), length));
+    p.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void memory::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
+    g.add_counter("bytes_read", &bytes_read_, "bytes", "bytes read from this memory");
+    g.add_counter("bytes_written", &bytes_written_, "bytes", "bytes written to this memory");
+    g.add_counter("reads", &reads_, "transactions", "read transactions");
+    g.add_counter("writes", &writes_, "transactions", "write transactions");
+    g.add_real("busy_cycles", [this] { return channel_.busy_cycles(); }, "cycles",
+               "cycles the port spent transferring data (bytes / bytes per cycle)");
+    g.add_real("utilization", [this, frame_cycles] {
+        const cycle_count c = frame_cycles();
+        return c ? channel_.busy_cycles() / c : 0.0;
+    }, "fraction", "busy_cycles / frame.cycles: the share of the port's bandwidth used");
+}
+
+cycle_count memory_port::read(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
+                              uint64_t address, uint8_t* data, uint32_t length, cycle_count at) {
+    return access(target, clock, tlm::TLM_READ_COMMAND, address, data, length, at);
+}
+
+cycle_count memory_port::write(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
+                               uint64_t address, const uint8_t* data, uint32_t length, cycle_count at) {
+    return access(target, clock, tlm::TLM_WRITE_COMMAND, address, const_cast<uint8_t*>(data), length, at);
+}
+
+cycle_count memory_port::access(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
+                                tlm::tlm_command command, uint64_t address, uint8_t* data,
+                                uint32_t length, cycle_count at) {
+    payload_.set_command(command);
+    payload_.set_address(address);
+    payload_.set_data_ptr(data);
+    payload_.set_data_length(length);
+    payload_.set_streaming_width(length);
+    payload_.set_byte_enable_ptr(nullptr);
+    payload_.set_dmi_allowed(false);
+    payload_.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    sc_core::sc_time delay = clock.delay_until(at);
+    target->b_transport(payload_, delay);
+    if (payload_.is_response_error())
+        SC_REPORT_FATAL("bumpsim/memory", ("memory access failed: " + payload_.get_response_string() +
+                                           " at address " + std::to_string(address)).c_str());
+    return clock.at(delay);
+}
+
+}  // namespace bumpsim

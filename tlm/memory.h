@@ -1,0 +1,68 @@
+// A memory target: real bytes behind a TLM-2.0 target socket, with a latency and a bandwidth
+// (tlm/timing.h memory_channel). Reads and writes of the generic payload copy real data; the
+// delay each returns is the time until its data are complete. Byte counters per direction.
+#pragma once
+
+#include "tlm/statistics.h"
+#include "tlm/timing.h"
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+struct memory_config {
+    cycle_count latency = 10;
+    uint32_t bytes_per_cycle = 8;
+};
+
+class memory : public sc_core::sc_module {
+public:
+    tlm_utils::simple_target_socket<memory> in;
+
+    memory(sc_core::sc_module_name name, const clock_domain& clock, const memory_config& config,
+           byte_count size, uint8_t fill = 0);
+
+    // Backdoor (contents at elaboration, image read-back): not timed, not counted.
+    std::vector<uint8_t>& contents() { return data_; }
+    const std::vector<uint8_t>& contents() const { return data_; }
+
+    // counters: bytes_read, bytes_written, reads, writes, busy_cycles
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+    uint64_t bytes_read() const { return bytes_read_; }
+    uint64_t bytes_written() const { return bytes_written_; }
+    uint64_t reads() const { return reads_; }
+    uint64_t writes() const { return writes_; }
+
+private:
+    void b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay);
+
+    const clock_domain& clock_;
+    memory_channel channel_;
+    std::vector<uint8_t> data_;
+    uint64_t bytes_read_ = 0, bytes_written_ = 0, reads_ = 0, writes_ = 0;
+};
+
+// One reusable generic payload for an initiator's memory accesses (no allocation per access).
+class memory_port {
+public:
+    // Read or write `length` bytes at `address`, issued at cycle `at`; returns the cycle the
+    // access is complete. A response other than OK is a model bug (SC_REPORT_FATAL).
+    cycle_count read(tlm::tlm_initiator_socket<>& target, const clock_domain& clock, uint64_t address,
+                     uint8_t* data, uint32_t length, cycle_count at);
+    cycle_count write(tlm::tlm_initiator_socket<>& target, const clock_domain& clock, uint64_t address,
+                      const uint8_t* data, uint32_t length, cycle_count at);
+
+private:
+    cycle_count access(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
+                       tlm::tlm_command command, uint64_t address, uint8_t* data, uint32_t length,
+                       cycle_count at);
+    tlm::tlm_generic_payload payload_;
+};
+
+}  // namespace bumpsim

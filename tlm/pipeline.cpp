@@ -1,0 +1,96 @@
+#include "tlm/pipeline.h"
+
+#include "model/reference_loop.h"
+
+#include <tlm>
+
+#include <algorithm>
+
+namespace bumpsim {
+
+namespace {
+
+constexpr uint64_t map_alignment = 4096;  // bytes: maps start on their own pages
+
+uint64_t align_up(uint64_t x, uint64_t a) { return (x + a - 1) / a * a; }
+
+raster_options with_specular(raster_options o, const scene_data& scene) {
+    o.interpolate_h = specular_enabled(scene.phong);
+    return o;
+}
+
+// Place encoded maps one after the other in one memory image.
+void place(std::vector<encoded_texture> maps, std::vector<uint8_t>& image, std::vector<mapped_texture>& placed) {
+    for (encoded_texture& t : maps) {
+        mapped_texture m;
+        m.base = image.size();
+        image.resize(align_up(image.size() + t.bytes.size(), map_alignment), 0);
+        std::copy(t.bytes.begin(), t.bytes.end(), image.begin() + m.base);
+        t.bytes.clear();
+        t.bytes.shrink_to_fit();
+        m.format = std::move(t);
+        placed.push_back(std::move(m));
+    }
+    if (image.empty()) image.resize(map_alignment, 0);
+}
+
+}  // namespace
+
+pipeline::memory_images pipeline::lay_out(const scene_data& scene, const texture_options& options) {
+    frame_textures encoded = encode_textures(scene, options);
+    memory_images m;
+    place(std::move(encoded.bump_maps), m.bvf, m.bump_maps);
+    place(std::move(encoded.color_maps), m.texture, m.color_maps);
+    return m;
+}
+
+pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const pipeline_config& config)
+    : sc_module(name),
+      clock_(config.clock_mhz),
+      images_(lay_out(scene, config.frame.texture)),
+      bvf_memory("bvf_memory", clock_, config.bvf_memory, images_.bvf.size()),
+      texture_memory("texture_memory", clock_, config.texture_memory, images_.texture.size()),
+      framebuffer("framebuffer", clock_, config.framebuffer,
+                  static_cast<byte_count>(scene.width) * scene.height * 4),
+      depth_buffer("depth_buffer", clock_, config.depth_buffer,
+                   static_cast<byte_count>(scene.width) * scene.height * depth_word_bytes, 0xff),
+      raster("raster", clock_, config.raster, config.hop_latency, scene,
+             with_specular(config.frame.raster, scene)),
+      bvf("bvf", clock_, config.bvf, config.hop_latency, config.frame.texture.sampling, config.cache,
+          scene.objects, images_.bump_maps, images_.color_maps),
+      vru("vru", clock_, config.vru, config.hop_latency, config.frame.shading.rotation,
+          config.frame.shading.numeric, specular_enabled(scene.phong)),
+      iu("iu", clock_, config.iu, config.frame.shading.illumination, config.frame.shading.numeric,
+         scene.phong, config.frame.shading.illumination_extras, scene.width),
+      width_(scene.width),
+      height_(scene.height) {
+    bvf_memory.contents() = std::move(images_.bvf);
+    texture_memory.contents() = std::move(images_.texture);
+    framebuffer.contents() = cleared_framebuffer(scene);
+
+    raster.out.bind(bvf.in);
+    raster.depth.bind(depth_buffer.in);
+    bvf.out.bind(vru.in);
+    bvf.mem.bind(bvf_memory.in);
+    bvf.tex_mem.bind(texture_memory.in);
+    vru.out.bind(iu.in);
+    iu.mem.bind(framebuffer.in);
+
+    tlm::tlm_global_quantum::instance().set(clock_.duration(config.quantum_cycles));
+    register_stats(config);
+}
+
+std::array<uint64_t, table_count> pipeline::table_accesses() const {
+    const op_counts o = ops();
+    return o.table_reads;
+}
+
+op_counts pipeline::ops() const {
+    op_counts o = vru.algorithm().counts();
+    o += iu.algorithm().counts();
+    return o;
+}
+
+void simulate() { sc_core::sc_start(); }
+
+}  // namespace bumpsim

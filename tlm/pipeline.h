@@ -1,0 +1,78 @@
+// The paper's architecture (Fig. 2 / Fig. 10) as one SystemC module:
+//
+//   rasterizer --out--> bump_vector_fetch --out--> vector_rotation_unit --out--> illumination_unit
+//       |                 |mem      |tex_mem                                          |mem
+//   depth_buffer       bvf_memory  texture_memory                                framebuffer
+//
+// BVF and VRU are concurrent in the hardware; here they are chained, which gives the same
+// throughput (the bottleneck's) and only a longer fill latency.
+//
+// Build one (or several, e.g. to compare two configurations in one run) before sc_start();
+// elaborate once per process. After simulation, `stats()` holds every figure of the report.
+#pragma once
+
+#include "model/scene_data.h"
+#include "tlm/bump_vector_fetch.h"
+#include "tlm/illumination_unit.h"
+#include "tlm/memory.h"
+#include "tlm/pipeline_config.h"
+#include "tlm/rasterizer.h"
+#include "tlm/statistics.h"
+#include "tlm/vector_rotation_unit.h"
+
+#include <systemc>
+
+#include <memory>
+#include <vector>
+
+namespace bumpsim {
+
+class pipeline : public sc_core::sc_module {
+public:
+    pipeline(sc_core::sc_module_name name, const scene_data& scene, const pipeline_config& config);
+
+    bool finished() const { return raster.finished(); }
+    cycle_count frame_cycles() const { return raster.frame_end(); }
+    // The framebuffer's contents (RGBA8, row-major).
+    const std::vector<uint8_t>& image() const { return framebuffer.contents(); }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+    stat_group& stats() { return stats_; }
+    const stat_group& stats() const { return stats_; }
+    // Table accesses of both units, per table.
+    std::array<uint64_t, table_count> table_accesses() const;
+    op_counts ops() const;
+
+private:
+    // The maps laid out in the BVF and texture memories.
+    struct memory_images {
+        std::vector<uint8_t> bvf, texture;
+        std::vector<mapped_texture> bump_maps, color_maps;
+    };
+    static memory_images lay_out(const scene_data& scene, const texture_options& options);
+
+    clock_domain clock_;
+    memory_images images_;
+
+public:
+    memory bvf_memory;
+    memory texture_memory;
+    memory framebuffer;
+    memory depth_buffer;
+    rasterizer raster;
+    bump_vector_fetch bvf;
+    vector_rotation_unit vru;
+    illumination_unit iu;
+
+private:
+    void register_stats(const pipeline_config& config);
+
+    int width_, height_;
+    stat_group stats_;
+};
+
+// Run the simulation until every pipeline built so far has finished its frame.
+void simulate();
+
+}  // namespace bumpsim

@@ -1,0 +1,32 @@
+// Everything the pipeline's structure and timing depend on, as plain values. Filled from the
+// configuration parameters (testbench/pipeline_parameters.h, where every field is declared once
+// with its key, default, unit and description); the defaults here are the paper's architecture.
+#pragma once
+
+#include "model/reference_loop.h"
+#include "tlm/memory.h"
+#include "tlm/texel_cache.h"
+#include "tlm/timing.h"
+
+namespace bumpsim {
+
+struct pipeline_config {
+    double clock_mhz = 200.0;
+    cycle_count hop_latency = 1;       // cycles per fragment-batch socket hop
+    cycle_count quantum_cycles = 10000;
+
+    frame_options frame;  // rasterizer, texture formats and sampling, algorithms and numerics
+    cache_config cache;   // one per texel stream (bump vectors, color)
+
+    unit_timing raster{8, 1, 1};  // interval per depth test
+    unit_timing bvf{2, 1, 1};     // interval per fetching fragment
+    unit_timing vru{12, 1, 2};    // interval per rotation; two lanes: L and H side by side
+    unit_timing iu{8, 1, 1};      // interval per fragment
+
+    memory_config bvf_memory{20, 8};
+    memory_config texture_memory{20, 8};
+    memory_config framebuffer{10, 16};
+    memory_config depth_buffer{10, 16};
+};
+
+}  // namespace bumpsim

@@ -1,0 +1,82 @@
+#include "tlm/rasterizer.h"
+
+#include "tlm/pipeline_unit.h"
+
+#include <algorithm>
+
+namespace bumpsim {
+
+rasterizer::rasterizer(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
+                       cycle_count hop_latency, const scene_data& scene, const raster_options& options)
+    : sc_module(name),
+      out("out"),
+      depth("depth"),
+      clock_(clock),
+      hop_latency_(hop_latency),
+      frame_width_(scene.width),
+      core_(scene, options),
+      stage_(timing),
+      pool_(static_cast<size_t>(options.block_width) * options.block_height) {
+    block_depth_.resize(static_cast<size_t>(options.block_width) * options.block_height);
+    SC_THREAD(run);
+}
+
+cycle_count rasterizer::transfer_depth(const raster_block& b, bool write, cycle_count at) {
+    cycle_count done = at;
+    for (int y = 0; y < b.height; ++y) {
+        const uint64_t address = (static_cast<uint64_t>(b.y0 + y) * frame_width_ + b.x0) * depth_word_bytes;
+        auto* row = reinterpret_cast<uint8_t*>(&block_depth_[static_cast<size_t>(y) * b.width]);
+        const uint32_t bytes = static_cast<uint32_t>(b.width) * depth_word_bytes;
+        done = std::max(done, write ? depth_port_.write(depth, clock_, address, row, bytes, at)
+                                    : depth_port_.read(depth, clock_, address, row, bytes, at));
+    }
+    return done;
+}
+
+void rasterizer::run() {
+    quantum_keeper_.reset();
+    for (int b = 0; b < core_.block_count(); ++b) {
+        if (!core_.block_has_triangles(b)) continue;
+        const raster_block blk = core_.block(b);
+        const cycle_count t = stage_.next_free();
+        const cycle_count depth_ready = transfer_depth(blk, false, t);
+
+        tlm::tlm_generic_payload& payload = pool_.acquire();
+        fragment_batch& batch = batch_of(payload);
+        batch.block = b;
+        batch.region = blk;
+        const block_result r = core_.process_block(b, block_depth_.data(), batch.fragments);
+        const stage_slot slot = stage_.occupy(t, r.depth_tests);
+        if (r.depth_updates) frame_end_ = std::max(frame_end_, transfer_depth(blk, true, slot.finish));
+
+        const cycle_count leave = std::max(slot.finish, depth_ready) + stage_.timing().latency;
+        if (!batch.fragments.empty()) {
+            frame_end_ = std::max(frame_end_, send_batch(out, clock_, payload, leave + hop_latency_));
+            ++batches_;
+        }
+        payload.release();
+
+        quantum_keeper_.set(clock_.delay_until(stage_.next_free()));
+        if (quantum_keeper_.need_sync()) {
+            quantum_keeper_.sync();
+            ++syncs_;
+        }
+    }
+    frame_end_ = std::max(frame_end_, stage_.next_free());
+    finished_ = true;
+}
+
+void rasterizer::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
+    g.add_real("busy_cycles", [this] { return stage_.busy_cycles(); }, "cycles",
+               "cycles the rasterizer's lanes were depth-testing: depth tests x interval / lanes");
+    g.add_real("utilization", [this, frame_cycles] {
+        const cycle_count c = frame_cycles();
+        return c ? stage_.busy_cycles() / c : 0.0;
+    }, "fraction", "busy_cycles / frame.cycles");
+    g.add_counter("batches", &batches_, "batches", "fragment batches sent (blocks with a visible fragment)");
+    g.add("items", "depth tests", "depth tests the stage was occupied for",
+          [this] { return stat_value::of(stage_.items()); });
+    g.add_counter("quantum_syncs", &syncs_, "syncs", "temporal-decoupling synchronisations (wait() calls)");
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,64 @@
+// Rasterizer: the initiator of the pipeline. Walks the screen block by block (the batch shape),
+// reads the block's depth words from the depth buffer memory, runs the rasterizer core (depth
+// test of every binned triangle, then the visible fragments, model/raster.h), writes the depth
+// words back and sends the visible fragments down `out` as one batch.
+//
+// Loosely timed with temporal decoupling: local time advances with the stage's own next-free
+// time (depth tests x interval / lanes per block) and is synchronised only when the quantum is
+// used up (tlm_utils::tlm_quantumkeeper). The depth read is issued as the block starts and
+// overlaps the tests (prefetch); the batch leaves when both are done, plus the latency.
+#pragma once
+
+#include "model/raster.h"
+#include "tlm/fragment_batch.h"
+#include "tlm/memory.h"
+#include "tlm/statistics.h"
+#include "tlm/timing.h"
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include <vector>
+
+namespace bumpsim {
+
+constexpr uint32_t depth_word_bytes = 4;
+
+class rasterizer : public sc_core::sc_module {
+public:
+    tlm_utils::simple_initiator_socket<rasterizer> out;    // fragment batches, to the BVF
+    tlm_utils::simple_initiator_socket<rasterizer> depth;  // depth buffer memory
+
+    SC_HAS_PROCESS(rasterizer);
+    rasterizer(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
+               cycle_count hop_latency, const scene_data& scene, const raster_options& options);
+
+    bool finished() const { return finished_; }
+    // The cycle the last batch, pixel and depth write of the frame completed.
+    cycle_count frame_end() const { return frame_end_; }
+    const raster_core& core() const { return core_; }
+    const pipeline_stage& stage() const { return stage_; }
+    size_t payloads_allocated() const { return pool_.allocated(); }
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+
+private:
+    void run();
+    cycle_count transfer_depth(const raster_block& b, bool write, cycle_count at);
+
+    const clock_domain& clock_;
+    cycle_count hop_latency_;
+    int frame_width_;
+    raster_core core_;
+    pipeline_stage stage_;
+    batch_pool pool_;
+    memory_port depth_port_;
+    std::vector<uint32_t> block_depth_;
+    tlm_utils::tlm_quantumkeeper quantum_keeper_;
+    bool finished_ = false;
+    cycle_count frame_end_ = 0;
+    uint64_t batches_ = 0, syncs_ = 0;
+};
+
+}  // namespace bumpsim

@@ -1,0 +1,49 @@
+#include "tlm/texel_cache.h"
+
+#include <stdexcept>
+
+namespace bumpsim {
+
+std::string cache_config::check() const {
+    if (!enabled()) return {};
+    if (line_bytes < 4 || (line_bytes & (line_bytes - 1)))
+        return "line_bytes must be a power of two >= 4";
+    if (ways < 1) return "ways must be at least 1";
+    if (size_bytes % (line_bytes * ways) != 0 || sets() < 1)
+        return "size_bytes must be a multiple of line_bytes x ways";
+    return {};
+}
+
+texel_cache::texel_cache(const cache_config& config) : config_(config), sets_(config.sets()) {
+    if (!config.check().empty()) throw std::invalid_argument("cache: " + config.check());
+    line_shift_ = 0;
+    while ((1u << line_shift_) < config.line_bytes) ++line_shift_;
+    ways_.resize(static_cast<size_t>(sets_) * config.ways);
+    data_.resize(ways_.size() * config.line_bytes);
+}
+
+texel_cache::line_ref texel_cache::lookup(uint64_t address) {
+    const uint64_t line = address >> line_shift_;
+    const uint32_t set = static_cast<uint32_t>(line % sets_);
+    const uint64_t tag = line / sets_;
+    way* base = &ways_[static_cast<size_t>(set) * config_.ways];
+    ++clock_;
+    way* victim = base;
+    for (uint32_t w = 0; w < config_.ways; ++w) {
+        way& c = base[w];
+        if (c.valid && c.tag == tag) {
+            c.last_use = clock_;
+            ++hits_;
+            return {true, &data_[(&c - ways_.data()) * config_.line_bytes], &c.ready};
+        }
+        if (!c.valid ? victim->valid : (victim->valid && c.last_use < victim->last_use)) victim = &c;
+    }
+    ++misses_;
+    victim->valid = true;
+    victim->tag = tag;
+    victim->last_use = clock_;
+    victim->ready = 0;
+    return {false, &data_[(victim - ways_.data()) * config_.line_bytes], &victim->ready};
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,33 @@
+#include "tlm/texel_stream.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace bumpsim {
+
+texel_stream::texel_stream(tlm::tlm_initiator_socket<>& mem, const clock_domain& clock,
+                           const cache_config& cache)
+    : mem_(mem), clock_(clock) {
+    if (cache.enabled()) cache_ = std::make_unique<texel_cache>(cache);
+}
+
+cycle_count texel_stream::fetch(uint64_t address, uint32_t length, uint8_t* out, cycle_count at) {
+    ++texel_reads_;
+    if (!cache_) return port_.read(mem_, clock_, address, out, length, at);
+    const uint32_t line_bytes = cache_->config().line_bytes;
+    cycle_count ready = at;
+    uint64_t a = address;
+    const uint64_t end = address + length;
+    while (a < end) {
+        const uint64_t line = cache_->line_address(a);
+        const texel_cache::line_ref ref = cache_->lookup(line);
+        if (!ref.hit) *ref.ready = port_.read(mem_, clock_, line, ref.data, line_bytes, at);
+        ready = std::max(ready, *ref.ready);
+        const uint64_t chunk_end = std::min(end, line + line_bytes);
+        std::memcpy(out + (a - address), ref.data + (a - line), chunk_end - a);
+        a = chunk_end;
+    }
+    return ready;
+}
+
+}  // namespace bumpsim

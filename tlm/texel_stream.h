@@ -1,0 +1,35 @@
+// One stream of texel reads from a memory (the bump vector map, or the color texture): through
+// an optional texel cache, else straight to the memory, by generic-payload reads of real bytes.
+#pragma once
+
+#include "tlm/memory.h"
+#include "tlm/texel_cache.h"
+#include "tlm/timing.h"
+
+#include <tlm>
+
+#include <memory>
+
+namespace bumpsim {
+
+class texel_stream {
+public:
+    texel_stream(tlm::tlm_initiator_socket<>& mem, const clock_domain& clock, const cache_config& cache);
+
+    // Read `length` bytes at `address`, issued at cycle `at`, into `out`; returns the cycle the
+    // data are there. A miss fills whole lines (latency + line bytes at the memory's rate); a
+    // hit on a line still being filled waits for its fill.
+    cycle_count fetch(uint64_t address, uint32_t length, uint8_t* out, cycle_count at);
+
+    const texel_cache* cache() const { return cache_.get(); }
+    const uint64_t& texel_reads() const { return texel_reads_; }
+
+private:
+    tlm::tlm_initiator_socket<>& mem_;
+    const clock_domain& clock_;
+    memory_port port_;
+    std::unique_ptr<texel_cache> cache_;
+    uint64_t texel_reads_ = 0;
+};
+
+}  // namespace bumpsim

@@ -1,0 +1,40 @@
+// Vector rotation unit (VRU): rotates L, and H unless the specular term is off, into the
+// reference space of each fragment's interpolated normal, with the configured algorithm and
+// its ROM tables (model/rotation.h). Its work items are rotations: a lane does one vector.
+#pragma once
+
+#include "model/rotation.h"
+#include "tlm/pipeline_unit.h"
+
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <memory>
+#include <string>
+
+namespace bumpsim {
+
+class vector_rotation_unit : public pipeline_unit {
+public:
+    tlm_utils::simple_initiator_socket<vector_rotation_unit> out;  // to the IU
+
+    vector_rotation_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
+                         cycle_count hop_latency, const std::string& algorithm,
+                         const numeric_config& numeric, bool specular);
+
+    const rotation_algorithm& algorithm() const { return *rotation_; }
+    uint64_t light_rotations() const { return light_rotations_; }
+    uint64_t half_rotations() const { return half_rotations_; }
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+
+private:
+    uint64_t work_items(const fragment_batch& batch) const override;
+    cycle_count process(fragment_batch& batch, const stage_slot& slot) override;
+    cycle_count deliver(tlm::tlm_generic_payload& payload, fragment_batch& batch, cycle_count leave) override;
+
+    cycle_count hop_latency_;
+    std::unique_ptr<rotation_algorithm> rotation_;
+    bool specular_;
+    uint64_t light_rotations_ = 0, half_rotations_ = 0;
+};
+
+}  // namespace bumpsim
