@@ -54,7 +54,7 @@ void declare_pipeline_parameters(parameters& p) {
     p.declare_int("hop.latency", static_cast<int64_t>(d.hop_latency), "cycles",
                   "latency of each fragment-batch socket hop (rasterizer->BVF->VRU->IU)", 0, max_cycles);
     p.declare_int("sim.quantum", static_cast<int64_t>(d.quantum_cycles), "cycles",
-                  "temporal-decoupling quantum of the rasterizer (tlm_quantumkeeper); affects speed, not results",
+                  "temporal-decoupling quantum of the rasterizer (tlm_quantumkeeper): affects host speed only, not results",
                   1, 1000000000);
 
     p.declare_int("frame.width", s.width, "pixels", "frame width", 1, 4096);

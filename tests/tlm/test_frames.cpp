@@ -59,6 +59,9 @@ TEST_CASE("a full-screen quad gives W x H fragments whatever the batch shape", "
         CHECK(stat(*p, "memory.depth.bytes_read") == 50 * 30 * 4);
         CHECK(stat(*p, "memory.depth.bytes_written") == 50 * 30 * 4);
         CHECK(p->raster.payloads_allocated() == 1);  // pooled: one payload reused for every batch
+        // temporal decoupling: a wait() per quantum, not per batch
+        CHECK(stat(*p, "units.rasterizer.quantum_syncs") <= p->frame_cycles() / quads.quantum_cycles + 1);
+        CHECK(stat(*p, "units.rasterizer.quantum_syncs") < stat(*p, "units.rasterizer.batches"));
     }
     CHECK(stat(*a, "units.rasterizer.batches") == 25 * 15);
     CHECK(stat(*b, "units.rasterizer.batches") == 4 * 30);
