@@ -29,7 +29,12 @@ build_dir="${BUMPSIM_BUILD_DIR:-build}"
 if [ ! -f "$build_dir/build.ninja" ]; then
   cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
-cmake --build "$build_dir" -- --quiet
+# ninja's --quiet still says "no work to do" when up to date: filter that one line.
+set +o pipefail
+cmake --build "$build_dir" -- --quiet 2>&1 | { grep -v '^ninja: no work to do\.$' || true; }
+build_status=${PIPESTATUS[0]}
+set -o pipefail
+[ "$build_status" -eq 0 ] || exit "$build_status"
 
 case "${1:-run}" in
   run)  shift || true; exec "$build_dir/bumpsim" "$@" ;;
