@@ -1,4 +1,4 @@
-// The bounds of the stability test. Every number was measured with BUMPSIM_STABILITY_FULL=1
+// The bounds of the stability test. Every number was measured (printed with
 // BUMPSIM_TEST_VERBOSE=1 (10^6 random inputs at every width plus the edge cases, 16-bit
 // entries, 32-bit datapath, default Phong parameters) and then given a margin of ~15 % (+1 for
 // integer levels). The measured values are in the comments, in the bounds' units.

@@ -19,15 +19,13 @@ using namespace bumpsim::testing;
 
 namespace {
 
-// 10^6 random inputs in float mode and with 10-bit tables (the paper's widest ROMs); 2.5 x 10^5
-// at the other widths (a prefix of the same sequence), to keep the stability set well within
-// ~60 s on 2 cores (measured: one width at 10^6 takes ~18 s of CPU for both units, ~3/4 of it
-// in quantize's long-double ldexp). The edge cases run in full at every width.
-// BUMPSIM_STABILITY_FULL=1 in the environment runs 10^6 at every width (the bounds in
-// stability_bounds.cpp were measured that way).
+// 10^6 random inputs at every width and in float mode, as the issue asks (measured on 2 cores:
+// ~75 s wall for the whole stability set, ~2.4 min of CPU). The edge cases run in full at every
+// width. BUMPSIM_STABILITY_QUICK=1 in the environment runs 2.5 x 10^5 (a prefix of the same
+// sequence) at the widths other than 10, for a quicker local loop.
 std::size_t random_input_count(const numeric_config& c) {
-    static const bool full = std::getenv("BUMPSIM_STABILITY_FULL") != nullptr;
-    return full || c.float_mode || c.index_bits == 10 ? 1000000 : 250000;
+    static const bool quick = std::getenv("BUMPSIM_STABILITY_QUICK") != nullptr;
+    return !quick || c.float_mode || c.index_bits == 10 ? 1000000 : 250000;
 }
 
 bool finite(const polar& p) { return std::isfinite(p.phi) && std::isfinite(p.theta); }
