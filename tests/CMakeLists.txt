@@ -1,5 +1,6 @@
 # Catch2 v2 tests, one process per TEST_CASE (catch_discover_tests), each with a CTest timeout.
 include(Catch)
+add_subdirectory(support)  # shared helpers
 add_subdirectory(core)  # numeric core: polar, tables, rotation, illumination
 add_subdirectory(cli)   # the bumpsim executable's subcommands, end to end
 add_subdirectory(tlm)   # SystemC/TLM-2.0 modules and whole frames

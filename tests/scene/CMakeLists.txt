@@ -23,5 +23,5 @@ add_executable(test_scene
   test_image_compare.cpp
 )
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(test_scene PRIVATE bumpsim_scene PkgConfig::OIIO Catch2::Catch2)
+target_link_libraries(test_scene PRIVATE bumpsim_test_support bumpsim_scene PkgConfig::OIIO Catch2::Catch2)
 catch_discover_tests(test_scene TEST_PREFIX "scene/" PROPERTIES TIMEOUT 60)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "model/image.h"
+#include "tests/support/scratch_files.h"
 
 #include <cstdint>
 #include <string>
@@ -9,21 +10,7 @@
 
 namespace bumpsim::test {
 
-// A fresh folder under $TMPDIR (or /tmp), removed with everything in it on destruction.
-class scratch_dir {
-public:
-    scratch_dir();
-    ~scratch_dir();
-    scratch_dir(const scratch_dir&) = delete;
-    scratch_dir& operator=(const scratch_dir&) = delete;
-    const std::string& path() const { return path_; }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
 
-private:
-    std::string path_;
-};
-
-void write_text(const std::string& path, const std::string& text);
 void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
 std::vector<uint8_t> read_bytes(const std::string& path);
 std::string base64(const std::vector<uint8_t>& bytes);

@@ -7,7 +7,7 @@ target_link_libraries(sweep_fake_worker PRIVATE nlohmann_json::nlohmann_json)
 # Spec expansion and shards: no processes, no images. --as-needed keeps OpenImageIO's ~260
 # shared libraries (0.5 s of loading per test process) out of this one.
 add_executable(test_sweep_spec main.cpp sweep_test_files.cpp test_sweep_spec.cpp test_sweep_shard.cpp)
-target_link_libraries(test_sweep_spec PRIVATE bumpsim_sweep Catch2::Catch2)
+target_link_libraries(test_sweep_spec PRIVATE bumpsim_test_support bumpsim_sweep Catch2::Catch2)
 target_link_options(test_sweep_spec PRIVATE -Wl,--as-needed)
 catch_discover_tests(test_sweep_spec TEST_PREFIX "sweep/" PROPERTIES TIMEOUT 60)
 
@@ -20,7 +20,7 @@ add_executable(test_sweep
   test_sweep_merge.cpp
   test_sweep_cli.cpp
 )
-target_link_libraries(test_sweep PRIVATE bumpsim_sweep Catch2::Catch2)
+target_link_libraries(test_sweep PRIVATE bumpsim_test_support bumpsim_sweep Catch2::Catch2)
 target_compile_definitions(test_sweep PRIVATE
   FAKE_WORKER="$<TARGET_FILE:sweep_fake_worker>" BUMPSIM_EXE="$<TARGET_FILE:bumpsim>")
 add_dependencies(test_sweep sweep_fake_worker bumpsim)

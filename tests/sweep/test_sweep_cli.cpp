@@ -32,13 +32,13 @@ outcome bumpsim_cli(const scratch_dir& dir, std::vector<std::string> args) {
 
 TEST_CASE("bumpsim sweep: exit 2 with a message for a bad spec or option") {
     scratch_dir dir;
-    write_file(dir / "bad.toml", "scene = \"plane\"\nfoo = 1\n");
+    write_text(dir / "bad.toml", "scene = \"plane\"\nfoo = 1\n");
     auto r = bumpsim_cli(dir, {"sweep", dir / "bad.toml", "--out", dir / "out"});
     CHECK(r.exit_status == 2);
     CHECK_THAT(r.err, Catch::Contains(dir / "bad.toml" + ":2:1: foo: unknown sweep key"));
     CHECK_FALSE(fs::exists(dir / "out/results.csv"));
 
-    write_file(dir / "spec.toml", "[grid]\n\"fake.level\" = [1, 2]\n");
+    write_text(dir / "spec.toml", "[grid]\n\"fake.level\" = [1, 2]\n");
     r = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "out", "--shard", "2/2"});
     CHECK(r.exit_status == 2);
     CHECK_THAT(r.err, Catch::Contains("--shard 2/2: i must be less than N"));
@@ -51,7 +51,7 @@ TEST_CASE("bumpsim sweep: exit 2 with a message for a bad spec or option") {
 
 TEST_CASE("bumpsim sweep: exit 0 when every point is ok and 1 with error rows and shards merge") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", "[grid]\n\"fake.level\" = [1, 2, 3]\n");
+    write_text(dir / "spec.toml", "[grid]\n\"fake.level\" = [1, 2, 3]\n");
     auto r = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "out", "--worker",
                                FAKE_WORKER, "--jobs", "2"});
     CHECK(r.exit_status == 0);
@@ -71,7 +71,7 @@ TEST_CASE("bumpsim sweep: exit 0 when every point is ok and 1 with error rows an
     CHECK(csv_without_host(dir / "merged/results.csv") ==
           csv_without_host(dir / "out/results.csv"));
 
-    write_file(dir / "failing.toml", "[grid]\n\"fake.level\" = [1, 999]\n");
+    write_text(dir / "failing.toml", "[grid]\n\"fake.level\" = [1, 999]\n");
     r = bumpsim_cli(dir,
                     {"sweep", dir / "failing.toml", "--out", dir / "f", "--worker", FAKE_WORKER});
     CHECK(r.exit_status == 1);
@@ -81,7 +81,7 @@ TEST_CASE("bumpsim sweep: exit 0 when every point is ok and 1 with error rows an
 TEST_CASE("bumpsim sweep --plot draws the spec's plots") {
     if (!fs::exists("/usr/bin/python3")) FAIL("/usr/bin/python3 is missing (setup.sh installs it)");
     scratch_dir dir;
-    write_file(dir / "spec.toml", R"(
+    write_text(dir / "spec.toml", R"(
 [grid]
 "fake.level" = [10, 20, 40]
 group = ["a", "b"]
@@ -110,7 +110,7 @@ x = "fake.level"
 
 TEST_CASE("bumpsim sweep runs real bumpsim run workers on tiny frames") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", R"(
+    write_text(dir / "spec.toml", R"(
 scene = "plane"
 [set]
 "frame.width" = 16

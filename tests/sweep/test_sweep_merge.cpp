@@ -39,7 +39,7 @@ std::vector<std::string> shard_dirs(const scratch_dir& dir, std::size_t n) {
 
 TEST_CASE("merged shards equal the unsharded run, host figures aside") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", spec_text);
+    write_text(dir / "spec.toml", spec_text);
     const sweep_summary whole = sweep_with_fake(dir / "spec.toml", dir / "whole");
     REQUIRE(whole.points == 9);
     CHECK(whole.errors == 2);
@@ -47,7 +47,7 @@ TEST_CASE("merged shards equal the unsharded run, host figures aside") {
     for (std::size_t n : {2u, 3u, 4u}) {
         INFO("N = " << n);
         scratch_dir part;
-        write_file(part / "spec.toml", spec_text);
+        write_text(part / "spec.toml", spec_text);
         auto dirs = shard_dirs(part, n);
         std::size_t rows_in_shards = 0;
         for (const auto& d : dirs)
@@ -77,7 +77,7 @@ TEST_CASE("merged shards equal the unsharded run, host figures aside") {
 
 TEST_CASE("sweep-merge refuses missing points, differing duplicates and foreign shards") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", spec_text);
+    write_text(dir / "spec.toml", spec_text);
     const auto dirs = shard_dirs(dir, 3);
 
     CHECK_THAT(error_of([&] {
@@ -89,7 +89,7 @@ TEST_CASE("sweep-merge refuses missing points, differing duplicates and foreign 
     fs::copy(dirs[0], dir / "copy", fs::copy_options::recursive);
     auto rows = read_results_jsonl(dir / "copy/results.jsonl");
     rows[1].figures["frame.cycles"] = 1;
-    write_file(dir / "copy/results.jsonl", results_jsonl(rows));
+    write_text(dir / "copy/results.jsonl", results_jsonl(rows));
     CHECK_THAT(
         error_of([&] {
             merge_sweeps({dirs[0], dirs[1], dirs[2], dir / "copy"}, dir / "m2");
@@ -98,10 +98,10 @@ TEST_CASE("sweep-merge refuses missing points, differing duplicates and foreign 
     // Host figures may differ.
     rows = read_results_jsonl(dirs[0] + "/results.jsonl");
     rows[1].host["host.seconds"] = 12345.0;
-    write_file(dir / "copy/results.jsonl", results_jsonl(rows));
+    write_text(dir / "copy/results.jsonl", results_jsonl(rows));
     CHECK(merge_sweeps({dirs[0], dirs[1], dirs[2], dir / "copy"}, dir / "m3").points == 9);
 
-    write_file(dir / "other.toml", "[grid]\n\"fake.level\" = [1, 2]\n");
+    write_text(dir / "other.toml", "[grid]\n\"fake.level\" = [1, 2]\n");
     sweep_with_fake(dir / "other.toml", dir / "other");
     CHECK_THAT(error_of([&] {
                    merge_sweeps({dirs[0], dir / "other"}, dir / "m4");

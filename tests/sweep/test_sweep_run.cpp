@@ -30,7 +30,7 @@ std::vector<std::string> cells_of(const std::string& line) {
 
 TEST_CASE("a sweep runs every point and writes its results in point order") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", R"(
+    write_text(dir / "spec.toml", R"(
 scene = "plane"
 [set]
 "frame.width" = 32
@@ -90,7 +90,7 @@ other = ["a", "b"]
 
 TEST_CASE("resumption: a second run spawns nothing and writes the same results") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", "[grid]\n\"fake.level\" = [1, 2, 3, 4]\n");
+    write_text(dir / "spec.toml", "[grid]\n\"fake.level\" = [1, 2, 3, 4]\n");
     CHECK(sweep_with_fake(dir / "spec.toml", dir / "out").spawned == 4);
     const std::string first = read_file(dir / "out/results.csv");
     const std::string first_without_host = csv_without_host(dir / "out/results.csv");
@@ -106,14 +106,14 @@ TEST_CASE("resumption: a second run spawns nothing and writes the same results")
     CHECK(csv_without_host(dir / "out/results.csv") == first_without_host);
     CHECK(read_file(dir / "out/results.csv") != first);  // its host.seconds is new
     // A report that does not parse (a foreign or damaged file) is not a finished run either.
-    write_file(dir / ("out/points/" + id + "/report.json"), "{\"frame\": {\"cyc");
+    write_text(dir / ("out/points/" + id + "/report.json"), "{\"frame\": {\"cyc");
     CHECK(sweep_with_fake(dir / "spec.toml", dir / "out").spawned == 1);
     CHECK(csv_without_host(dir / "out/results.csv") == first_without_host);
 }
 
 TEST_CASE("a failing point is an error row with its status and stderr and the others succeed") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", R"(
+    write_text(dir / "spec.toml", R"(
 [grid]
 "fake.level" = [10, 300, 20]
 [[point]]
@@ -153,7 +153,7 @@ TEST_CASE("a failing point is an error row with its status and stderr and the ot
 
 TEST_CASE("image error against the reference, each reference configuration rendered once") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", R"(
+    write_text(dir / "spec.toml", R"(
 [grid]
 "fake.level" = [0, 5, 51]
 [reference]
@@ -178,7 +178,7 @@ set = { "fake.level" = 0 }
 
 TEST_CASE("a failed reference makes its points error rows") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", R"(
+    write_text(dir / "spec.toml", R"(
 [grid]
 "fake.level" = [1, 2]
 [reference]
@@ -196,13 +196,13 @@ set = { "fake.fail" = "exit" }
 
 TEST_CASE("a missing worker or an unusable output directory is the user's mistake") {
     scratch_dir dir;
-    write_file(dir / "spec.toml", "[grid]\na = [1]\n");
+    write_text(dir / "spec.toml", "[grid]\na = [1]\n");
     sweep_options options;
     options.spec_path = dir / "spec.toml";
     options.out_dir = dir / "out";
     options.worker = dir / "no-such-worker";
     CHECK_THAT(error_of([&] { run_sweep(options); }), Catch::Contains("not an executable file"));
-    write_file(dir / "file", "");
+    write_text(dir / "file", "");
     options.worker = FAKE_WORKER;
     options.out_dir = dir / "file/out";
     CHECK_THAT(error_of([&] { run_sweep(options); }), Catch::Contains("cannot create"));

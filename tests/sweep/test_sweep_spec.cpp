@@ -133,12 +133,12 @@ TEST_CASE("point identity: FNV-1a of the settings, independent of the order writ
 
 TEST_CASE("the base configuration counts by its content, relative to the spec") {
     bumpsim::test::scratch_dir dir;
-    bumpsim::test::write_file(dir / "base.toml", "vru.latency = 4\n");
-    bumpsim::test::write_file(dir / "spec.toml", "base = \"base.toml\"\n[[point]]\na = 1\n");
+    bumpsim::test::write_text(dir / "base.toml", "vru.latency = 4\n");
+    bumpsim::test::write_text(dir / "spec.toml", "base = \"base.toml\"\n[[point]]\na = 1\n");
     const sweep_spec first = load_sweep_spec(dir / "spec.toml");
     CHECK(first.base_path == dir / "base.toml");
     CHECK(first.points[0].run.base_path == dir / "base.toml");
-    bumpsim::test::write_file(dir / "base.toml", "vru.latency = 5\n");
+    bumpsim::test::write_text(dir / "base.toml", "vru.latency = 5\n");
     CHECK(load_sweep_spec(dir / "spec.toml").points[0].id != first.points[0].id);
 }
 

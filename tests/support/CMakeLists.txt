@@ -1,0 +1,3 @@
+# Helpers shared by the test suites (scratch directories, small files).
+add_library(bumpsim_test_support STATIC scratch_files.cpp)
+target_include_directories(bumpsim_test_support PUBLIC ${PROJECT_SOURCE_DIR})
