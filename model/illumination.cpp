@@ -23,7 +23,13 @@ polar_turns read_angles(const datapath& dp, const polar& p) {
 // Common shell: two dot products (the second optional), the light tables, one final adder.
 class table_illumination : public illumination_algorithm {
 public:
-    using illumination_algorithm::illumination_algorithm;
+    table_illumination(const numeric_config& c, const phong_params& p)
+        : illumination_algorithm(c, p), ambient_(dark_entry(tables_)) {}
+    double accumulate_light(double sum, double intensity) override {
+        datapath dp(tables_, counts_);
+        const fixed_format& v = dp.formats().value;
+        return dp.add(sum, dp.sub(intensity, ambient_, v), v);
+    }
     shade_result shade(const polar& l, const polar* h, const polar& n) override {
         datapath dp(tables_, counts_);
         const polar_turns nt = read_angles(dp, n);
@@ -42,6 +48,14 @@ public:
 
 protected:
     virtual double dot(datapath& dp, const polar_turns& a, const polar_turns& n) = 0;
+
+private:
+    // What the diffuse table gives a light that does not reach the surface: Ia ka as stored.
+    static double dark_entry(const table_set& t) {
+        const lookup_table& d = t[table_id::diffuse];
+        return t.config().float_mode ? d.evaluate(-1.0) : d.entries()[d.index().address_of(-1.0)];
+    }
+    double ambient_;
 };
 
 // Eqs. 28/29 with erratum E8 corrected:
@@ -117,6 +131,9 @@ class reference_illumination final : public illumination_algorithm {
 public:
     using illumination_algorithm::illumination_algorithm;
     const char* name() const override { return "reference"; }
+    double accumulate_light(double sum, double intensity) override {
+        return sum + (intensity - phong_.ambient_intensity * phong_.ka);
+    }
     shade_result shade(const polar& l, const polar* h, const polar& n) override {
         const glm::dvec3 nv = to_cartesian(n);
         shade_result r;

@@ -37,6 +37,10 @@ public:
     // l, h and n_perturbed in reference space. `h` null skips the specular path entirely
     // (ks = 0: nothing is read or computed for it).
     virtual shade_result shade(const polar& l, const polar* h, const polar& n_perturbed) = 0;
+    // Several lights (all of intensity Ii): the intensity of light k > 0, from shade(), added
+    // to the sum of the lights before it without its ambient term (the diffuse table folds
+    // Ia ka into every light): sum + (intensity - Ia ka), two adders.
+    virtual double accumulate_light(double sum, double intensity) = 0;
 
     const op_counts& counts() const { return counts_; }
     void reset_counts() {

@@ -53,4 +53,8 @@ polar polar_encoding::decode(const code& c) const {
 double polar_encoding::phi_step() const { return two_pi / std::ldexp(1.0, phi_bits); }
 double polar_encoding::theta_step() const { return pi / (std::ldexp(1.0, theta_bits) - 1.0); }
 
+polar tangent_to_spherical_frame(const polar& bump, double twist, double w) {
+    return {wrap_phi(w < 0.0 ? twist - bump.phi : twist + bump.phi), bump.theta};
+}
+
 }  // namespace bumpsim

@@ -36,6 +36,12 @@ polar to_polar(const glm::dvec3& v);
 double angle_between(const glm::dvec3& a, const glm::dvec3& b);
 double angle_between(const polar& a, const polar& b);
 
+// E7: a bump vector stored in the (T, B, N) frame (phi from T toward B, theta from N),
+// expressed in N's spherical frame: phi' = twist + phi when w = +1, twist - phi when w = -1;
+// theta kept. With twist = 0 and w = +1 it is the vector itself (the paper's rotation without
+// correction). In hardware: one adder (subtractor) on the phi code.
+polar tangent_to_spherical_frame(const polar& bump, double twist, double w);
+
 // Storage encoding of a polar vector in a memory word: phi in `phi_bits` bits wrapping modulo
 // 2 pi (code k means k * 2 pi / 2^phi_bits), theta in `theta_bits` bits over [0, pi] with both
 // poles representable (code k means k * pi / (2^theta_bits - 1)). Round to nearest.

@@ -29,6 +29,28 @@ bool on_pole(const polar& p) { return p.theta < pole_epsilon || p.theta > pi - p
 
 double wrap_signed_radians(double x) { return x - two_pi * std::floor(x / two_pi + 0.5); }
 
+// The twist angles of a triangle's corners unwrapped along the shortest arcs. A corner whose N
+// is on a pole while another's is not takes the mean of the others, as its phi does: its twist
+// was measured against the phi = 0 frame, not the one interpolated across the triangle. (A
+// triangle wholly on the pole keeps its own: the rotation uses that same phi = 0 frame.)
+void set_twist(const double (&in)[3], const bool (&pole)[3], double (&out)[3]) {
+    const bool mixed = (pole[0] || pole[1] || pole[2]) && !(pole[0] && pole[1] && pole[2]);
+    auto defined_at = [&](int i) { return !std::isnan(in[i]) && !(mixed && pole[i]); };
+    int ref = -1;
+    for (int i = 0; i < 3 && ref < 0; ++i)
+        if (defined_at(i)) ref = i;
+    double sum = 0.0;
+    int defined = 0;
+    for (int i = 0; i < 3; ++i)
+        if (ref >= 0 && defined_at(i)) {
+            out[i] = in[ref] + wrap_signed_radians(in[i] - in[ref]);
+            sum += out[i];
+            ++defined;
+        }
+    for (int i = 0; i < 3; ++i)
+        if (ref < 0 || !defined_at(i)) out[i] = defined ? sum / defined : 0.0;
+}
+
 }  // namespace
 
 // A vector attribute of one triangle, ready to interpolate in the chosen mode.
@@ -75,7 +97,12 @@ struct raster_core::triangle_setup {
     double inv_area2 = 0.0;    // 1 / (twice the signed area), sub-pixel units
     double inv_w[3], depth[3];
     glm::dvec2 uv[3];
-    vector_attribute n, l, h;
+    vector_attribute n;
+    vector_attribute l[max_lights], h[max_lights];
+    double twist[3] = {};  // unwrapped along the shortest arcs
+    int8_t handedness = 1;
+    int light_count = 1;
+    bool specular = false;
     int x0, y0, x1, y1;  // pixel bounding box, inclusive, clipped to the screen
     int object = 0;
 
@@ -126,20 +153,34 @@ bool set_up(const scene_data& scene, const scene_triangle& tri, const raster_opt
     }
     s.inv_area2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
 
-    glm::dvec3 nv[3], lv[3], hv[3];
+    glm::dvec3 nv[3];
+    double twist[3];
+    bool pole[3];
     for (int i = 0; i < 3; ++i) {
         const scene_vertex& v = scene.vertices[tri.v[order[i]]];
         s.inv_w[i] = 1.0 / v.clip.w;
         s.depth[i] = (v.clip.z / v.clip.w + 1.0) * 0.5;
         s.uv[i] = v.uv;
         nv[i] = v.normal;
-        lv[i] = v.light;
-        hv[i] = v.half;
+        twist[i] = v.twist;
+        pole[i] = on_pole(to_polar(v.normal));
     }
     s.n.set(nv, o.interpolation);
-    s.l.set(lv, o.interpolation);
-    if (o.interpolate_h) s.h.set(hv, o.interpolation);
     s.object = tri.object;
+    s.light_count = scene.light_count;
+    s.specular = specular_enabled(scene.objects[tri.object].phong);
+    for (int k = 0; k < s.light_count; ++k) {
+        glm::dvec3 lv[3], hv[3];
+        for (int i = 0; i < 3; ++i) {
+            const scene_vertex& v = scene.vertices[tri.v[order[i]]];
+            lv[i] = v.light[k];
+            hv[i] = v.half[k];
+        }
+        s.l[k].set(lv, o.interpolation);
+        if (s.specular) s.h[k].set(hv, o.interpolation);
+    }
+    set_twist(twist, pole, s.twist);
+    s.handedness = scene.vertices[tri.v[0]].handedness < 0.0 ? -1 : 1;
 
     auto lo = [&](const int64_t* p) { return std::min({p[0], p[1], p[2]}) >> o.subpixel_bits; };
     auto hi = [&](const int64_t* p) { return std::max({p[0], p[1], p[2]}) >> o.subpixel_bits; };
@@ -158,6 +199,8 @@ uint32_t quantize_depth(double d) {
 
 raster_core::raster_core(const scene_data& scene, const raster_options& options)
     : options_(options), width_(scene.width), height_(scene.height) {
+    if (scene.light_count < 1 || scene.light_count > max_lights)
+        throw std::invalid_argument("raster_core: light_count out of [1, max_lights]");
     if (width_ < 1 || height_ < 1 || options.block_width < 1 ||
         options.block_height < 1 || options.subpixel_bits < 1 || options.subpixel_bits > 8)
         throw std::invalid_argument("raster_core: bad options");
@@ -263,11 +306,16 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             f.u = uv.x;
             f.v = uv.y;
             f.n = s.n.at(p, mode);
-            f.l = s.l.at(p, mode);
-            if (options_.interpolate_h) {
-                f.h = s.h.at(p, mode);
-                ++counts_.h_interpolations;
+            f.light_count = static_cast<uint8_t>(s.light_count);
+            f.specular = s.specular;
+            for (int k = 0; k < s.light_count; ++k) {
+                f.l[k] = s.l[k].at(p, mode);
+                if (s.specular) f.h[k] = s.h[k].at(p, mode);
             }
+            counts_.l_interpolations += s.light_count;
+            if (s.specular) counts_.h_interpolations += s.light_count;
+            f.twist = wrap_phi(p[0] * s.twist[0] + p[1] * s.twist[1] + p[2] * s.twist[2]);
+            f.handedness = s.handedness;
             out.push_back(f);
             ++r.shaded;
         }

@@ -1,6 +1,7 @@
 // The rasterizer's arithmetic, without SystemC: triangle set-up in fixed-point sub-pixel
 // coordinates, edge functions with a top-left fill rule, a depth test before shading and
-// perspective-correct interpolation of the texture coordinates and of N, L and H.
+// perspective-correct interpolation of the texture coordinates, of N, of every light's L and H
+// (H only for objects whose material has a specular term) and of the E7 twist angle.
 //
 // The screen is cut into blocks (the fragment batches: 2x2 quads, spans or square tiles). A
 // block is processed whole: every triangle binned to it is depth-tested over it first, and only
@@ -31,7 +32,6 @@ struct raster_options {
     interpolation_mode interpolation = interpolation_mode::angular;
     int subpixel_bits = 8;      // vertex snapping, 1..8
     bool cull_backfaces = true;
-    bool interpolate_h = true;  // false when the specular term is off: H is left at (0, 0)
 };
 
 struct raster_counts {
@@ -42,7 +42,8 @@ struct raster_counts {
     uint64_t depth_tests = 0;        // covered samples tested (= fragments generated)
     uint64_t depth_updates = 0;      // tests passed (the depth word rewritten)
     uint64_t fragments_shaded = 0;   // visible fragments emitted
-    uint64_t h_interpolations = 0;   // half vectors interpolated
+    uint64_t l_interpolations = 0;   // light vectors interpolated (lights x fragments)
+    uint64_t h_interpolations = 0;   // half vectors interpolated (0 for objects with ks = 0)
 };
 
 struct raster_block {

@@ -18,14 +18,10 @@ std::vector<uint8_t> cleared_framebuffer(const scene_data& scene) {
 }
 
 reference_result render_reference(const scene_data& scene, const frame_options& options) {
-    const bool specular = specular_enabled(scene.phong);
-    raster_options ro = options.raster;
-    ro.interpolate_h = specular;
-    raster_core raster(scene, ro);
+    raster_core raster(scene, options.raster);
     const frame_textures maps = encode_textures(scene, options.texture);
     auto rotation = make_rotation(options.shading.rotation, options.shading.numeric);
-    auto illumination = make_illumination(options.shading.illumination, options.shading.numeric,
-                                          scene.phong, options.shading.illumination_extras);
+    illumination_bank illumination(scene, options.shading);
 
     reference_result r;
     r.width = scene.width;
@@ -52,7 +48,9 @@ reference_result render_reference(const scene_data& scene, const frame_options& 
         for (fragment& f : batch) {
             const scene_object& obj = scene.objects[f.object];
             if (obj.bump_map >= 0) {
-                f.n_perturbed = sample_normal(maps.bump_maps[obj.bump_map], f.u, f.v, sampling);
+                f.n_perturbed = bump_vector_in_reference_frame(
+                    sample_normal(maps.bump_maps[obj.bump_map], f.u, f.v, sampling), f,
+                    options.texture.twist_correction);
                 ++r.bump_samples;
             }
             if (obj.color_texture >= 0) {
@@ -61,15 +59,15 @@ reference_result render_reference(const scene_data& scene, const frame_options& 
             } else {
                 f.base_color = obj.color;
             }
-            rotate_fragment(*rotation, f, specular);
-            illuminate_fragment(*illumination, f, specular);
+            rotate_fragment(*rotation, f);
+            illuminate_fragment(illumination.for_object(f.object), f);
             std::copy(f.pixel.begin(), f.pixel.end(),
                       &r.rgba[(static_cast<size_t>(f.y) * scene.width + f.x) * 4]);
         }
     }
     r.raster = raster.counts();
     r.rotation_ops = rotation->counts();
-    r.illumination_ops = illumination->counts();
+    r.illumination_ops = illumination.counts();
     return r;
 }
 

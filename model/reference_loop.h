@@ -26,9 +26,6 @@ struct frame_textures {
 };
 frame_textures encode_textures(const scene_data& scene, const texture_options& options);
 
-// Whether the specular path runs at all (ks = 0 switches H off everywhere).
-inline bool specular_enabled(const phong_params& p) { return p.ks != 0.0; }
-
 // The RGBA8 framebuffer, row-major, cleared to the background.
 std::vector<uint8_t> cleared_framebuffer(const scene_data& scene);
 

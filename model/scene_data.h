@@ -21,8 +21,18 @@ struct scene_vertex {
     glm::dvec4 clip{0.0, 0.0, 0.0, 1.0};  // clip-space position (OpenGL: x, y, z in [-w, w])
     glm::dvec2 uv{0.0, 0.0};              // texture coordinates, repeat addressing
     glm::dvec3 normal{0.0, 0.0, 1.0};     // unit surface normal, object space
-    glm::dvec3 light{0.0, 0.0, 1.0};      // unit vector toward the light, object space
-    glm::dvec3 half{0.0, 0.0, 1.0};       // unit half vector normalize(L + V), object space
+    // Per light (scene_data::light_count of them): the unit vector toward the light and the
+    // unit half vector normalize(L + V), object space.
+    std::array<glm::dvec3, max_lights> light{unit_z, unit_z, unit_z, unit_z};
+    std::array<glm::dvec3, max_lights> half{unit_z, unit_z, unit_z, unit_z};
+    // E7 (NOTES.md): the angle about N from e_theta(N) to the tangent T (twist_angle() of
+    // model/tangents.h; on a pole against the phi = 0 frame), radians; NaN = unknown (taken
+    // from the triangle's other vertices, as a pole vertex's is when the others are off the
+    // pole). handedness: +1 when B = N x T, -1 for mirrored uv (per triangle: its first vertex).
+    double twist = 0.0;
+    double handedness = 1.0;
+
+    static constexpr glm::dvec3 unit_z{0.0, 0.0, 1.0};
 };
 
 struct scene_triangle {
@@ -30,9 +40,11 @@ struct scene_triangle {
     int object = 0;
 };
 
-// A bump vector map: the perturbed normal of each texel in the reference frame of the surface
-// (x' = e_theta(N), y' = e_phi(N), z' = N), row-major, texel (x, y) at [y * width + x].
-// Texture u runs along x (and along e_phi on the surface), v along y (and along e_theta).
+// A bump vector map: the perturbed normal of each texel in the tangent frame of the surface
+// (x' = T, y' = B, z' = N; phi from T toward B), row-major, texel (x, y) at [y * width + x].
+// The bump vector fetch turns it into N's spherical frame with the fragment's twist (E7) when
+// bvf.twist_correction is on; off, the tangent frame is taken for (e_theta, e_phi, N) as the
+// paper does.
 struct normal_map {
     std::string name;
     int width = 0, height = 0;
@@ -51,6 +63,7 @@ struct scene_object {
     int bump_map = -1;       // index into scene_data::bump_maps, -1 = none (no BVF fetch)
     int color_texture = -1;  // index into scene_data::color_maps, -1 = none (constant color)
     rgba8 color{255, 255, 255, 255};
+    phong_params phong;      // ka, kd, ks, n of the material; the light intensities are the scene's
 };
 
 struct scene_data {
@@ -61,7 +74,7 @@ struct scene_data {
     std::vector<scene_object> objects;
     std::vector<normal_map> bump_maps;
     std::vector<color_map> color_maps;
-    phong_params phong;
+    int light_count = 1;  // 1 .. max_lights
     rgba8 background{0, 0, 0, 255};
 };
 

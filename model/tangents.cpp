@@ -65,8 +65,4 @@ double twist_angle(const glm::dvec3& n, const glm::dvec3& t) {
     return wrap_phi(std::atan2(glm::dot(tp, f.b), glm::dot(tp, f.t)));
 }
 
-polar tangent_to_spherical_frame(const polar& bump, double twist, double w) {
-    return {wrap_phi(w < 0.0 ? twist - bump.phi : twist + bump.phi), bump.theta};
-}
-
 }  // namespace bumpsim

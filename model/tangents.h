@@ -25,9 +25,6 @@ double corner_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& 
 // positive toward e_phi, in [0, 2 pi). On a pole e_theta is the phi = 0 one of frame_of().
 double twist_angle(const glm::dvec3& n, const glm::dvec3& t);
 
-// A bump vector stored in the (T, B, N) frame (phi from T toward B, theta from N), expressed
-// in N's spherical frame: phi' = twist + phi when w = +1, twist - phi when w = -1; theta kept.
-// With twist = 0 and w = +1 it is the vector itself (the paper's rotation without correction).
-polar tangent_to_spherical_frame(const polar& bump, double twist, double w);
+// tangent_to_spherical_frame(): model/polar.h (the bump vector fetch applies it per fragment).
 
 }  // namespace bumpsim

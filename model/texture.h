@@ -40,6 +40,7 @@ struct texture_options {
     texel_layout layout = texel_layout::linear;
     int tile_size = 4;  // texels, tiled layout (a power of two)
     sampling_mode sampling = sampling_mode::nearest;
+    bool twist_correction = true;  // E7: turn each bump vector by the fragment's twist
 };
 
 // Where texel (x, y) lies, in texels from the map's base.

@@ -42,6 +42,10 @@ struct phong_params {
     double shininess = 16.0;  // n
 };
 
+// Whether the specular path runs for a material (ks = 0 switches H off: not interpolated,
+// rotated nor shaded).
+inline bool specular_enabled(const phong_params& p) { return p.ks != 0.0; }
+
 // How the units compute: exact functions and unquantised arithmetic (float mode), or ROM
 // tables and fixed-point datapath words (bit-accurate mode).
 struct numeric_config {

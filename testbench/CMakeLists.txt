@@ -5,10 +5,13 @@ target_link_libraries(bumpsim_config
   PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 
+# bumpsim_files: every output file written beside its final name and renamed on commit.
+add_library(bumpsim_files STATIC atomic_file.cpp)
+target_include_directories(bumpsim_files PUBLIC ${PROJECT_SOURCE_DIR})
+
 # The bumpsim executable: CLI, configuration, scenes, reports.
 add_executable(bumpsim
   main.cpp
-  atomic_file.cpp        # every output file: temp beside it, rename on commit
   csv_reader.cpp         # CSV input: columns by name, errors as FILE:LINE:COLUMN
   polar_csv.cpp          # polar vectors in CSV columns, validated; exact output rows
   unit_options.cpp       # --algorithm, --tables, widths, Phong options
@@ -23,7 +26,7 @@ add_executable(bumpsim
 )
 set_target_properties(bumpsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(bumpsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bumpsim PRIVATE bumpsim_model bumpsim_config CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bumpsim PRIVATE bumpsim_model bumpsim_config bumpsim_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # bumpsim_sweep: `bumpsim sweep` and `sweep-merge` (docs/sweeps.md): spec expansion, worker
 # processes, results, merge, plots. The git revision for manifests is taken at configure time.
@@ -39,11 +42,10 @@ if(GIT_FOUND)
 endif()
 add_library(bumpsim_sweep STATIC
   sweep_values.cpp sweep_spec.cpp sweep_process.cpp sweep_pool.cpp sweep_results.cpp
-  sweep_run.cpp sweep_merge.cpp sweep_plot.cpp sweep_command.cpp
-  atomic_file.cpp)  # also in bumpsim's own sources; tests link this library alone
+  sweep_run.cpp sweep_merge.cpp sweep_plot.cpp sweep_command.cpp)
 target_include_directories(bumpsim_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_sweep
-  PUBLIC bumpsim_config CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC bumpsim_config bumpsim_files CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus bumpsim_scene)  # bumpsim_scene: frame comparison
 set_source_files_properties(sweep_run.cpp PROPERTIES COMPILE_DEFINITIONS
   "BUMPSIM_VERSION=\"${PROJECT_VERSION}\";BUMPSIM_GIT_REVISION=\"${BUMPSIM_GIT_REVISION}\"")
@@ -72,10 +74,20 @@ target_link_libraries(bumpsim_scene
 # bumpsim_run (issue 3): `bumpsim run` and `config --dump` around the SystemC pipeline: the
 # run parameters, the built-in scenes, the report. sc_main_stub.cpp: libsystemc wants an
 # sc_main; the executables have their own main().
-add_library(bumpsim_run STATIC pipeline_parameters.cpp scene.cpp report.cpp)
+add_library(bumpsim_run STATIC pipeline_parameters.cpp scene.cpp scene_catalog.cpp report.cpp frame_run.cpp
+  presets.cpp)  # presets: named configurations (run --preset, compare)
 target_include_directories(bumpsim_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bumpsim_run PUBLIC bumpsim_tlm bumpsim_config bumpsim_scene nlohmann_json::nlohmann_json)
+target_link_libraries(bumpsim_run PUBLIC bumpsim_tlm bumpsim_config bumpsim_files bumpsim_scene nlohmann_json::nlohmann_json)
+# Scene files (TOML) and the builder shared by them and the built-in scenes (docs/scenes.md).
+target_sources(bumpsim_run PRIVATE scene_file.cpp scene_builder.cpp)
+target_link_libraries(bumpsim_run PRIVATE tomlplusplus::tomlplusplus)
 target_sources(bumpsim PRIVATE run_command.cpp sc_main_stub.cpp)
+target_sources(bumpsim PRIVATE compare_command.cpp)  # bumpsim compare (docs/compare.md)
+# Per-fragment outputs (--fragments-csv, --record-fragments) and bumpsim replay (docs/replay.md).
+target_sources(bumpsim_run PRIVATE fragment_record.cpp fragment_csv.cpp fragment_capture.cpp)
+# Trace files of bumpsim run: --vcd, --perfetto, --stl (docs/traces.md).
+target_sources(bumpsim_run PRIVATE trace_writers.cpp trace_outputs.cpp)
+target_sources(bumpsim PRIVATE replay_command.cpp)
 target_link_libraries(bumpsim PRIVATE bumpsim_run)
 # bumpsim_bench: SystemC pipeline vs bare loop, fragments/s (on demand, not a test).
 add_executable(bumpsim_bench bench_pipeline.cpp sc_main_stub.cpp)

@@ -2,10 +2,10 @@
 // (model/reference_loop.h) on the same frame, in one process: both rates in fragments per
 // second and their ratio. Run on demand (not a test: timings are not deterministic).
 //
-//   bumpsim_bench [--scene plane|sphere] [--config FILE] [--set key=value ...] [--loops N]
+//   bumpsim_bench [--scene NAME|FILE.toml] [--config FILE] [--set key=value ...] [--loops N]
 #include "model/reference_loop.h"
 #include "testbench/pipeline_parameters.h"
-#include "testbench/scene.h"
+#include "testbench/scene_catalog.h"
 #include "testbench/user_error.h"
 #include "tlm/pipeline.h"
 
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     std::string scene_name = "plane";
     int loops = 3;
     config_cli cli;
-    app.add_option("--scene", scene_name, "built-in scene")->check(CLI::IsMember(builtin_scene_names()));
+    app.add_option("--scene", scene_name, "built-in scene name or scene file");
     app.add_option("--loops", loops, "bare-loop repetitions (the fastest counts)")->check(CLI::Range(1, 100));
     add_config_options(app, cli);
     CLI11_PARSE(app, argc, argv);
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
         declare_pipeline_parameters(params);
         apply(params, cli);
         const pipeline_config config = pipeline_config_from(params);
-        const scene_data scene = make_builtin_scene(scene_name, scene_settings_from(params));
+        const scene_data scene = resolve_scene(scene_name, params);
 
         // The bare loop: rasterizer core, sampling, rotation, illumination, framebuffer.
         double loop_seconds = 1e300;

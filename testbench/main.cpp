@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
     add_sweep_merge_command(app, run);
     add_run_command(app, run);
     add_config_command(app, run);
+    add_replay_command(app, run);
+    add_compare_command(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -80,6 +80,10 @@ void declare_pipeline_parameters(parameters& p) {
     p.declare_int("bvf.theta_bits", d.frame.texture.theta_bits, "bits", "theta code width of a polar texel", 4, 16);
     p.declare_choice("bvf.layout", "linear", {"linear", "tiled", "morton"},
                      "texel layout in memory: row-major, square tiles (bvf.tile_size), or Z-order");
+    p.declare_bool("bvf.twist_correction", d.frame.texture.twist_correction,
+                   "E7: turn each bump vector from the surface's tangent frame into N's spherical frame by the "
+                   "interpolated twist angle (one phi adder); false: take the tangent frame for (e_theta, e_phi, N) "
+                   "as the paper does");
     p.declare_int("bvf.tile_size", d.frame.texture.tile_size, "texels", "tile edge of the tiled layout (a power of two)", 1, 256);
     p.declare_int("cache.size", d.cache.size_bytes, "bytes",
                   "texel cache capacity per stream (bump vectors, color); 0 = no cache", 0, 1 << 26);
@@ -115,10 +119,10 @@ void declare_pipeline_parameters(parameters& p) {
     p.declare_real("light.intensity", ph.light_intensity, "", "directional light intensity Ii", 0.0, 16.0);
     p.declare_real("light.ambient", ph.ambient_intensity, "", "ambient intensity Ia", 0.0, 16.0);
 
-    p.declare_bool("scene.bump_map", s.bump_map, "give the scene's object its grid bump map (false: no BVF fetch)");
-    p.declare_int("scene.map_size", s.map_size, "texels", "bump map edge (the paper: 256 or 512)", 4, 4096);
-    p.declare_int("scene.grid_cells", s.grid_cells, "cells", "grid cells per bump map edge", 1, 256);
-    p.declare_real("scene.bump_scale", s.bump_scale, "", "bump height scale (height units per texel gradient)", 0.0, 1000.0);
+    p.declare_bool("scene.bump_map", s.bump_map, "false: drop every bump and normal map of the scene (no BVF fetch); true: the scene's own maps");
+    p.declare_int("scene.map_size", s.map_size, "texels", "edge of the scene's procedural maps, when set (the paper: 256 or 512; default: the scene's own)", 4, 4096);
+    p.declare_int("scene.grid_cells", s.grid_cells, "cells", "grid cells per procedural grid map edge, when set (default: the scene's own)", 1, 256);
+    p.declare_real("scene.bump_scale", s.bump_scale, "", "bump height scale (height units per texel gradient), when set replacing every material's", 0.0, 1000.0);
 }
 
 pipeline_config pipeline_config_from(const parameters& p) {
@@ -149,6 +153,7 @@ pipeline_config pipeline_config_from(const parameters& p) {
     t.theta_bits = static_cast<int>(p.get_int("bvf.theta_bits"));
     t.layout = parse_texel_layout(p.get_string("bvf.layout"));
     t.tile_size = static_cast<int>(p.get_int("bvf.tile_size"));
+    t.twist_correction = p.get_bool("bvf.twist_correction");
     if (!power_of_two(t.tile_size))
         throw user_error("bvf.tile_size = " + std::to_string(t.tile_size) + ": must be a power of two");
     c.bvf = unit_from(p, "bvf");
@@ -183,23 +188,6 @@ pipeline_config pipeline_config_from(const parameters& p) {
     c.framebuffer = memory_from(p, "framebuffer");
     c.depth_buffer = memory_from(p, "depth");
     return c;
-}
-
-scene_settings scene_settings_from(const parameters& p) {
-    scene_settings s;
-    s.width = static_cast<int>(p.get_int("frame.width"));
-    s.height = static_cast<int>(p.get_int("frame.height"));
-    s.bump_map = p.get_bool("scene.bump_map");
-    s.map_size = static_cast<int>(p.get_int("scene.map_size"));
-    s.grid_cells = static_cast<int>(p.get_int("scene.grid_cells"));
-    s.bump_scale = p.get_real("scene.bump_scale");
-    s.phong.ka = p.get_real("material.ka");
-    s.phong.kd = p.get_real("material.kd");
-    s.phong.ks = p.get_real("material.ks");
-    s.phong.shininess = p.get_real("material.shininess");
-    s.phong.light_intensity = p.get_real("light.intensity");
-    s.phong.ambient_intensity = p.get_real("light.ambient");
-    return s;
 }
 
 }  // namespace bumpsim

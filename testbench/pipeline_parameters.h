@@ -14,6 +14,5 @@ void declare_pipeline_parameters(parameters& p);
 // Throws user_error naming the key for a combination the per-key ranges cannot catch (a cache
 // geometry that does not divide, a tile size that is not a power of two, ...).
 pipeline_config pipeline_config_from(const parameters& p);
-scene_settings scene_settings_from(const parameters& p);
 
 }  // namespace bumpsim

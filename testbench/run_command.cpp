@@ -1,12 +1,14 @@
 // `bumpsim run`: one frame through the SystemC pipeline -> DIR/frame.png, DIR/report.json and a
 // summary table. `bumpsim config --dump`: every parameter of `run` with its effective value,
 // unit and description.
-#include "testbench/atomic_file.h"
 #include "testbench/commands.h"
-#include "testbench/image_files.h"
+#include "testbench/fragment_capture.h"
+#include "testbench/frame_run.h"
 #include "testbench/pipeline_parameters.h"
+#include "testbench/presets.h"
 #include "testbench/report.h"
-#include "testbench/scene.h"
+#include "testbench/scene_catalog.h"
+#include "testbench/trace_outputs.h"
 #include "testbench/user_error.h"
 #include "tlm/pipeline.h"
 
@@ -26,30 +28,18 @@ namespace {
 struct run_options {
     std::string scene = "plane";
     std::string out;
+    std::string preset;  // "" or a preset name (testbench/presets.h), applied before --config
     config_cli config;
+    fragment_capture_options capture;  // --fragments-csv, --fragments-rect, --record-fragments
+    trace_options traces;              // --vcd, --perfetto, --stl (docs/traces.md)
 };
 
-parameters effective_parameters(const config_cli& cli) {
+parameters effective_parameters(const config_cli& cli, const std::string& preset = "") {
     parameters p;
     declare_pipeline_parameters(p);
+    if (!preset.empty()) apply_preset(p, preset);
     apply(p, cli);
     return p;
-}
-
-void make_output_dir(const std::string& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir))
-        throw user_error("--out " + dir + ": cannot create the output directory" +
-                         (ec ? ": " + ec.message() : std::string()));
-}
-
-image8 rgb_image(const pipeline& p) {
-    image8 img(p.width(), p.height(), 3);
-    const std::vector<uint8_t>& fb = p.image();
-    for (size_t i = 0, n = static_cast<size_t>(p.width()) * p.height(); i < n; ++i)
-        for (int c = 0; c < 3; ++c) img.values[i * 3 + c] = fb[i * 4 + c];
-    return img;
 }
 
 std::string title_of(const run_options& o, const pipeline_config& c, const scene_data& s) {
@@ -67,38 +57,29 @@ std::string title_of(const run_options& o, const pipeline_config& c, const scene
 int run_frame(const run_options& o) {
     using clock = std::chrono::steady_clock;
     // Everything the user can get wrong is checked before the first SystemC object.
-    const parameters params = effective_parameters(o.config);
+    const parameters params = effective_parameters(o.config, o.preset);
     const pipeline_config config = pipeline_config_from(params);
-    const scene_data scene = make_builtin_scene(o.scene, scene_settings_from(params));
+    const scene_data scene = resolve_scene(o.scene, params);
+    fragment_capture capture(o.capture, scene, config, params, o.scene);
+    frame_traces traces(o.traces, {o.scene, config.clock_mhz, params.effective_json()});
     make_output_dir(o.out);
-    const std::string png = o.out + "/frame.png", json = o.out + "/report.json";
 
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
     const auto t0 = clock::now();
-    auto p = std::make_unique<pipeline>("pipeline", scene, config);
+    auto p = capture.make_pipeline(scene, config);
+    traces.attach(*p);
     const auto t1 = clock::now();
     simulate();
     const auto t2 = clock::now();
     if (!p->finished()) throw std::logic_error("the pipeline stopped before the end of the frame");
-
-    const double elaboration = std::chrono::duration<double>(t1 - t0).count();
-    const double seconds = std::chrono::duration<double>(t2 - t1).count();
-    const uint64_t shaded = p->stats().value("fragments.shaded").count;
-    stat_group& host = p->stats().group("host");
-    host.add_real("seconds", [seconds] { return seconds; }, "s",
-                  "host wall-clock time of the simulation (sc_start); not deterministic");
-    host.add_real("elaboration_seconds", [elaboration] { return elaboration; }, "s",
-                  "host time to build the pipeline (tables, maps, binning); not deterministic");
-    host.add_real("fragments_per_second", [seconds, shaded] { return seconds > 0 ? shaded / seconds : 0.0; },
-                  "fragments/s", "fragments.shaded / host.seconds; not deterministic");
-
-    write_image_file(png, rgb_image(*p));
-    atomic_output_file report(json);  // written last: its presence means a complete run
-    report.stream() << report_json(p->stats(), o.scene, params.effective_json()).dump(2) << "\n";
-    report.commit();
+    add_host_stats(*p, std::chrono::duration<double>(t1 - t0).count(),
+                   std::chrono::duration<double>(t2 - t1).count());
+    capture.commit(*p, std::cout);
+    traces.write();
+    const run_outputs written = write_run_outputs(o.out, *p, o.scene, params.effective_json());
 
     print_summary(std::cout, p->stats(), title_of(o, config, scene));
-    std::cout << "\nwrote " << png << " and " << json << "\n";
+    std::cout << "\nwrote " << written.png << " and " << written.json << "\n";
     return 0;
 }
 
@@ -109,11 +90,14 @@ void add_run_command(CLI::App& app, command_runner& run) {
     CLI::App* cmd = app.add_subcommand(
         "run", "Render one frame through the SystemC/TLM-2.0 pipeline: DIR/frame.png, DIR/report.json "
                "and a summary (docs/pipeline.md).");
-    cmd->add_option("--scene", o->scene, "built-in scene")
-        ->check(CLI::IsMember(builtin_scene_names()))
+    cmd->add_option("--scene", o->scene, "built-in scene name or scene file (docs/scenes.md)")
         ->capture_default_str();
     cmd->add_option("--out", o->out, "output directory (created when missing)")->required();
+    cmd->add_option("--preset", o->preset, "start from a named configuration (bumpsim compare --list-presets), "
+                                           "then --config and --set");
     add_config_options(*cmd, o->config);
+    add_fragment_capture_options(*cmd, o->capture);
+    add_trace_options(*cmd, o->traces);
     cmd->callback([&run, o] { run = [o] { return run_frame(*o); }; });
 }
 

@@ -7,3 +7,5 @@ add_subdirectory(tlm)   # SystemC/TLM-2.0 modules and whole frames
 add_subdirectory(config)  # parameter registry: layers, validation, TOML round trip
 add_subdirectory(scene)  # meshes, maps, model and image files, image comparison
 add_subdirectory(sweep)   # bumpsim sweep / sweep-merge, with a fake worker
+add_subdirectory(compare)  # presets, bumpsim compare and run --preset end to end
+add_subdirectory(golden)   # every built-in scene against tests/golden/<scene>.png

@@ -13,6 +13,8 @@ add_library(bumpsim_tlm STATIC
   illumination_unit.cpp
   pipeline.cpp
   pipeline_stats.cpp
+  trace_tap.cpp     # tracing: the tap interface, recorder (docs/traces.md)
+  trace_vcd.cpp     # tracing: VCD waveforms through sc_trace
 )
 target_include_directories(bumpsim_tlm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_tlm PUBLIC bumpsim_render bumpsim_model PkgConfig::SYSTEMC)

@@ -1,12 +1,14 @@
 #include "tlm/bump_vector_fetch.h"
 
+#include "model/shading.h"
+
 #include <algorithm>
 
 namespace bumpsim {
 
 bump_vector_fetch::bump_vector_fetch(sc_core::sc_module_name name, const clock_domain& clock,
                                      const unit_timing& timing, cycle_count hop_latency,
-                                     sampling_mode sampling, const cache_config& cache,
+                                     const texture_options& texture, const cache_config& cache,
                                      std::vector<scene_object> objects,
                                      std::vector<mapped_texture> bump_maps,
                                      std::vector<mapped_texture> color_maps)
@@ -15,7 +17,8 @@ bump_vector_fetch::bump_vector_fetch(sc_core::sc_module_name name, const clock_d
       mem("mem"),
       tex_mem("tex_mem"),
       hop_latency_(hop_latency),
-      sampling_(sampling),
+      sampling_(texture.sampling),
+      twist_correction_(texture.twist_correction),
       objects_(std::move(objects)),
       bump_maps_(std::move(bump_maps)),
       color_maps_(std::move(color_maps)),
@@ -58,8 +61,10 @@ cycle_count bump_vector_fetch::process(fragment_batch& batch, const stage_slot& 
             const mapped_texture& m = bump_maps_[o.bump_map];
             const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
             ready = std::max(ready, read_taps(bump_, m, taps, at));
-            f.n_perturbed = filter_normal(m.format, texel_ptrs, taps);
+            f.n_perturbed = bump_vector_in_reference_frame(filter_normal(m.format, texel_ptrs, taps), f,
+                                                           twist_correction_);
             ++bump_samples_;
+            if (twist_correction_) ++twist_adds_;
         }
         if (o.color_texture >= 0) {
             const mapped_texture& m = color_maps_[o.color_texture];
@@ -81,6 +86,8 @@ void bump_vector_fetch::register_stats(stat_group& g, const std::function<cycle_
     pipeline_unit::register_stats(g, frame_cycles, "fetching fragments");
     g.add_counter("bump_samples", &bump_samples_, "samples", "bump vector samples (N' fetched)");
     g.add_counter("color_samples", &color_samples_, "samples", "color texture samples");
+    g.add_counter("twist_adds", &twist_adds_, "adds",
+                  "E7 twist corrections (one phi adder per bump sample; 0 with bvf.twist_correction off)");
     g.add_counter("bump_texel_reads", &bump_.texel_reads(), "texels", "bump vector texels read (taps)");
     g.add_counter("color_texel_reads", &color_.texel_reads(), "texels", "color texels read (taps)");
 }

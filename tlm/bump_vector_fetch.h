@@ -29,7 +29,7 @@ public:
     tlm_utils::simple_initiator_socket<bump_vector_fetch> tex_mem;  // color texture memory
 
     bump_vector_fetch(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
-                      cycle_count hop_latency, sampling_mode sampling, const cache_config& cache,
+                      cycle_count hop_latency, const texture_options& texture, const cache_config& cache,
                       std::vector<scene_object> objects, std::vector<mapped_texture> bump_maps,
                       std::vector<mapped_texture> color_maps);
 
@@ -50,11 +50,12 @@ private:
 
     cycle_count hop_latency_;
     sampling_mode sampling_;
+    bool twist_correction_;
     std::vector<scene_object> objects_;
     std::vector<mapped_texture> bump_maps_, color_maps_;
     texel_stream bump_, color_;
     uint8_t texels_[4][8] = {};
-    uint64_t bump_samples_ = 0, color_samples_ = 0;
+    uint64_t bump_samples_ = 0, color_samples_ = 0, twist_adds_ = 0;
 };
 
 }  // namespace bumpsim

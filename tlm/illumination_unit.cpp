@@ -8,21 +8,20 @@
 namespace bumpsim {
 
 illumination_unit::illumination_unit(sc_core::sc_module_name name, const clock_domain& clock,
-                                     const unit_timing& timing, const std::string& algorithm,
-                                     const numeric_config& numeric, const phong_params& phong,
-                                     const illumination_options& options, int frame_width)
+                                     const unit_timing& timing, const scene_data& scene,
+                                     const shading_options& shading)
     : pipeline_unit(name, clock, timing),
       mem("mem"),
-      illumination_(make_illumination(algorithm, numeric, phong, options)),
-      specular_(specular_enabled(phong)),
-      frame_width_(frame_width) {}
+      illumination_(scene, shading),
+      frame_width_(scene.width) {}
 
 uint64_t illumination_unit::work_items(const fragment_batch& batch) const {
     return batch.fragments.size();
 }
 
 cycle_count illumination_unit::process(fragment_batch& batch, const stage_slot&) {
-    for (fragment& f : batch.fragments) illuminate_fragment(*illumination_, f, specular_);
+    for (fragment& f : batch.fragments) illuminate_fragment(illumination_.for_object(f.object), f);
+    if (tap) tap->shaded(batch);  // fragment tap (tlm/fragment_tap.h)
     return 0;
 }
 

@@ -4,6 +4,8 @@
 #pragma once
 
 #include "model/illumination.h"
+#include "model/shading.h"
+#include "tlm/fragment_tap.h"
 #include "tlm/memory.h"
 #include "tlm/pipeline_unit.h"
 
@@ -20,22 +22,23 @@ public:
     tlm_utils::simple_initiator_socket<illumination_unit> mem;  // framebuffer
 
     illumination_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
-                      const std::string& algorithm, const numeric_config& numeric,
-                      const phong_params& phong, const illumination_options& options,
-                      int frame_width);
+                      const scene_data& scene, const shading_options& shading);
 
-    const illumination_algorithm& algorithm() const { return *illumination_; }
+    const illumination_bank& algorithms() const { return illumination_; }
     // The cycle the last pixel write completed.
     cycle_count last_write() const { return last_write_; }
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+
+    // Fragment tap (bumpsim run --fragments-csv, tlm/fragment_tap.h): sees every shaded batch;
+    // null = off.
+    fragment_tap* tap = nullptr;
 
 private:
     uint64_t work_items(const fragment_batch& batch) const override;
     cycle_count process(fragment_batch& batch, const stage_slot& slot) override;
     cycle_count deliver(tlm::tlm_generic_payload& payload, fragment_batch& batch, cycle_count leave) override;
 
-    std::unique_ptr<illumination_algorithm> illumination_;
-    bool specular_;
+    illumination_bank illumination_;
     int frame_width_;
     memory_port port_;
     std::vector<uint8_t> run_;

@@ -38,7 +38,11 @@ void memory::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
         p.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
         return;
     }
-    delay = clock_.delay_until(channel_.access(clock_.at(delay), length));
+    const cycle_count issued = clock_.at(delay);
+    const cycle_count complete = channel_.access(issued, length);
+    delay = clock_.delay_until(complete);
+    if (tap_)  // trace tap (docs/traces.md)
+        tap_->on_memory({tap_id_, p.is_write(), length, address, issued, complete});
     p.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 

@@ -5,6 +5,7 @@
 
 #include "tlm/statistics.h"
 #include "tlm/timing.h"
+#include "tlm/trace_tap.h"
 
 #include <systemc>
 #include <tlm>
@@ -38,6 +39,11 @@ public:
     uint64_t bytes_written() const { return bytes_written_; }
     uint64_t reads() const { return reads_; }
     uint64_t writes() const { return writes_; }
+    // Report every request to `tap` (nullptr: none) as memory `id`; before sc_start() (docs/traces.md).
+    void trace_to(trace_tap* tap, trace_memory id) {
+        tap_ = tap;
+        tap_id_ = id;
+    }
 
 private:
     void b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay);
@@ -46,6 +52,8 @@ private:
     memory_channel channel_;
     std::vector<uint8_t> data_;
     uint64_t bytes_read_ = 0, bytes_written_ = 0, reads_ = 0, writes_ = 0;
+    trace_tap* tap_ = nullptr;
+    trace_memory tap_id_ = trace_memory::bvf;
 };
 
 // One reusable generic payload for an initiator's memory accesses (no allocation per access).

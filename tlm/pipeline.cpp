@@ -5,6 +5,7 @@
 #include <tlm>
 
 #include <algorithm>
+#include <utility>
 
 namespace bumpsim {
 
@@ -13,11 +14,6 @@ namespace {
 constexpr uint64_t map_alignment = 4096;  // bytes: maps start on their own pages
 
 uint64_t align_up(uint64_t x, uint64_t a) { return (x + a - 1) / a * a; }
-
-raster_options with_specular(raster_options o, const scene_data& scene) {
-    o.interpolate_h = specular_enabled(scene.phong);
-    return o;
-}
 
 // Place encoded maps one after the other in one memory image.
 void place(std::vector<encoded_texture> maps, std::vector<uint8_t>& image, std::vector<mapped_texture>& placed) {
@@ -44,7 +40,8 @@ pipeline::memory_images pipeline::lay_out(const scene_data& scene, const texture
     return m;
 }
 
-pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const pipeline_config& config)
+pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const pipeline_config& config,
+                   std::unique_ptr<fragment_source> source)
     : sc_module(name),
       clock_(config.clock_mhz),
       images_(lay_out(scene, config.frame.texture)),
@@ -54,14 +51,12 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
                   static_cast<byte_count>(scene.width) * scene.height * 4),
       depth_buffer("depth_buffer", clock_, config.depth_buffer,
                    static_cast<byte_count>(scene.width) * scene.height * depth_word_bytes, 0xff),
-      raster("raster", clock_, config.raster, config.hop_latency, scene,
-             with_specular(config.frame.raster, scene)),
-      bvf("bvf", clock_, config.bvf, config.hop_latency, config.frame.texture.sampling, config.cache,
+      raster("raster", clock_, config.raster, config.hop_latency, scene, config.frame.raster, std::move(source)),
+      bvf("bvf", clock_, config.bvf, config.hop_latency, config.frame.texture, config.cache,
           scene.objects, images_.bump_maps, images_.color_maps),
       vru("vru", clock_, config.vru, config.hop_latency, config.frame.shading.rotation,
-          config.frame.shading.numeric, specular_enabled(scene.phong)),
-      iu("iu", clock_, config.iu, config.frame.shading.illumination, config.frame.shading.numeric,
-         scene.phong, config.frame.shading.illumination_extras, scene.width),
+          config.frame.shading.numeric),
+      iu("iu", clock_, config.iu, scene, config.frame.shading),
       width_(scene.width),
       height_(scene.height) {
     bvf_memory.contents() = std::move(images_.bvf);
@@ -87,8 +82,19 @@ std::array<uint64_t, table_count> pipeline::table_accesses() const {
 
 op_counts pipeline::ops() const {
     op_counts o = vru.algorithm().counts();
-    o += iu.algorithm().counts();
+    o += iu.algorithms().counts();
     return o;
+}
+
+void pipeline::attach(trace_tap* tap) {
+    raster.trace_to(tap);
+    bvf.trace_to(tap, trace_unit::bvf);
+    vru.trace_to(tap, trace_unit::vru);
+    iu.trace_to(tap, trace_unit::iu);
+    bvf_memory.trace_to(tap, trace_memory::bvf);
+    texture_memory.trace_to(tap, trace_memory::texture);
+    framebuffer.trace_to(tap, trace_memory::framebuffer);
+    depth_buffer.trace_to(tap, trace_memory::depth);
 }
 
 void simulate() { sc_core::sc_start(); }

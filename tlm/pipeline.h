@@ -29,13 +29,18 @@ namespace bumpsim {
 
 class pipeline : public sc_core::sc_module {
 public:
-    pipeline(sc_core::sc_module_name name, const scene_data& scene, const pipeline_config& config);
+    // `source`: where the rasterizer's fragments come from (model/fragment_source.h); null =
+    // rasterize `scene`. A recorded stream (`bumpsim replay`) must match the scene and the
+    // configuration's frame size and block shape; `scene` still supplies the maps and materials.
+    pipeline(sc_core::sc_module_name name, const scene_data& scene, const pipeline_config& config,
+             std::unique_ptr<fragment_source> source = nullptr);
 
     bool finished() const { return raster.finished(); }
     cycle_count frame_cycles() const { return raster.frame_end(); }
     // The framebuffer's contents (RGBA8, row-major).
     const std::vector<uint8_t>& image() const { return framebuffer.contents(); }
     int width() const { return width_; }
+    const clock_domain& clock() const { return clock_; }
     int height() const { return height_; }
 
     stat_group& stats() { return stats_; }
@@ -43,6 +48,9 @@ public:
     // Table accesses of both units, per table.
     std::array<uint64_t, table_count> table_accesses() const;
     op_counts ops() const;
+    // Report every batch and memory request to `tap` (nullptr: none); before simulate()
+    // (tlm/trace_tap.h, docs/traces.md).
+    void attach(trace_tap* tap);
 
 private:
     // The maps laid out in the BVF and texture memories.

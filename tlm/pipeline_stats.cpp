@@ -7,7 +7,7 @@ namespace bumpsim {
 
 void pipeline::register_stats(const pipeline_config& config) {
     const auto cycles = [this] { return frame_cycles(); };
-    const raster_counts* rc = &raster.core().counts();
+    const raster_counts* rc = &raster.counts();
     const double mhz = config.clock_mhz;
 
     stat_group& frame = stats_.group("frame");
@@ -35,8 +35,10 @@ void pipeline::register_stats(const pipeline_config& config) {
     frag.add_counter("depth_updates", &rc->depth_updates, "fragments", "depth tests passed");
     frag.add_counter("depth_clipped", &rc->depth_clipped, "fragments",
                      "covered samples outside the depth range [0, 1] (not tested)");
-    frag.add_counter("h_interpolated", &rc->h_interpolations, "fragments",
-                     "fragments whose half vector was interpolated (0 when ks = 0)");
+    frag.add_counter("l_interpolated", &rc->l_interpolations, "vectors",
+                     "light vectors interpolated (lights x shaded fragments)");
+    frag.add_counter("h_interpolated", &rc->h_interpolations, "vectors",
+                     "half vectors interpolated (lights x shaded fragments of materials with ks != 0)");
     frag.add("bump_fetched", "fragments", "fragments whose N' was read from a bump map",
              [this] { return stat_value::of(bvf.bump_samples()); });
 
@@ -66,7 +68,7 @@ void pipeline::register_stats(const pipeline_config& config) {
     };
     add_ops(ops_group, [this] { return ops(); }, "VRU and IU");
     add_ops(ops_group.group("vru"), [this] { return vru.algorithm().counts(); }, "vector rotation unit");
-    add_ops(ops_group.group("iu"), [this] { return iu.algorithm().counts(); }, "illumination unit");
+    add_ops(ops_group.group("iu"), [this] { return iu.algorithms().counts(); }, "illumination unit");
 
     stat_group& mem = stats_.group("memory");
     bvf_memory.register_stats(mem.group("bvf"), cycles);

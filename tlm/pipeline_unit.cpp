@@ -13,11 +13,15 @@ pipeline_unit::pipeline_unit(sc_core::sc_module_name name, const clock_domain& c
 void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay) {
     fragment_batch& batch = batch_of(payload);
     const cycle_count arrival = clock_.at(delay);
-    const stage_slot slot = stage_.occupy(arrival, work_items(batch));
+    const uint64_t items = work_items(batch);
+    const stage_slot slot = stage_.occupy(arrival, items);
     const cycle_count ready = process(batch, slot);
     const cycle_count leave = std::max(slot.finish, ready) + stage_.timing().latency;
     ++batches_;
     fragments_ += batch.fragments.size();
+    if (tap_)  // trace tap (docs/traces.md)
+        tap_->on_batch({tap_id_, batch.block, static_cast<uint32_t>(batch.fragments.size()), items, arrival,
+                        slot.start_ticks / stage_.timing().lanes, stage_.next_free(), slot.finish, ready, leave});
     const cycle_count done = deliver(payload, batch, leave);
     delay = clock_.delay_until(done);
     payload.set_response_status(tlm::TLM_OK_RESPONSE);

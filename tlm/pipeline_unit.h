@@ -13,6 +13,7 @@
 #include "tlm/fragment_batch.h"
 #include "tlm/statistics.h"
 #include "tlm/timing.h"
+#include "tlm/trace_tap.h"
 
 #include <systemc>
 #include <tlm>
@@ -33,6 +34,11 @@ public:
     // busy_cycles, utilization, batches, fragments, items (under the unit's group)
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles,
                         const std::string& item_unit) const;
+    // Report every batch to `tap` (nullptr: none) as unit `id`; before sc_start() (docs/traces.md).
+    void trace_to(trace_tap* tap, trace_unit id) {
+        tap_ = tap;
+        tap_id_ = id;
+    }
 
 protected:
     pipeline_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing);
@@ -50,6 +56,8 @@ protected:
 private:
     void b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
     uint64_t batches_ = 0, fragments_ = 0;
+    trace_tap* tap_ = nullptr;
+    trace_unit tap_id_ = trace_unit::bvf;
 };
 
 // Send a batch through an initiator socket at cycle `at`; returns the cycle it completes.

@@ -3,18 +3,20 @@
 #include "tlm/pipeline_unit.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace bumpsim {
 
 rasterizer::rasterizer(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
-                       cycle_count hop_latency, const scene_data& scene, const raster_options& options)
+                       cycle_count hop_latency, const scene_data& scene, const raster_options& options,
+                       std::unique_ptr<fragment_source> source)
     : sc_module(name),
       out("out"),
       depth("depth"),
       clock_(clock),
       hop_latency_(hop_latency),
       frame_width_(scene.width),
-      core_(scene, options),
+      source_(source ? std::move(source) : std::make_unique<raster_core_source>(scene, options)),
       stage_(timing),
       pool_(static_cast<size_t>(options.block_width) * options.block_height) {
     block_depth_.resize(static_cast<size_t>(options.block_width) * options.block_height);
@@ -35,9 +37,9 @@ cycle_count rasterizer::transfer_depth(const raster_block& b, bool write, cycle_
 
 void rasterizer::run() {
     quantum_keeper_.reset();
-    for (int b = 0; b < core_.block_count(); ++b) {
-        if (!core_.block_has_triangles(b)) continue;
-        const raster_block blk = core_.block(b);
+    int b = 0;
+    raster_block blk;
+    while (source_->next_block(b, blk)) {
         const cycle_count t = stage_.next_free();
         const cycle_count depth_ready = transfer_depth(blk, false, t);
 
@@ -45,11 +47,15 @@ void rasterizer::run() {
         fragment_batch& batch = batch_of(payload);
         batch.block = b;
         batch.region = blk;
-        const block_result r = core_.process_block(b, block_depth_.data(), batch.fragments);
+        const block_result r = source_->process_block(b, block_depth_.data(), batch.fragments);
         const stage_slot slot = stage_.occupy(t, r.depth_tests);
         if (r.depth_updates) frame_end_ = std::max(frame_end_, transfer_depth(blk, true, slot.finish));
 
         const cycle_count leave = std::max(slot.finish, depth_ready) + stage_.timing().latency;
+        if (tap_)  // trace tap (docs/traces.md)
+            tap_->on_batch({trace_unit::rasterizer, b, static_cast<uint32_t>(batch.fragments.size()),
+                            r.depth_tests, t, slot.start_ticks / stage_.timing().lanes, stage_.next_free(),
+                            slot.finish, depth_ready, leave});
         if (!batch.fragments.empty()) {
             frame_end_ = std::max(frame_end_, send_batch(out, clock_, payload, leave + hop_latency_));
             ++batches_;

@@ -1,7 +1,9 @@
 // Rasterizer: the initiator of the pipeline. Walks the screen block by block (the batch shape),
 // reads the block's depth words from the depth buffer memory, runs the rasterizer core (depth
 // test of every binned triangle, then the visible fragments, model/raster.h), writes the depth
-// words back and sends the visible fragments down `out` as one batch.
+// words back and sends the visible fragments down `out` as one batch. The fragments come from a
+// fragment_source (model/fragment_source.h): the raster core by default, or a recorded stream
+// (`bumpsim replay`), with the same timing either way.
 //
 // Loosely timed with temporal decoupling: local time advances with the stage's own next-free
 // time (depth tests x interval / lanes per block) and is synchronised only when the quantum is
@@ -9,17 +11,20 @@
 // overlaps the tests (prefetch); the batch leaves when both are done, plus the latency.
 #pragma once
 
+#include "model/fragment_source.h"
 #include "model/raster.h"
 #include "tlm/fragment_batch.h"
 #include "tlm/memory.h"
 #include "tlm/statistics.h"
 #include "tlm/timing.h"
+#include "tlm/trace_tap.h"
 
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 
+#include <memory>
 #include <vector>
 
 namespace bumpsim {
@@ -32,16 +37,23 @@ public:
     tlm_utils::simple_initiator_socket<rasterizer> depth;  // depth buffer memory
 
     SC_HAS_PROCESS(rasterizer);
+    // `source` null: rasterize `scene` with `options` (raster_core_source). Otherwise the
+    // fragments come from `source`, which must have been made for the same frame size and
+    // block shape (options.block_width x block_height).
     rasterizer(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
-               cycle_count hop_latency, const scene_data& scene, const raster_options& options);
+               cycle_count hop_latency, const scene_data& scene, const raster_options& options,
+               std::unique_ptr<fragment_source> source = nullptr);
 
     bool finished() const { return finished_; }
     // The cycle the last batch, pixel and depth write of the frame completed.
     cycle_count frame_end() const { return frame_end_; }
-    const raster_core& core() const { return core_; }
+    // The frame's raster counts (final after the simulation).
+    const raster_counts& counts() const { return source_->counts(); }
     const pipeline_stage& stage() const { return stage_; }
     size_t payloads_allocated() const { return pool_.allocated(); }
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+    // Report every block to `tap` (nullptr: none); before sc_start() (docs/traces.md).
+    void trace_to(trace_tap* tap) { tap_ = tap; }
 
 private:
     void run();
@@ -50,7 +62,7 @@ private:
     const clock_domain& clock_;
     cycle_count hop_latency_;
     int frame_width_;
-    raster_core core_;
+    std::unique_ptr<fragment_source> source_;
     pipeline_stage stage_;
     batch_pool pool_;
     memory_port depth_port_;
@@ -59,6 +71,7 @@ private:
     bool finished_ = false;
     cycle_count frame_end_ = 0;
     uint64_t batches_ = 0, syncs_ = 0;
+    trace_tap* tap_ = nullptr;
 };
 
 }  // namespace bumpsim

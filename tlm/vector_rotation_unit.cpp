@@ -6,22 +6,24 @@ namespace bumpsim {
 
 vector_rotation_unit::vector_rotation_unit(sc_core::sc_module_name name, const clock_domain& clock,
                                            const unit_timing& timing, cycle_count hop_latency,
-                                           const std::string& algorithm, const numeric_config& numeric,
-                                           bool specular)
+                                           const std::string& algorithm, const numeric_config& numeric)
     : pipeline_unit(name, clock, timing),
       out("out"),
       hop_latency_(hop_latency),
-      rotation_(make_rotation(algorithm, numeric)),
-      specular_(specular) {}
+      rotation_(make_rotation(algorithm, numeric)) {}
 
 uint64_t vector_rotation_unit::work_items(const fragment_batch& batch) const {
-    return batch.fragments.size() * (specular_ ? 2 : 1);
+    uint64_t n = 0;
+    for (const fragment& f : batch.fragments) n += rotations_of(f);
+    return n;
 }
 
 cycle_count vector_rotation_unit::process(fragment_batch& batch, const stage_slot&) {
-    for (fragment& f : batch.fragments) rotate_fragment(*rotation_, f, specular_);
-    light_rotations_ += batch.fragments.size();
-    if (specular_) half_rotations_ += batch.fragments.size();
+    for (fragment& f : batch.fragments) {
+        rotate_fragment(*rotation_, f);
+        light_rotations_ += f.light_count;
+        if (f.specular) half_rotations_ += f.light_count;
+    }
     return 0;
 }
 
@@ -32,9 +34,9 @@ cycle_count vector_rotation_unit::deliver(tlm::tlm_generic_payload& payload, fra
 
 void vector_rotation_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
     pipeline_unit::register_stats(g, frame_cycles, "rotations");
-    g.add_counter("light_rotations", &light_rotations_, "rotations", "L vectors rotated");
+    g.add_counter("light_rotations", &light_rotations_, "rotations", "L vectors rotated (lights x fragments)");
     g.add_counter("half_rotations", &half_rotations_, "rotations",
-                  "H vectors rotated (0 when the specular term is off, ks = 0)");
+                  "H vectors rotated (none for materials without a specular term, ks = 0)");
 }
 
 }  // namespace bumpsim

@@ -1,4 +1,5 @@
-// Vector rotation unit (VRU): rotates L, and H unless the specular term is off, into the
+// Vector rotation unit (VRU): rotates every light's L, and H unless the object's material has no
+// specular term, into the
 // reference space of each fragment's interpolated normal, with the configured algorithm and
 // its ROM tables (model/rotation.h). Its work items are rotations: a lane does one vector.
 #pragma once
@@ -19,7 +20,7 @@ public:
 
     vector_rotation_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
                          cycle_count hop_latency, const std::string& algorithm,
-                         const numeric_config& numeric, bool specular);
+                         const numeric_config& numeric);
 
     const rotation_algorithm& algorithm() const { return *rotation_; }
     uint64_t light_rotations() const { return light_rotations_; }
@@ -33,7 +34,6 @@ private:
 
     cycle_count hop_latency_;
     std::unique_ptr<rotation_algorithm> rotation_;
-    bool specular_;
     uint64_t light_rotations_ = 0, half_rotations_ = 0;
 };
 

@@ -263,6 +263,43 @@ eval_small)
   [ "$(grep -c '"p99"' e.json)" -eq 28 ] || fail "JSON rows: $(grep -c '"p99"' e.json)"
   grep -q "bumpsim eval --samples 2000 --seed 7" out.txt || fail "command not stated"
   ;;
+run_scene_file)  # docs/scenes.md: a scene file's camera gives the frame size
+  cat > scene.toml <<'SCENE'
+[camera]
+position = [0.0, 1.0, 4.0]
+width = 40
+height = 30
+[[light]]
+type = "directional"
+direction = [0.2, 0.6, 0.8]
+[[light]]
+type = "point"
+position = [1.0, 2.0, 2.0]
+[[material]]
+name = "bumpy"
+bump_map = { procedural = "grid", size = 32, cells = 4 }
+[[object]]
+type = "sphere"
+material = "bumpy"
+segments = 16
+rings = 8
+SCENE
+  "$bumpsim" run --scene scene.toml --out out > out.txt 2>err.txt || fail "run failed: $(cat err.txt)"
+  [ -f out/report.json ] && [ -f out/frame.png ] || fail "no report.json or frame.png"
+  size=$(od -An -tu1 -j16 -N8 out/frame.png | awk '{ print $3 * 256 + $4 "x" $7 * 256 + $8 }')
+  [ "$size" = 40x30 ] || fail "frame is $size, expected the scene's 40x30"
+  grep -q "scene scene.toml, 40 x 30" out.txt || fail "summary: $(head -1 out.txt)"
+  "$bumpsim" run --scene scene.toml --set frame.width=24 --out out2 > /dev/null 2>&1 || fail "run --set failed"
+  size=$(od -An -tu1 -j16 -N8 out2/frame.png | awk '{ print $3 * 256 + $4 "x" $7 * 256 + $8 }')
+  [ "$size" = 24x30 ] || fail "frame is $size, expected frame.width=24 with the scene's height 30"
+  ;;
+run_bad_scene_file)
+  printf '[[light]]\ntype = "directional"\ndirection = [0, 0, 1]\n[[object]]\ntype = "plane"\nuv_repat = 2\n' > bad.toml
+  expect_user_error out "bad.toml:6:1: object[1].uv_repat: unknown key" -- run --scene bad.toml --out out
+  printf '[[light]]\ntype = "directional"\ndirection = [0, 0, 1]\n[[material]]\nname = "m"\nbump_map = "gone.png"\n[[object]]\ntype = "plane"\nmaterial = "m"\n' > missing.toml
+  expect_user_error out "missing.toml:6: material 'm' bump_map" "gone.png" -- run --scene missing.toml --out out
+  expect_user_error out "--scene nowhere.toml: neither a built-in scene" "fig11a" -- run --scene nowhere.toml --out out
+  ;;
 *)
   fail "unknown test"
   ;;

@@ -25,3 +25,16 @@ add_executable(test_scene
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_scene PRIVATE bumpsim_test_support bumpsim_scene PkgConfig::OIIO Catch2::Catch2)
 catch_discover_tests(test_scene TEST_PREFIX "scene/" PROPERTIES TIMEOUT 60)
+
+# test_scene_file: scene files and the built-in scenes (testbench/scene_file.h, scene_builder.h;
+# bumpsim_run, hence SystemC's sc_main stub).
+add_executable(test_scene_file
+  main.cpp
+  scene_test_support.cpp
+  test_scene_file.cpp
+  ${PROJECT_SOURCE_DIR}/testbench/sc_main_stub.cpp
+)
+target_include_directories(test_scene_file PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_scene_file PRIVATE bumpsim_test_support bumpsim_run Catch2::Catch2)
+target_compile_definitions(test_scene_file PRIVATE SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+catch_discover_tests(test_scene_file TEST_PREFIX "scene_file/" PROPERTIES TIMEOUT 60)

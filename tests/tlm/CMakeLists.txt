@@ -6,6 +6,7 @@ add_executable(bumpsim_tlm_tests
   test_scenes.cpp
   test_modules.cpp
   test_frames.cpp
+  test_twist.cpp        # E7 twist: interpolation and the BVF correction
   test_run_command.cpp  # bumpsim run / config --dump as child processes
 )
 target_include_directories(bumpsim_tlm_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -13,3 +14,8 @@ target_link_libraries(bumpsim_tlm_tests PRIVATE bumpsim_tlm bumpsim_run Catch2::
 target_compile_definitions(bumpsim_tlm_tests PRIVATE BUMPSIM_EXE="$<TARGET_FILE:bumpsim>")
 add_dependencies(bumpsim_tlm_tests bumpsim)
 catch_discover_tests(bumpsim_tlm_tests TEST_PREFIX "tlm/" PROPERTIES TIMEOUT 120)
+# Traces: --vcd, --perfetto, --stl end to end, and the tap in process (docs/traces.md).
+target_sources(bumpsim_tlm_tests PRIVATE test_traces.cpp)
+target_link_libraries(bumpsim_tlm_tests PRIVATE bumpsim_test_support)
+# Fragment CSV, fragment records and bumpsim replay (docs/replay.md).
+target_sources(bumpsim_tlm_tests PRIVATE test_replay.cpp)

@@ -84,7 +84,7 @@ TEST_CASE("table accesses are fragments x the algorithms' per-fragment counts", 
     const uint64_t fragments = 64 * 64;
     for (size_t i = 0; i < ps.size(); ++i) {
         INFO(ps[i]->name());
-        const op_counts one = per_fragment(configs[i].frame.shading, quad.phong);
+        const op_counts one = per_fragment(configs[i].frame.shading, quad.objects[0].phong);
         const op_counts all = ps[i]->ops();
         CHECK(stat(*ps[i], "ops.table_accesses") == fragments * one.table_accesses());
         CHECK(stat(*ps[i], "ops.multiplies") == fragments * one.multiplies);
@@ -202,6 +202,15 @@ TEST_CASE("the SystemC frame equals the plain loop's bit for bit", "[frame][imag
     c.frame.shading.rotation = "cartesian";
     c.frame.shading.illumination = "cartesian";
     cases.push_back({occluded, c});
+    scene_data two_lights = test::full_screen_quad({64, 64, true, true, 0.3, 2});
+    test::add_occluder(two_lights);
+    two_lights.objects[1].phong.ks = 0.0;  // a matte occluder: a second material
+    cases.push_back({two_lights, test::small_config()});
+    c = test::small_config();
+    c.frame.texture.twist_correction = false;
+    c.frame.shading.rotation = "reference";
+    c.frame.shading.illumination = "reference";
+    cases.push_back({two_lights, c});
     std::vector<std::unique_ptr<pipeline>> ps;
     for (size_t i = 0; i < cases.size(); ++i)
         ps.push_back(make("case" + std::to_string(i), cases[i].first, cases[i].second));
@@ -235,6 +244,47 @@ TEST_CASE("ks = 0: no half vector interpolated or rotated no specular table read
     CHECK(stat(*p, "fragments.h_interpolated") == 0);
     CHECK(stat(*p, "ops.vru.table_accesses") == f * 9);   // L only
     CHECK(stat(*p, "ops.iu.table_accesses") == f * 4);    // 3 cosines + diffuse
+}
+
+TEST_CASE("two lights: each light's L and H rotated and shaded, ambient once, materials per object",
+          "[frame][lights]") {
+    const scene_data one = test::full_screen_quad({64, 64, true, false, 0.3, 1});
+    const scene_data two = test::full_screen_quad({64, 64, true, false, 0.3, 2});
+    scene_data mixed = two;  // the occluder (left half) is matte: no H there
+    test::add_occluder(mixed);
+    mixed.objects[1].phong.ks = 0.0;
+    auto p1 = make("one", one, test::small_config()), p2 = make("two", two, test::small_config()),
+         pm = make("mixed", mixed, test::small_config());
+    simulate();
+    const uint64_t f = 64 * 64, half = 32 * 64;
+    CHECK(stat(*p2, "units.vru.light_rotations") == 2 * f);
+    CHECK(stat(*p2, "units.vru.half_rotations") == 2 * f);
+    CHECK(stat(*p2, "units.vru.items") == 4 * f);
+    CHECK(stat(*p2, "fragments.l_interpolated") == 2 * f);
+    CHECK(stat(*p2, "fragments.h_interpolated") == 2 * f);
+    CHECK(stat(*p2, "ops.vru.table_accesses") == 2 * stat(*p1, "ops.vru.table_accesses"));
+    CHECK(stat(*p2, "ops.iu.table_accesses") == 2 * stat(*p1, "ops.iu.table_accesses"));
+    // light 2 adds its intensity less the ambient term: two adders per fragment
+    CHECK(stat(*p2, "ops.iu.adds") == 2 * stat(*p1, "ops.iu.adds") + 2 * f);
+    // the VRU is the bottleneck at 12 cycles per rotation, 2 lanes: twice the rotations, about
+    // twice the cycles
+    CHECK(static_cast<double>(p2->frame_cycles()) / p1->frame_cycles() == Approx(2.0).epsilon(0.05));
+
+    // per object: the matte occluder's fragments need no H
+    CHECK(stat(*pm, "units.vru.light_rotations") == 2 * f);
+    CHECK(stat(*pm, "units.vru.half_rotations") == 2 * (f - half));
+    CHECK(stat(*pm, "tables.specular.accesses") == 2 * (f - half));
+    CHECK(pm->iu.algorithms().materials() == 2);
+
+    // ambient once: where neither light reaches (an intensity of ka Ia only), the two-light
+    // image is no brighter than the one-light image's darkest pixels would allow
+    const phong_params& ph = two.objects[0].phong;
+    auto il = make_illumination("paper", numeric_config{}, ph);
+    const polar away{0.0, pi};  // a light straight below the surface
+    const double dark1 = il->shade(away, nullptr, polar{}).intensity;
+    const double dark2 = il->accumulate_light(dark1, il->shade(away, nullptr, polar{}).intensity);
+    CHECK(dark2 == Approx(dark1).margin(1e-3));
+    CHECK(dark1 == Approx(ph.ambient_intensity * ph.ka).margin(2e-3));
 }
 
 TEST_CASE("an object without a bump map reads no BVF bytes", "[frame][skip]") {

@@ -23,7 +23,7 @@ const clock_domain clock200(200.0);  // 5 ns per cycle
 cycle_count cycles_of(const sc_time& t) { return t.value() / clock200.period().value(); }
 
 // n fragments with varied vectors, object 0.
-void fill_batch(fragment_batch& b, int n) {
+void fill_batch(fragment_batch& b, int n, bool specular = true) {
     b.fragments.clear();
     for (int i = 0; i < n; ++i) {
         fragment f;
@@ -32,10 +32,11 @@ void fill_batch(fragment_batch& b, int n) {
         f.u = (i + 0.5) / 16.0;
         f.v = 0.3;
         f.n = {0.1 * i, 0.4 + 0.02 * i};
-        f.l = {1.0 + 0.05 * i, 0.7};
-        f.h = {0.8, 0.3 + 0.01 * i};
-        f.l_ref = {0.2 * i, 0.5};
-        f.h_ref = {0.1, 0.2};
+        f.specular = specular;
+        f.l[0] = {1.0 + 0.05 * i, 0.7};
+        f.h[0] = {0.8, 0.3 + 0.01 * i};
+        f.l_ref[0] = {0.2 * i, 0.5};
+        f.h_ref[0] = {0.1, 0.2};
         b.fragments.push_back(f);
     }
 }
@@ -95,20 +96,21 @@ namespace {
 
 // One VRU between a harness and a sink (several of them can share one simulation).
 struct vru_rig {
+    bool specular_;
     test::harness h;
     test::batch_sink sink;
     vector_rotation_unit vru;
     sc_time returned;
     vru_rig(const char* name, bool specular, const unit_timing& timing)
-        : h((std::string(name) + "_h").c_str()),
+        : specular_(specular), h((std::string(name) + "_h").c_str()),
           sink((std::string(name) + "_sink").c_str()),
-          vru(name, clock200, timing, 2, "paper", numeric_config{}, specular) {
+          vru(name, clock200, timing, 2, "paper", numeric_config{}) {
         h.out.bind(vru.in);
         vru.out.bind(sink.in);
         h.body = [this](test::harness& self) {
             batch_pool pool;
             tlm::tlm_generic_payload& p = pool.acquire();
-            fill_batch(batch_of(p), 10);
+            fill_batch(batch_of(p), 10, specular_);
             returned = self.send(p, clock200.duration(100));
             p.release();
         };
@@ -138,9 +140,9 @@ TEST_CASE("vru: delay = items x interval / lanes + latency + hop: counts rotatio
         // what it computed is what the algorithm computes
         auto reference = make_rotation("paper", numeric_config{});
         const fragment& f = r->sink.fragments[4];
-        const polar l_ref = reference->rotate(f.l, f.n);
-        CHECK(f.l_ref.phi == l_ref.phi);
-        CHECK(f.l_ref.theta == l_ref.theta);
+        const polar l_ref = reference->rotate(f.l[0], f.n);
+        CHECK(f.l_ref[0].phi == l_ref.phi);
+        CHECK(f.l_ref[0].theta == l_ref.theta);
     }
 }
 
@@ -148,8 +150,11 @@ TEST_CASE("iu: delay = fragments x interval / lanes + latency + the framebuffer 
     test::harness h("h");
     memory fb("fb", clock200, {10, 8}, 64 * 64 * 4);
     const unit_timing timing{8, 2, 1};
-    phong_params phong;
-    illumination_unit iu("iu", clock200, timing, "paper", numeric_config{}, phong, {}, 64);
+    scene_data scene;
+    scene.width = 64;
+    scene.objects.resize(1);
+    const phong_params phong = scene.objects[0].phong;
+    illumination_unit iu("iu", clock200, timing, scene, shading_options{});
     h.out.bind(iu.in);
     iu.mem.bind(fb.in);
     sc_time returned;
@@ -167,13 +172,13 @@ TEST_CASE("iu: delay = fragments x interval / lanes + latency + the framebuffer 
     CHECK(fb.writes() == 1);
     CHECK(iu.fragments() == 6);
     // 6 cos + diffuse + specular per shade with H (NOTES.md, section 5.2)
-    CHECK(iu.algorithm().counts().table_accesses() == 6 * 8);
+    CHECK(iu.algorithms().counts().table_accesses() == 6 * 8);
     const uint8_t* px = &fb.contents()[(3 * 64 + 2) * 4];
     auto reference = make_illumination("paper", numeric_config{}, phong);
     fragment f;
-    f.l_ref = {0.4, 0.5};
-    f.h_ref = {0.1, 0.2};
-    const shade_result r = reference->shade(f.l_ref, &f.h_ref, polar{});
+    f.l_ref[0] = {0.4, 0.5};
+    f.h_ref[0] = {0.1, 0.2};
+    const shade_result r = reference->shade(f.l_ref[0], &f.h_ref[0], polar{});
     CHECK(int(px[0]) == to_8bit(r.intensity));
 }
 
@@ -203,7 +208,7 @@ struct bvf_rig {
           map(encode_normal_map(scene.bump_maps[0], topt)),
           mem((name + "_mem").c_str(), clock200, {20, 4}, 4096),
           tex((name + "_tex").c_str(), clock200, {20, 4}, 4096),
-          bvf(name.c_str(), clock200, {2, 1, 1}, 1, topt.sampling, cache_config{}, objects(scene),
+          bvf(name.c_str(), clock200, {2, 1, 1}, 1, topt, cache_config{}, objects(scene),
               {mapped(map)}, {}) {
         std::copy(map.bytes.begin(), map.bytes.end(), mem.contents().begin());
         h.out.bind(bvf.in);

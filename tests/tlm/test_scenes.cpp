@@ -13,8 +13,10 @@ scene_vertex corner(double x, double y, double z, double u, double v, const glm:
     s.clip = {x, y, z, 1.0};
     s.uv = {u, v};
     s.normal = glm::normalize(n);
-    s.light = glm::normalize(glm::dvec3{0.3, -0.4, 0.85});
-    s.half = glm::normalize(s.light + glm::normalize(glm::dvec3{-0.2 * x, -0.2 * y, 1.0}));
+    s.light[0] = glm::normalize(glm::dvec3{0.3, -0.4, 0.85});
+    s.half[0] = glm::normalize(s.light[0] + glm::normalize(glm::dvec3{-0.2 * x, -0.2 * y, 1.0}));
+    s.light[1] = glm::normalize(glm::dvec3{-0.5, 0.2, 0.7});
+    s.half[1] = glm::normalize(s.light[1] + glm::normalize(glm::dvec3{-0.2 * x, -0.2 * y, 1.0}));
     return s;
 }
 
@@ -50,8 +52,9 @@ scene_data full_screen_quad(const quad_options& o) {
         s.color_maps.push_back(c);
         obj.color_texture = 0;
     }
+    obj.phong.ks = o.ks;
     s.objects.push_back(obj);
-    s.phong.ks = o.ks;
+    s.light_count = o.lights;
     return s;
 }
 
@@ -67,6 +70,7 @@ void add_occluder(scene_data& s) {
     scene_object occ;
     occ.name = "occluder";
     occ.color = {200, 180, 160, 255};
+    occ.phong = s.objects[0].phong;
     s.objects.push_back(occ);
 }
 

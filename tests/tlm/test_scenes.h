@@ -11,6 +11,7 @@ struct quad_options {
     bool bump_map = true;
     bool color_texture = false;
     double ks = 0.3;
+    int lights = 1;  // 1 or 2 directional lights
 };
 
 // A full-screen quad (two triangles exactly covering the viewport, w = 1, depth 0.5) with

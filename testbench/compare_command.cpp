@@ -1,0 +1,288 @@
+// `bumpsim compare`: one scene rendered by two configurations (presets or TOML files) in one
+// simulation, and the two frames compared through OpenImageIO: DIR/a.png, DIR/b.png, DIR/diff.png
+// (false colour), DIR/montage.png (a | b | diff), DIR/a_report.json, DIR/b_report.json and,
+// written last, DIR/compare.json (docs/compare.md).
+#include "testbench/atomic_file.h"
+#include "testbench/commands.h"
+#include "testbench/frame_run.h"
+#include "testbench/image_compare.h"
+#include "testbench/image_files.h"
+#include "testbench/pipeline_parameters.h"
+#include "testbench/presets.h"
+#include "testbench/scene_catalog.h"
+#include "testbench/user_error.h"
+#include "tlm/pipeline.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <variant>
+
+namespace bumpsim {
+
+namespace {
+
+struct compare_options {
+    std::string scene = "plane";
+    std::string a = "paper", b = "reference";
+    std::string out;
+    std::vector<std::string> sets;  // applied to both sides, after the preset or file
+    double diff_scale = 32.0;
+    bool list_presets = false, list_scenes = false;
+};
+
+// One side of the comparison, fully resolved and validated before any SystemC object exists.
+struct side {
+    std::string name;   // "a" or "b": the option, the module name, the file prefix
+    std::string spec;   // what the user gave: a preset name or a file
+    const preset* from_preset = nullptr;
+    parameters params;
+    pipeline_config config;
+    scene_data scene;
+
+    std::string label() const {
+        return from_preset ? spec : std::filesystem::path(spec).stem().string();
+    }
+};
+
+void resolve(side& s, const compare_options& o) {
+    declare_pipeline_parameters(s.params);
+    const std::string option = "--" + s.name;
+    s.from_preset = find_preset(s.spec);
+    if (s.from_preset) {
+        apply_preset(s.params, s.spec, option);
+    } else {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(s.spec, ec))
+            throw user_error(option + " " + s.spec + ": neither a preset (" + preset_names_text() +
+                             ") nor a configuration file");
+        s.params.load_file(s.spec);
+    }
+    for (const std::string& assignment : o.sets) s.params.set(assignment);
+    s.config = pipeline_config_from(s.params);
+    s.scene = resolve_scene(o.scene, s.params);
+}
+
+// The keys whose effective values differ, in presentation order.
+struct difference {
+    std::string key;
+    parameter_value a, b;
+};
+std::vector<difference> differences(const parameters& a, const parameters& b) {
+    std::vector<difference> d;
+    for (const parameter* p : a.ordered()) {
+        const parameter& q = b.get(p->key);
+        if (p->value != q.value) d.push_back({p->key, p->value, q.value});
+    }
+    return d;
+}
+
+// The temporal-decoupling quantum is one global value in SystemC (tlm_global_quantum): two
+// pipelines with different quanta run with the last one's. Results do not depend on it; only
+// units.rasterizer.quantum_syncs of side a does, which the warning says.
+void warn_about_quantum(const side& a, const side& b) {
+    const double qa = a.params.get_int("sim.quantum") / a.params.get_real("clock.mhz");
+    const double qb = b.params.get_int("sim.quantum") / b.params.get_real("clock.mhz");
+    if (qa != qb)
+        std::cerr << "bumpsim: warning: a and b have different quanta (sim.quantum / clock.mhz); SystemC keeps "
+                     "one, b's: a's units.rasterizer.quantum_syncs differs from a separate run (no other figure does)\n";
+}
+
+nlohmann::ordered_json json_of(const parameter_value& v) {
+    return std::visit([](const auto& x) { return nlohmann::ordered_json(x); }, v);
+}
+
+const char* const headline[] = {"frame.cycles",         "fragments.shaded", "throughput.fragments_per_cycle",
+                                "ops.multiplies",       "ops.adds",         "ops.table_accesses",
+                                "bandwidth.bytes_per_fragment"};
+
+std::string text_of(const stat_value& v) {
+    std::ostringstream s;
+    if (v.integral)
+        s << v.count;
+    else
+        s << std::setprecision(4) << v.real;
+    return s.str();
+}
+
+nlohmann::ordered_json side_json(const side& s, const pipeline& p) {
+    nlohmann::ordered_json j;
+    j["label"] = s.label();
+    if (s.from_preset) {
+        j["preset"] = s.spec;
+        j["description"] = s.from_preset->description;
+    } else {
+        j["file"] = s.spec;
+    }
+    j["image"] = s.name + ".png";
+    j["report"] = s.name + "_report.json";
+    for (const char* path : headline) {
+        const stat_value v = p.stats().value(path);
+        if (v.integral)
+            j[path] = v.count;
+        else
+            j[path] = v.real;
+    }
+    return j;
+}
+
+nlohmann::ordered_json compare_json(const compare_options& o, const side& a, const pipeline& pa, const side& b,
+                                    const pipeline& pb, const std::vector<difference>& diffs,
+                                    const image_comparison& c) {
+    nlohmann::ordered_json j;
+    j["scene"] = o.scene;
+    j["width"] = c.width;
+    j["height"] = c.height;
+    j["a"] = side_json(a, pa);
+    j["b"] = side_json(b, pb);
+    j["sets"] = o.sets;
+    nlohmann::ordered_json& d = j["configuration_differences"];
+    d = nlohmann::ordered_json::object();
+    for (const difference& k : diffs)
+        d[k.key] = {{"a", json_of(k.a)}, {"b", json_of(k.b)}};
+    // Identical images have an infinite PSNR: null, never inf (JSON has no infinity).
+    j["psnr_db"] = c.psnr_db ? nlohmann::ordered_json(*c.psnr_db) : nlohmann::ordered_json(nullptr);
+    j["rms_error"] = c.rms_error;
+    j["mean_error"] = c.mean_error;
+    j["max_error"] = c.max_error;
+    j["max_error_at"] = {{"x", c.max_x}, {"y", c.max_y}, {"channel", c.max_channel}};
+    j["pixels_differing"] = c.pixels_differing;
+    j["pixels"] = static_cast<uint64_t>(c.width) * c.height;
+    j["error_unit"] = "8-bit levels over R, G, B (OpenImageIO ImageBufAlgo::compare)";
+    j["difference_image"] = {{"file", "diff.png"}, {"full_scale_levels", o.diff_scale}};
+    j["montage"] = "montage.png";
+    return j;
+}
+
+void print_table(std::ostream& out, const compare_options& o, const side& a, const pipeline& pa, const side& b,
+                 const pipeline& pb, const std::vector<difference>& diffs, const image_comparison& c) {
+    out << "bumpsim compare: scene " << o.scene << ", " << c.width << " x " << c.height << "\n";
+    const auto what = [](const side& s) { return s.from_preset ? "preset " + s.spec : "file " + s.spec; };
+    out << "  a = " << what(a) << "\n  b = " << what(b) << "\n";
+    if (!o.sets.empty()) {
+        out << "  both:";
+        for (const std::string& s : o.sets) out << " --set " << s;
+        out << "\n";
+    }
+    size_t width = 0;
+    for (const char* path : headline) width = std::max(width, std::string(path).size());
+    for (const difference& d : diffs) width = std::max(width, d.key.size());
+    const auto row = [&](const std::string& k, const std::string& va, const std::string& vb) {
+        out << "  " << std::left << std::setw(static_cast<int>(width)) << k << "  " << std::right << std::setw(18)
+            << va << "  " << std::setw(18) << vb << "\n";
+    };
+    out << "\n";
+    row("", "a (" + a.label() + ")", "b (" + b.label() + ")");
+    out << "  configuration" << (diffs.empty() ? ": the same\n" : " (the keys that differ):\n");
+    for (const difference& d : diffs) row(d.key, toml_value_text(d.a), toml_value_text(d.b));
+    out << "  statistics:\n";
+    for (const char* path : headline) row(path, text_of(pa.stats().value(path)), text_of(pb.stats().value(path)));
+    out << "\n  image: " << summary(c);
+    if (!c.identical())
+        out << "; " << c.pixels_differing << " of " << static_cast<uint64_t>(c.width) * c.height
+            << " pixels differ";
+    out << "\n";
+}
+
+void list_presets(std::ostream& out) {
+    for (const preset& p : presets()) {
+        out << p.name << ": " << p.description << "\n   ";
+        for (const std::string& o : p.overrides) out << " " << o;
+        out << "\n";
+    }
+}
+
+int run_compare(const compare_options& o) {
+    if (o.list_presets || o.list_scenes) {
+        if (o.list_presets) list_presets(std::cout);
+        if (o.list_scenes)
+            for (const std::string& s : scene_names()) std::cout << s << "\n";
+        return 0;
+    }
+    if (o.out.empty()) throw user_error("compare: --out DIR is required");
+    // Everything the user can get wrong is checked before the first SystemC object.
+    side a, b;
+    a.name = "a";
+    a.spec = o.a;
+    b.name = "b";
+    b.spec = o.b;
+    resolve(a, o);
+    resolve(b, o);
+    if (a.scene.width != b.scene.width || a.scene.height != b.scene.height)
+        throw user_error("compare: a renders " + std::to_string(a.scene.width) + " x " +
+                         std::to_string(a.scene.height) + " pixels and b " + std::to_string(b.scene.width) + " x " +
+                         std::to_string(b.scene.height) + ": the frames must have the same size");
+    make_output_dir(o.out);
+    // compare.json marks a complete comparison: an old one must not vouch for new files.
+    std::error_code ec;
+    std::filesystem::remove(o.out + "/compare.json", ec);
+    warn_about_quantum(a, b);
+
+    // Both pipelines in one simulation: SystemC elaborates once per process, and each pipeline
+    // keeps its own time (tlm/pipeline.h).
+    using clock = std::chrono::steady_clock;
+    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    const auto t0 = clock::now();
+    auto pa = std::make_unique<pipeline>("a", a.scene, a.config);
+    const auto t1 = clock::now();
+    auto pb = std::make_unique<pipeline>("b", b.scene, b.config);
+    const auto t2 = clock::now();
+    simulate();
+    const auto t3 = clock::now();
+    if (!pa->finished() || !pb->finished())
+        throw std::logic_error("a pipeline stopped before the end of its frame");
+    const double simulation = std::chrono::duration<double>(t3 - t2).count();  // one sc_start for both
+    add_host_stats(*pa, std::chrono::duration<double>(t1 - t0).count(), simulation);
+    add_host_stats(*pb, std::chrono::duration<double>(t2 - t1).count(), simulation);
+
+    write_run_outputs(o.out, *pa, o.scene, a.params.effective_json(), "a.png", "a_report.json");
+    write_run_outputs(o.out, *pb, o.scene, b.params.effective_json(), "b.png", "b_report.json");
+    const image8 ia = rgb_image(*pa), ib = rgb_image(*pb);
+    const image_comparison c = compare_rgb8(ia, ib, "a", "b");
+    const image8 diff = difference_image(ia, ib, o.diff_scale);
+    write_image_file(o.out + "/diff.png", diff);
+    write_image_file(o.out + "/montage.png", montage(ia, ib, diff));
+    const std::vector<difference> diffs = differences(a.params, b.params);
+    atomic_output_file json(o.out + "/compare.json");
+    json.stream() << compare_json(o, a, *pa, b, *pb, diffs, c).dump(2) << "\n";
+    json.commit();
+
+    print_table(std::cout, o, a, *pa, b, *pb, diffs, c);
+    std::cout << "\nwrote " << o.out << "/{a.png, b.png, diff.png, montage.png, a_report.json, b_report.json, "
+              << "compare.json}\n";
+    return 0;
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, command_runner& run) {
+    auto o = std::make_shared<compare_options>();
+    CLI::App* cmd = app.add_subcommand(
+        "compare", "Render one scene with two configurations (presets or TOML files) in one simulation and "
+                   "compare the frames: DIR/a.png, b.png, diff.png, montage.png, a_report.json, "
+                   "b_report.json, compare.json (docs/compare.md).");
+    cmd->add_option("--scene", o->scene, "built-in scene name or scene file (docs/scenes.md)")
+        ->capture_default_str();
+    cmd->add_option("--a", o->a, "side a: a preset (--list-presets) or a TOML configuration file")
+        ->capture_default_str();
+    cmd->add_option("--b", o->b, "side b: a preset (--list-presets) or a TOML configuration file")
+        ->capture_default_str();
+    cmd->add_option("--out", o->out, "output directory (created when missing); required");
+    cmd->add_option("--set", o->sets, "override one parameter of both sides, after the preset or file (repeatable)")
+        ->type_name("KEY=VALUE")
+        ->allow_extra_args(false);
+    cmd->add_option("--diff-scale", o->diff_scale, "difference image: levels shown as full scale (yellow)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_flag("--list-presets", o->list_presets, "print the presets with their overrides and exit");
+    cmd->add_flag("--list-scenes", o->list_scenes, "print the built-in scene names, one per line, and exit");
+    cmd->callback([&run, o] { run = [o] { return run_compare(*o); }; });
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,48 @@
+// The per-fragment outputs of a rendering command (run, replay): `--fragments-csv FILE`
+// (with `--fragments-rect X0,Y0,X1,Y1`, testbench/fragment_csv.h) and `--record-fragments FILE`
+// (testbench/fragment_record.h). Everything is checked and the files' temporary copies opened
+// when the capture is made, before the first SystemC object; the files appear on commit(),
+// after a complete frame (atomic_file.h), and not at all otherwise. docs/replay.md.
+#pragma once
+
+#include "model/fragment_source.h"
+#include "testbench/fragment_csv.h"
+#include "testbench/fragment_record.h"
+#include "testbench/parameters.h"
+#include "tlm/pipeline.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+namespace bumpsim {
+
+struct fragment_capture_options {
+    std::string csv;     // --fragments-csv FILE ("" = none)
+    std::string rect;    // --fragments-rect X0,Y0,X1,Y1 ("" = central_rect)
+    std::string record;  // --record-fragments FILE ("" = none)
+};
+void add_fragment_capture_options(CLI::App& cmd, fragment_capture_options& o);
+
+class fragment_capture {
+public:
+    // `scene_arg`: the --scene argument the record names; `params`: the effective
+    // configuration the record carries.
+    fragment_capture(const fragment_capture_options& o, const scene_data& scene, const pipeline_config& config,
+                     const parameters& params, const std::string& scene_arg);
+
+    // The pipeline with the CSV's tap and the recorder around its fragment source (`source`
+    // null: the raster core).
+    std::unique_ptr<pipeline> make_pipeline(const scene_data& scene, const pipeline_config& config,
+                                            std::unique_ptr<fragment_source> source = nullptr);
+    // After the frame: writes the files; one "wrote ..." line each to `log`.
+    void commit(const pipeline& p, std::ostream& log);
+
+private:
+    std::unique_ptr<fragment_csv> csv_;
+    std::unique_ptr<fragment_record_writer> record_;
+};
+
+}  // namespace bumpsim

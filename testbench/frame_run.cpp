@@ -1,0 +1,50 @@
+#include "testbench/frame_run.h"
+
+#include "testbench/atomic_file.h"
+#include "testbench/image_files.h"
+#include "testbench/report.h"
+#include "testbench/user_error.h"
+
+#include <filesystem>
+
+namespace bumpsim {
+
+void make_output_dir(const std::string& dir, const std::string& option) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw user_error(option + " " + dir + ": cannot create the output directory" +
+                         (ec ? ": " + ec.message() : std::string()));
+}
+
+image8 rgb_image(const pipeline& p) {
+    image8 img(p.width(), p.height(), 3);
+    const std::vector<uint8_t>& fb = p.image();
+    for (size_t i = 0, n = static_cast<size_t>(p.width()) * p.height(); i < n; ++i)
+        for (int c = 0; c < 3; ++c) img.values[i * 3 + c] = fb[i * 4 + c];
+    return img;
+}
+
+void add_host_stats(pipeline& p, double elaboration, double seconds) {
+    const uint64_t shaded = p.stats().value("fragments.shaded").count;
+    stat_group& host = p.stats().group("host");
+    host.add_real("seconds", [seconds] { return seconds; }, "s",
+                  "host wall-clock time of the simulation (sc_start); not deterministic");
+    host.add_real("elaboration_seconds", [elaboration] { return elaboration; }, "s",
+                  "host time to build the pipeline (tables, maps, binning); not deterministic");
+    host.add_real("fragments_per_second", [seconds, shaded] { return seconds > 0 ? shaded / seconds : 0.0; },
+                  "fragments/s", "fragments.shaded / host.seconds; not deterministic");
+}
+
+run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const std::string& scene_label,
+                              const nlohmann::json& configuration, const std::string& png_name,
+                              const std::string& json_name) {
+    run_outputs o{dir + "/" + png_name, dir + "/" + json_name};
+    write_image_file(o.png, rgb_image(p));
+    atomic_output_file report(o.json);
+    report.stream() << report_json(p.stats(), scene_label, configuration).dump(2) << "\n";
+    report.commit();
+    return o;
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,35 @@
+// One frame through the SystemC pipeline, as every rendering command does it (run, compare,
+// replay): build, simulate, add the host figures, write the image and the report. The pieces
+// are separate so that a command can put several pipelines in one simulation (SystemC
+// elaborates once per process).
+#pragma once
+
+#include "model/image.h"
+#include "tlm/pipeline.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace bumpsim {
+
+// Create `dir` (and parents); user_error naming `option` when that fails.
+void make_output_dir(const std::string& dir, const std::string& option = "--out");
+
+// The framebuffer as an 8-bit RGB image.
+image8 rgb_image(const pipeline& p);
+
+// Host figures under host.*: seconds, elaboration_seconds, fragments_per_second (not
+// deterministic; the report marks them so).
+void add_host_stats(pipeline& p, double elaboration_seconds, double simulation_seconds);
+
+// DIR/frame.png (or `png_name`) and DIR/report.json, the report written last (atomic): its
+// presence means a complete run.
+struct run_outputs {
+    std::string png, json;
+};
+run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const std::string& scene_label,
+                              const nlohmann::json& configuration, const std::string& png_name = "frame.png",
+                              const std::string& json_name = "report.json");
+
+}  // namespace bumpsim

@@ -1,0 +1,62 @@
+// The trace files of `bumpsim run` (docs/traces.md): --vcd FILE, --perfetto FILE, --stl DIR.
+// All off by default; then no tap is attached and the model pays a null-pointer test per event.
+//
+//   frame_traces traces(options, header);  // before the pipeline: checks and reserves the files
+//   traces.attach(*pipeline);              // before simulate()
+//   simulate();
+//   traces.write();                        // after a successful frame: every file at once
+//
+// Each file is written beside its final name and renamed on write() (testbench/atomic_file.h);
+// when the frame fails, nothing is left behind.
+#pragma once
+
+#include "testbench/atomic_file.h"
+#include "testbench/trace_writers.h"
+#include "tlm/pipeline.h"
+#include "tlm/trace_tap.h"
+#include "tlm/trace_vcd.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace bumpsim {
+
+struct trace_options {
+    std::string vcd;       // FILE.vcd: waveforms (GTKWave, Surfer)
+    std::string perfetto;  // FILE.json: trace events (ui.perfetto.dev)
+    std::string stl;       // DIR: <memory>.stl per memory (DRAMSys trace player)
+    bool any() const { return !vcd.empty() || !perfetto.empty() || !stl.empty(); }
+};
+
+void add_trace_options(CLI::App& cmd, trace_options& o);
+
+class frame_traces {
+public:
+    // user_error naming the option when a file or directory cannot be created.
+    frame_traces(const trace_options& o, trace_header header);
+    ~frame_traces();
+    frame_traces(const frame_traces&) = delete;
+    frame_traces& operator=(const frame_traces&) = delete;
+
+    void attach(pipeline& p);
+    void write();
+
+    const vcd_tap* vcd() const { return vcd_.get(); }
+
+private:
+    trace_options options_;
+    trace_header header_;
+    std::unique_ptr<atomic_output_file> vcd_file_, perfetto_file_;
+    std::vector<std::unique_ptr<atomic_output_file>> stl_files_;  // one per memory, in trace_memory order
+    std::string vcd_scratch_;  // private directory SystemC writes the VCD into ("" when none)
+    trace_recorder recorder_;
+    trace_fanout fanout_;
+    std::unique_ptr<vcd_tap> vcd_;  // declared last: closed before the scratch directory goes
+};
+
+}  // namespace bumpsim

@@ -1,0 +1,455 @@
+// Traces (docs/traces.md): `bumpsim run --vcd --perfetto --stl` as a user runs it, each file
+// read back and checked against the report; tracing leaves the report and the image unchanged;
+// and, in process, the claim the VCD player rests on: no module reports an event behind
+// SystemC time.
+#include "test_scenes.h"
+#include "tests/support/child_process.h"
+#include "tests/support/scratch_files.h"
+#include "tlm/pipeline.h"
+#include "tlm/trace_vcd.h"
+
+#include <nlohmann/json.hpp>
+
+#include <systemc>
+#undef CHECK
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace bumpsim;
+using json = nlohmann::json;
+
+namespace {
+
+// fig14: a cube with a colour texture and a bump map, so that all four memories are used;
+// lanes that do not divide the items and a cache make the timing less regular.
+const std::string frame_args =
+    "run --scene fig14 --set frame.width=64 --set frame.height=48 --set vru.lanes=3 --set raster.lanes=2 "
+    "--set bvf.sampling=bilinear --set cache.size=1024";
+
+struct traced_run {
+    json report;
+    std::string png, vcd, perfetto;
+    std::map<std::string, std::string> stl;  // memory -> file text
+};
+
+traced_run run(const test::scratch_dir& dir, const std::string& name, bool traces) {
+    std::string args = frame_args + " --out " + dir / name;
+    if (traces)
+        args += " --vcd " + dir / (name + ".vcd") + " --perfetto " + dir / (name + ".json") + " --stl " +
+                dir / (name + "_stl");
+    const test::command_result r = test::run_command_line(std::string(BUMPSIM_EXE) + " " + args, dir.path());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    traced_run t;
+    t.report = json::parse(test::read_text(dir / name + "/report.json"));
+    t.png = test::read_text(dir / name + "/frame.png");
+    REQUIRE(!t.png.empty());
+    if (traces) {
+        t.vcd = test::read_text(dir / (name + ".vcd"));
+        t.perfetto = test::read_text(dir / (name + ".json"));
+        for (const char* m : {"bvf", "texture", "framebuffer", "depth"})
+            t.stl[m] = test::read_text(dir / (name + "_stl/" + m + ".stl"));
+    }
+    return t;
+}
+
+uint64_t field(const json& report, const std::string& dotted) {
+    const json* node = &report;
+    std::stringstream s(dotted);
+    std::string part;
+    while (std::getline(s, part, '.')) {
+        INFO(dotted);
+        REQUIRE(node->contains(part));
+        node = &(*node)[part];
+    }
+    return node->get<uint64_t>();
+}
+
+// A small VCD reader: the declarations ($var in nested $scope), comments, the timescale and
+// every value change as (time, value).
+struct vcd_data {
+    std::string timescale;
+    std::vector<std::string> comments;
+    std::map<std::string, int> width;                  // dotted name -> bits
+    std::map<std::string, std::string> name_of;        // id code -> dotted name
+    std::map<std::string, std::vector<std::pair<uint64_t, uint64_t>>> changes;  // name -> (time, value)
+    std::vector<uint64_t> times;
+    bool has_date = false;
+
+    uint64_t final_value(const std::string& name) const {
+        INFO(name);
+        REQUIRE(changes.count(name));
+        return changes.at(name).back().second;
+    }
+};
+
+vcd_data parse_vcd(const std::string& text) {
+    vcd_data v;
+    std::istringstream in(text);
+    std::vector<std::string> scopes;
+    std::string tok;
+    auto until_end = [&](std::vector<std::string>* words) {
+        std::string w;
+        while (in >> w && w != "$end")
+            if (words) words->push_back(w);
+    };
+    while (in >> tok && tok != "$enddefinitions") {
+        std::vector<std::string> words;
+        if (tok == "$comment") {
+            until_end(&words);
+            std::string c;
+            for (const std::string& w : words) c += (c.empty() ? "" : " ") + w;
+            v.comments.push_back(c);
+        } else if (tok == "$timescale") {
+            until_end(&words);
+            for (const std::string& w : words) v.timescale += w;
+        } else if (tok == "$date") {
+            v.has_date = true;
+            until_end(nullptr);
+        } else if (tok == "$scope") {
+            until_end(&words);
+            REQUIRE(words.size() == 2);
+            scopes.push_back(words[1]);
+        } else if (tok == "$upscope") {
+            until_end(nullptr);
+            REQUIRE(!scopes.empty());
+            scopes.pop_back();
+        } else if (tok == "$var") {
+            until_end(&words);  // type width id name [msb:lsb]
+            REQUIRE((words.size() == 4 || words.size() == 5));
+            std::string name;
+            for (const std::string& s : scopes)
+                if (s != "SystemC") name += s + ".";
+            name += words[3];
+            v.width[name] = std::stoi(words[1]);
+            v.name_of[words[2]] = name;
+        } else {
+            until_end(nullptr);  // $version and anything else
+        }
+    }
+    until_end(nullptr);
+    uint64_t now = 0;
+    auto change = [&](const std::string& id, uint64_t value) {
+        INFO("id " << id);
+        REQUIRE(v.name_of.count(id));
+        v.changes[v.name_of[id]].emplace_back(now, value);
+    };
+    while (in >> tok) {
+        if (tok[0] == '#') {
+            now = std::stoull(tok.substr(1));
+            v.times.push_back(now);
+        } else if (tok == "$comment") {
+            until_end(nullptr);
+        } else if (tok[0] == '$') {
+            continue;  // $dumpvars, $end
+        } else if (tok[0] == 'b') {
+            std::string id;
+            in >> id;
+            change(id, std::stoull(tok.substr(1), nullptr, 2));
+        } else {
+            REQUIRE((tok[0] == '0' || tok[0] == '1'));
+            change(tok.substr(1), static_cast<uint64_t>(tok[0] - '0'));
+        }
+    }
+    return v;
+}
+
+const char* const units[] = {"rasterizer", "bvf", "vru", "iu"};
+const char* const memories[] = {"bvf", "texture", "framebuffer", "depth"};
+
+// The report's figure for a unit's running fragment count.
+uint64_t unit_fragments(const json& report, const std::string& u) {
+    return u == "rasterizer" ? field(report, "fragments.shaded") : field(report, "units." + u + ".fragments");
+}
+
+}  // namespace
+
+TEST_CASE("tracing on leaves the report and the image unchanged, bit for bit", "[traces]") {
+    test::scratch_dir dir;
+    traced_run off = run(dir, "off", false), on = run(dir, "on", true);
+    REQUIRE(off.report.contains("host"));
+    off.report.erase("host");
+    on.report.erase("host");
+    CHECK(off.report.dump() == on.report.dump());
+    CHECK(off.png == on.png);
+    CHECK(field(on.report, "memory.texture.bytes_read") > 0);  // every memory has traffic here
+}
+
+TEST_CASE("the VCD declares every signal, toggles busy and ends on the report's counts", "[traces][vcd]") {
+    test::scratch_dir dir;
+    const traced_run t = run(dir, "on", true);
+    const vcd_data v = parse_vcd(t.vcd);
+    CHECK_FALSE(v.has_date);  // the only line that would differ between runs
+    CHECK(v.timescale == "1ns");  // 200 MHz: 5 ns per cycle
+    bool has_config = false, has_time = false;
+    for (const std::string& c : v.comments) {
+        has_config = has_config || c.find("configuration: clock.mhz = 200.0") != std::string::npos;
+        has_time = has_time || c.find("cycle = time / 5") != std::string::npos;
+    }
+    CHECK(has_config);
+    CHECK(has_time);
+
+    REQUIRE(!v.times.empty());
+    CHECK(std::is_sorted(v.times.begin(), v.times.end()));
+    CHECK(std::adjacent_find(v.times.begin(), v.times.end()) == v.times.end());  // one block per time
+    for (uint64_t time : v.times) CHECK(time % 5 == 0);  // on cycle boundaries
+    const uint64_t last_cycle = v.times.back() / 5, frame_cycles = field(t.report, "frame.cycles");
+    CHECK(last_cycle >= frame_cycles);
+    CHECK(last_cycle <= frame_cycles + field(t.report, "configuration.raster.latency"));
+
+    for (const std::string u : units) {
+        INFO("unit " << u);
+        const std::string p = "units." + u + ".";
+        CHECK(v.width.at(p + "busy") == 1);
+        CHECK(v.width.at(p + "fragments") == 64);
+        CHECK(v.width.count(p + "queue") == (u == "rasterizer" ? 0u : 1u));
+        std::set<uint64_t> busy_values;
+        for (const auto& c : v.changes.at(p + "busy")) busy_values.insert(c.second);
+        CHECK(busy_values == std::set<uint64_t>{0, 1});
+        for (const char* level : {"busy", "in_flight", "mem_wait"}) CHECK(v.final_value(p + level) == 0);
+        if (u != "rasterizer") CHECK(v.final_value(p + "queue") == 0);
+        CHECK(v.final_value(p + "fragments") == unit_fragments(t.report, u));
+        CHECK(v.final_value(p + "batches") == field(t.report, p + "batches"));
+        // levels are counts of open intervals: never negative (an unsigned wrap would be huge)
+        for (const char* level : {"in_flight", "mem_wait", "queue"})
+            if (v.changes.count(p + level))
+                for (const auto& c : v.changes.at(p + level)) CHECK(c.second < 1000000);
+    }
+    CHECK(v.final_value("units.bvf.mem_wait") == 0);
+    uint64_t max_bvf_wait = 0;
+    for (const auto& c : v.changes.at("units.bvf.mem_wait")) max_bvf_wait = std::max(max_bvf_wait, c.second);
+    CHECK(max_bvf_wait > 0);  // bilinear taps through a small cache: batches do wait for data
+    for (const std::string m : memories) {
+        INFO("memory " << m);
+        const std::string p = "memory." + m + ".";
+        CHECK(v.final_value(p + "bytes_read") == field(t.report, p + "bytes_read"));
+        CHECK(v.final_value(p + "bytes_written") == field(t.report, p + "bytes_written"));
+        CHECK(v.final_value(p + "outstanding") == 0);
+    }
+}
+
+TEST_CASE("the Perfetto trace is valid JSON whose slices nest on every track", "[traces][perfetto]") {
+    test::scratch_dir dir;
+    const traced_run t = run(dir, "on", true);
+    const json j = json::parse(t.perfetto);
+    CHECK(j["otherData"]["configuration"]["clock"]["mhz"] == 200.0);
+    CHECK(j["otherData"]["configuration"]["vru"]["lanes"] == 3);
+    CHECK(j["otherData"]["time_scale"].get<std::string>().find("1 cycle") != std::string::npos);
+
+    struct slice {
+        double ts, end;
+    };
+    std::map<int, std::vector<slice>> tracks;
+    std::map<int, uint64_t> fragments;
+    std::map<int, std::string> thread_names;
+    std::map<std::string, std::vector<const json*>> counters;
+    for (const json& e : j["traceEvents"]) {
+        const std::string ph = e["ph"];
+        if (ph == "X") {
+            const double ts = e["ts"], dur = e["dur"];
+            REQUIRE(dur >= 0);
+            tracks[e["tid"]].push_back({ts, ts + dur});
+            fragments[e["tid"]] += e["args"]["fragments"].get<uint64_t>();
+        } else if (ph == "M" && e["name"] == "thread_name") {
+            thread_names[e["tid"]] = e["args"]["name"];
+        } else if (ph == "C") {
+            counters[e["name"]].push_back(&e);
+        }
+    }
+    for (int tid = 1; tid <= 4; ++tid) {
+        const std::string u = units[tid - 1];
+        INFO("track " << u);
+        CHECK(thread_names[tid] == u);
+        std::vector<slice>& s = tracks[tid];
+        REQUIRE(!s.empty());
+        // Sorted by start (longest first on a tie), each slice lies inside or after the open ones.
+        std::sort(s.begin(), s.end(), [](const slice& a, const slice& b) {
+            return a.ts != b.ts ? a.ts < b.ts : a.end > b.end;
+        });
+        std::vector<slice> open;
+        int nested = 0;
+        for (const slice& x : s) {
+            while (!open.empty() && open.back().end <= x.ts) open.pop_back();
+            if (!open.empty()) {
+                CHECK(x.end <= open.back().end);  // inside, never partly over
+                if (x.end > x.ts) ++nested;       // (a zero-length slice may sit at another's start)
+            }
+            open.push_back(x);
+        }
+        CHECK(nested == 0);  // the occupancies of one stage are sequential
+        CHECK(fragments[tid] == unit_fragments(t.report, u));
+        if (u != "rasterizer") CHECK(s.size() == field(t.report, "units." + u + ".batches"));
+    }
+    // Bandwidth counters: rate x window length adds up to the report's bytes.
+    for (const std::string m : memories) {
+        INFO("memory " << m);
+        const auto& cs = counters["memory." + m];
+        REQUIRE(cs.size() >= 2);
+        double read = 0, written = 0;
+        for (size_t k = 0; k + 1 < cs.size(); ++k) {
+            const double len = (*cs[k + 1])["ts"].get<double>() - (*cs[k])["ts"].get<double>();
+            read += (*cs[k])["args"]["read_bytes_per_cycle"].get<double>() * len;
+            written += (*cs[k])["args"]["write_bytes_per_cycle"].get<double>() * len;
+        }
+        CHECK(read == Approx(static_cast<double>(field(t.report, "memory." + m + ".bytes_read"))));
+        CHECK(written == Approx(static_cast<double>(field(t.report, "memory." + m + ".bytes_written"))));
+    }
+    // Utilization x window length adds up to the stage's busy cycles: exactly with one lane;
+    // with several, each batch's occupancy is rounded (down at both ends), by under a cycle.
+    for (int tid = 1; tid <= 4; ++tid) {
+        const std::string u = units[tid - 1];
+        INFO("unit " << u);
+        const auto& cs = counters["units." + u];
+        double busy = 0;
+        for (size_t k = 0; k + 1 < cs.size(); ++k) {
+            const double utilization = (*cs[k])["args"]["utilization"];
+            CHECK(utilization >= 0.0);
+            CHECK(utilization <= 1.0);
+            busy += utilization * ((*cs[k + 1])["ts"].get<double>() - (*cs[k])["ts"].get<double>());
+        }
+        const double expected = t.report["units"][u]["busy_cycles"];
+        const std::string key = u == "rasterizer" ? "raster" : u;
+        const bool one_lane = field(t.report, "configuration." + key + ".lanes") == 1;
+        if (one_lane)
+            CHECK(busy == Approx(expected));
+        else
+            CHECK(std::abs(busy - expected) <= static_cast<double>(tracks[tid].size()));
+    }
+}
+
+TEST_CASE("each .stl memory trace is DRAMSys syntax and adds up to the report's bytes", "[traces][stl]") {
+    test::scratch_dir dir;
+    const traced_run t = run(dir, "on", true);
+    const std::regex request(R"(^(\d+): \((\d+)\) (read|write) 0x[0-9a-f]+$)");
+    for (const std::string m : memories) {
+        INFO("memory " << m);
+        std::istringstream in(t.stl.at(m));
+        std::string line;
+        uint64_t bytes[2] = {0, 0}, count[2] = {0, 0}, last = 0;
+        bool configuration = false;
+        while (std::getline(in, line)) {
+            if (line[0] == '#') {
+                configuration = configuration || line.find("clock.mhz = 200.0") != std::string::npos;
+                continue;
+            }
+            std::smatch g;
+            INFO(line);
+            REQUIRE(std::regex_match(line, g, request));
+            const uint64_t cycle = std::stoull(g[1]);
+            CHECK(cycle >= last);  // an absolute trace is played in time order
+            last = cycle;
+            const int w = g[3] == "write";
+            bytes[w] += std::stoull(g[2]);
+            ++count[w];
+        }
+        CHECK(configuration);
+        CHECK(bytes[0] == field(t.report, "memory." + m + ".bytes_read"));
+        CHECK(bytes[1] == field(t.report, "memory." + m + ".bytes_written"));
+        CHECK(count[0] == field(t.report, "memory." + m + ".reads"));
+        CHECK(count[1] == field(t.report, "memory." + m + ".writes"));
+    }
+}
+
+TEST_CASE("traces are the same bytes from run to run", "[traces][determinism]") {
+    test::scratch_dir dir;
+    const traced_run a = run(dir, "a", true), b = run(dir, "b", true);
+    CHECK(a.vcd == b.vcd);
+    CHECK(a.perfetto == b.perfetto);
+    CHECK(a.stl == b.stl);
+}
+
+TEST_CASE("trace options with a path that cannot be written exit 2 and write nothing", "[traces][errors]") {
+    test::scratch_dir dir;
+    test::write_text(dir / "a_file", "x");
+    const std::pair<std::string, std::string> cases[] = {
+        {"--stl " + dir / "a_file", "--stl"},
+        {"--vcd " + dir / "missing/x.vcd", "x.vcd"},
+        {"--perfetto " + dir / "missing/x.json", "x.json"},
+    };
+    for (const auto& [option, named] : cases) {
+        INFO(option);
+        const test::command_result r = test::run_command_line(
+            std::string(BUMPSIM_EXE) + " run --set frame.width=16 --set frame.height=16 --out " + dir / "out" + " " +
+                option,
+            dir.path());
+        CHECK(r.status == 2);
+        CHECK(r.err.find(named) != std::string::npos);
+        CHECK(test::read_text(dir / "out/report.json").empty());
+    }
+}
+
+namespace {
+
+// Checks, at every event, that no cycle reported lies behind SystemC time (trace_tap.h).
+struct time_check_tap : trace_tap {
+    const clock_domain* clock = nullptr;
+    uint64_t events = 0, behind = 0;
+    void check(cycle_count c) {
+        if (c < clock->at(sc_core::SC_ZERO_TIME)) ++behind;
+    }
+    void on_batch(const batch_record& b) override {
+        ++events;
+        for (cycle_count c : {b.arrival, b.start, b.end, b.finish, b.leave}) check(c);
+    }
+    void on_memory(const memory_record& r) override {
+        ++events;
+        check(r.issued);
+        check(r.complete);
+    }
+};
+
+}  // namespace
+
+TEST_CASE("no module reports an event behind SystemC time, and the VCD player clamps none",
+          "[traces][vcd]") {
+    // Several pipelines in one simulation (their rasterizers sync at different times), a short
+    // quantum (many syncs), lanes, spans, a cache and occlusion.
+    test::scratch_dir dir;
+    scene_data quad = test::full_screen_quad({64, 48, true, true});
+    test::add_occluder(quad);
+    std::vector<pipeline_config> configs(3, test::small_config());
+    configs[0].quantum_cycles = 7;
+    configs[1].vru.lanes = 3;
+    configs[1].raster.lanes = 2;
+    configs[1].frame.raster.block_width = 16;
+    configs[1].frame.raster.block_height = 1;
+    configs[2].cache.size_bytes = 512;
+    configs[2].frame.texture.sampling = sampling_mode::bilinear;
+    configs[2].quantum_cycles = 100;
+    std::vector<std::unique_ptr<pipeline>> ps;
+    std::vector<std::unique_ptr<vcd_tap>> vcds;
+    std::vector<time_check_tap> checks(configs.size());
+    std::vector<trace_fanout> fans(configs.size());
+    for (size_t i = 0; i < configs.size(); ++i) {
+        const std::string n = "p" + std::to_string(i);
+        ps.push_back(std::make_unique<pipeline>(n.c_str(), quad, configs[i]));
+        vcds.push_back(std::make_unique<vcd_tap>(("vcd" + n).c_str(), ps[i]->clock(), dir / n,
+                                                 std::vector<std::string>{"test"}));
+        checks[i].clock = &ps[i]->clock();
+        fans[i].add(&checks[i]);
+        fans[i].add(vcds[i].get());
+        ps[i]->attach(&fans[i]);
+    }
+    simulate();
+    for (size_t i = 0; i < configs.size(); ++i) {
+        INFO("pipeline " << i);
+        REQUIRE(ps[i]->finished());
+        CHECK(checks[i].events > 100);
+        CHECK(checks[i].behind == 0);
+        CHECK(vcds[i]->late_changes() == 0);
+        vcds[i]->close();
+        const vcd_data v = parse_vcd(test::read_text(dir / ("p" + std::to_string(i) + ".vcd")));
+        CHECK(v.final_value("units.iu.fragments") == ps[i]->stats().value("units.iu.fragments").count);
+        CHECK(v.final_value("memory.framebuffer.bytes_written") ==
+              ps[i]->stats().value("memory.framebuffer.bytes_written").count);
+    }
+}

@@ -1,0 +1,116 @@
+// Tracing as a tap you switch on (STYLE.md 12). A module with a tap attached reports each of
+// its events as it computes it; without one it pays a null-pointer test per batch or memory
+// request, nothing else (no virtual call, no record). The writers (VCD waveforms, Perfetto
+// trace events, DRAMSys .stl memory traces: docs/traces.md) are taps or read a recorder.
+//
+// Times are absolute cycles of the pipeline clock. The model is loosely timed: a module computes
+// an event's cycles when it handles the batch or request, ahead of SystemC time, never behind
+// it (every cycle reported is >= the cycle of sc_time_stamp() at the call: arrivals are
+// clock.at(delay) with delay >= 0, and every later time of a batch is computed from its arrival).
+#pragma once
+
+#include "tlm/timing.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace bumpsim {
+
+// The sources, in a fixed order (the report's names: units.<name>, memory.<name>).
+enum class trace_unit : uint8_t { rasterizer, bvf, vru, iu };
+enum class trace_memory : uint8_t { bvf, texture, framebuffer, depth };
+constexpr int trace_unit_count = 4;
+constexpr int trace_memory_count = 4;
+const char* trace_unit_name(trace_unit u);
+const char* trace_memory_name(trace_memory m);
+
+// One batch through one unit (the rasterizer: one block it depth-tested).
+struct batch_record {
+    trace_unit unit = trace_unit::rasterizer;
+    int block = 0;           // the rasterizer's block index: the batch's name in every unit
+    uint32_t fragments = 0;  // in the batch (rasterizer: visible fragments sent; 0: nothing sent)
+    uint64_t items = 0;      // work items the stage was occupied for
+    cycle_count arrival = 0; // at the unit's input (rasterizer: when it could take the block)
+    cycle_count start = 0;   // the stage starts taking the items (rounded down)
+    cycle_count end = 0;     // the stage can take the next batch (rounded down, like start, so
+                             // that the [start, end) of one unit never overlap)
+    cycle_count finish = 0;  // the last item has entered (rounded up)
+    cycle_count ready = 0;   // the memory data it needed are in (0: none needed)
+    cycle_count leave = 0;   // the batch leaves the unit (before the socket hop)
+};
+
+// One generic-payload request to a memory.
+struct memory_record {
+    trace_memory memory = trace_memory::bvf;
+    bool write = false;
+    uint32_t length = 0;       // bytes
+    uint64_t address = 0;      // byte offset in the memory
+    cycle_count issued = 0;    // arrival at the memory
+    cycle_count complete = 0;  // the data are complete (latency included)
+};
+
+class trace_tap {
+public:
+    virtual ~trace_tap() = default;
+    virtual void on_batch(const batch_record& b) = 0;
+    virtual void on_memory(const memory_record& r) = 0;
+};
+
+// Several taps on one pipeline (e.g. a VCD player and a recorder).
+class trace_fanout : public trace_tap {
+public:
+    void add(trace_tap* t) { taps_.push_back(t); }
+    void on_batch(const batch_record& b) override;
+    void on_memory(const memory_record& r) override;
+
+private:
+    std::vector<trace_tap*> taps_;
+};
+
+// Keeps every record, for the writers that run after the frame (Perfetto, .stl).
+class trace_recorder : public trace_tap {
+public:
+    void on_batch(const batch_record& b) override { batches_.push_back(b); }
+    void on_memory(const memory_record& r) override { requests_.push_back(r); }
+    const std::vector<batch_record>& batches() const { return batches_; }
+    const std::vector<memory_record>& requests() const { return requests_; }
+
+private:
+    std::vector<batch_record> batches_;
+    std::vector<memory_record> requests_;
+};
+
+// What the waveforms show, as changes of per-source signals: the one definition of busy,
+// queue, ... that the VCD player and the Perfetto counters share.
+//   level signals (a count of intervals open at a cycle): busy [start, end), mem_wait
+//   [finish, ready), queue [arrival, start), in_flight [start, leave); outstanding
+//   [issued, complete);
+//   running counters (incremented at one cycle): batches and fragments when a batch leaves
+//   (batches: only batches with fragments, as units.<u>.batches counts), bytes when a request
+//   is issued.
+enum class unit_signal : uint8_t { busy, mem_wait, queue, in_flight, batches, fragments };
+enum class memory_signal : uint8_t { outstanding, bytes_read, bytes_written };
+constexpr int unit_signal_count = 6;
+constexpr int memory_signal_count = 3;
+const char* unit_signal_name(unit_signal s);
+const char* memory_signal_name(memory_signal s);
+inline bool is_level(unit_signal s) { return s != unit_signal::batches && s != unit_signal::fragments; }
+inline bool is_level(memory_signal s) { return s == memory_signal::outstanding; }
+
+struct signal_change {
+    cycle_count cycle;
+    uint8_t signal;  // a unit_signal or memory_signal
+    int64_t delta;
+};
+
+// The changes of one record, at most 10 (no change for an empty interval).
+struct signal_changes {
+    std::array<signal_change, 10> list;
+    int count = 0;
+    void add(cycle_count c, uint8_t s, int64_t d) { list[count++] = {c, s, d}; }
+};
+signal_changes changes_of(const batch_record& b);
+signal_changes changes_of(const memory_record& r);
+
+}  // namespace bumpsim
