@@ -181,12 +181,13 @@ void parameters::print_dump(std::ostream& out) const {
     }
 }
 
-std::string parameters::to_toml() const {
-    std::string out =
-        "# bumpsim configuration: every parameter with its effective value.\n"
-        "# Load it with `--config FILE`; `--set key=value` overrides single values.\n";
+std::string parameters::to_toml(bool only_set) const {
+    std::string out = only_set ? "# bumpsim configuration: the parameters set (not at their defaults' source).\n"
+                               : "# bumpsim configuration: every parameter with its effective value.\n";
+    out += "# Load it with `--config FILE`; `--set key=value` overrides single values.\n";
     std::string group = "\n";  // no group yet (a key never contains a newline)
     for (const parameter* p : ordered()) {
+        if (only_set && p->source == "default") continue;
         const auto dot = p->key.find('.');
         const std::string key_group = dot == std::string::npos ? "" : p->key.substr(0, dot);
         if (key_group != group) {

@@ -37,7 +37,7 @@ fragment_capture::fragment_capture(const fragment_capture_options& o, const scen
         h.light_count = static_cast<uint32_t>(scene.light_count);
         h.object_count = static_cast<uint32_t>(scene.objects.size());
         h.block_count = ((h.width + h.block_width - 1) / h.block_width) * ((h.height + h.block_height - 1) / h.block_height);
-        h.configuration = params.to_toml();
+        h.configuration = params.to_toml(true);  // the keys set: replay keeps what was default a default
         record_ = std::make_unique<fragment_record_writer>(o.record, h);
     }
 }

@@ -5,7 +5,10 @@
 #include "testbench/report.h"
 #include "testbench/user_error.h"
 
+#include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 
 namespace bumpsim {
 
@@ -34,6 +37,22 @@ void add_host_stats(pipeline& p, double elaboration, double seconds) {
                   "host time to build the pipeline (tables, maps, binning); not deterministic");
     host.add_real("fragments_per_second", [seconds, shaded] { return seconds > 0 ? shaded / seconds : 0.0; },
                   "fragments/s", "fragments.shaded / host.seconds; not deterministic");
+}
+
+std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,
+                                         const std::function<void(pipeline&)>& before_start) {
+    using clock = std::chrono::steady_clock;
+    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    const auto t0 = clock::now();
+    std::unique_ptr<pipeline> p = build();
+    if (before_start) before_start(*p);
+    const auto t1 = clock::now();
+    simulate();
+    const auto t2 = clock::now();
+    if (!p->finished()) throw std::logic_error("the pipeline stopped before the end of the frame");
+    add_host_stats(*p, std::chrono::duration<double>(t1 - t0).count(),
+                   std::chrono::duration<double>(t2 - t1).count());
+    return p;
 }
 
 run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const std::string& scene_label,

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
+#include <memory>
 #include <string>
 
 namespace bumpsim {
@@ -22,6 +24,12 @@ image8 rgb_image(const pipeline& p);
 // Host figures under host.*: seconds, elaboration_seconds, fragments_per_second (not
 // deterministic; the report marks them so).
 void add_host_stats(pipeline& p, double elaboration_seconds, double simulation_seconds);
+
+// One frame: `build` makes the pipeline (elaboration), `before_start` may attach taps to it,
+// then the simulation runs to the end of the frame and the host figures are added. Throws
+// std::logic_error when the pipeline stops before the end of its frame (a model bug).
+std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,
+                                         const std::function<void(pipeline&)>& before_start = nullptr);
 
 // DIR/frame.png (or `png_name`) and DIR/report.json, the report written last (atomic): its
 // presence means a complete run.

@@ -107,7 +107,9 @@ public:
     void print_dump(std::ostream& out) const;
     // The effective configuration as a TOML file that load_file accepts, each key preceded by
     // a comment with its description, unit and constraints. Deterministic; reals round trip.
-    std::string to_toml() const;
+    // `only_set`: only the parameters a file or --set gave a value (loading the result gives
+    // the same values and the same set/default distinction, which scenes depend on).
+    std::string to_toml(bool only_set = false) const;
 
 private:
     void declare(parameter p);

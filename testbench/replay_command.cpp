@@ -10,12 +10,12 @@
 #include "testbench/pipeline_parameters.h"
 #include "testbench/report.h"
 #include "testbench/scene_catalog.h"
+#include "testbench/trace_outputs.h"
 #include "testbench/user_error.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -35,6 +35,7 @@ struct replay_options {
     std::string out;
     config_cli config;
     fragment_capture_options capture;
+    trace_options traces;
 };
 
 // The keys the fragments depend on (besides scene.*, and material.ks through whether it is 0).
@@ -103,7 +104,6 @@ std::string title_of(const replay_options& o, const recorded_source& r, const pi
 }
 
 int replay_frame(const replay_options& o) {
-    using clock = std::chrono::steady_clock;
     // Everything is checked before the first SystemC object: the file, the configuration, the
     // scene it names.
     auto source = std::make_unique<recorded_source>(o.record);
@@ -122,18 +122,13 @@ int replay_frame(const replay_options& o) {
                          "\" built now is not the one recorded (its file, maps or geometry changed); record it again");
     const std::string title = title_of(o, *source, config);
     fragment_capture capture(o.capture, scene, config, params, h.scene);
+    frame_traces traces(o.traces, {h.scene, config.clock_mhz, params.effective_json()});
     make_output_dir(o.out);
 
-    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
-    const auto t0 = clock::now();
-    auto p = capture.make_pipeline(scene, config, std::move(source));
-    const auto t1 = clock::now();
-    simulate();
-    const auto t2 = clock::now();
-    if (!p->finished()) throw std::logic_error("the pipeline stopped before the end of the frame");
-    add_host_stats(*p, std::chrono::duration<double>(t1 - t0).count(),
-                   std::chrono::duration<double>(t2 - t1).count());
+    const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config, std::move(source)); },
+                                  [&](pipeline& built) { traces.attach(built); });
     capture.commit(*p, std::cout);
+    traces.write();
     const run_outputs written = write_run_outputs(o.out, *p, h.scene, params.effective_json());
 
     print_summary(std::cout, p->stats(), title);
@@ -153,6 +148,7 @@ void add_replay_command(CLI::App& app, command_runner& run) {
     cmd->add_option("--out", o->out, "output directory (created when missing)")->required();
     add_config_options(*cmd, o->config);
     add_fragment_capture_options(*cmd, o->capture);
+    add_trace_options(*cmd, o->traces);
     cmd->callback([&run, o] { run = [o] { return replay_frame(*o); }; });
 }
 

@@ -14,7 +14,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -55,7 +54,6 @@ std::string title_of(const run_options& o, const pipeline_config& c, const scene
 }
 
 int run_frame(const run_options& o) {
-    using clock = std::chrono::steady_clock;
     // Everything the user can get wrong is checked before the first SystemC object.
     const parameters params = effective_parameters(o.config, o.preset);
     const pipeline_config config = pipeline_config_from(params);
@@ -64,16 +62,8 @@ int run_frame(const run_options& o) {
     frame_traces traces(o.traces, {o.scene, config.clock_mhz, params.effective_json()});
     make_output_dir(o.out);
 
-    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
-    const auto t0 = clock::now();
-    auto p = capture.make_pipeline(scene, config);
-    traces.attach(*p);
-    const auto t1 = clock::now();
-    simulate();
-    const auto t2 = clock::now();
-    if (!p->finished()) throw std::logic_error("the pipeline stopped before the end of the frame");
-    add_host_stats(*p, std::chrono::duration<double>(t1 - t0).count(),
-                   std::chrono::duration<double>(t2 - t1).count());
+    const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config); },
+                                  [&](pipeline& built) { traces.attach(built); });
     capture.commit(*p, std::cout);
     traces.write();
     const run_outputs written = write_run_outputs(o.out, *p, o.scene, params.effective_json());

@@ -45,11 +45,14 @@ std::vector<std::string> vcd_comments(const trace_header& h) {
 }  // namespace
 
 void add_trace_options(CLI::App& cmd, trace_options& o) {
-    cmd.add_option("--vcd", o.vcd, "write VCD waveforms of the units and memories to FILE (docs/traces.md)");
+    cmd.add_option("--vcd", o.vcd, "write VCD waveforms of the units and memories to FILE (docs/traces.md)")
+        ->type_name("FILE");
     cmd.add_option("--perfetto", o.perfetto,
-                   "write Chrome/Perfetto trace-event JSON to FILE (ui.perfetto.dev; docs/traces.md)");
+                   "write Chrome/Perfetto trace-event JSON to FILE (ui.perfetto.dev; docs/traces.md)")
+        ->type_name("FILE");
     cmd.add_option("--stl", o.stl,
-                   "write DRAMSys .stl memory traces, DIR/<memory>.stl per memory (docs/traces.md)");
+                   "write DRAMSys .stl memory traces, DIR/<memory>.stl per memory (docs/traces.md)")
+        ->type_name("DIR");
 }
 
 frame_traces::frame_traces(const trace_options& o, trace_header header) : options_(o), header_(std::move(header)) {

@@ -300,6 +300,24 @@ run_bad_scene_file)
   expect_user_error out "missing.toml:6: material 'm' bump_map" "gone.png" -- run --scene missing.toml --out out
   expect_user_error out "--scene nowhere.toml: neither a built-in scene" "fig11a" -- run --scene nowhere.toml --out out
   ;;
+replay_traces)
+  # A replay of an unchanged configuration gives the run's traces byte for byte (the same
+  # batches and memory requests at the same cycles); a changed one gives other cycles.
+  small="--scene fig14 --set frame.width=48 --set frame.height=48"
+  mkdir run replay
+  "$bumpsim" run $small --out run --record-fragments run/frame.frag --perfetto run/trace.json --stl run/stl \
+    >/dev/null || fail "run failed"
+  "$bumpsim" replay run/frame.frag --out replay --perfetto replay/trace.json --stl replay/stl >/dev/null ||
+    fail "replay failed"
+  cmp -s run/trace.json replay/trace.json || fail "replay's Perfetto trace differs from the run's"
+  for m in bvf texture framebuffer depth; do
+    cmp -s "run/stl/$m.stl" "replay/stl/$m.stl" || fail "replay's $m.stl differs from the run's"
+  done
+  [ "$(grep -c ': (' run/stl/bvf.stl)" -gt 10 ] || fail "bvf.stl has almost no requests"
+  "$bumpsim" replay run/frame.frag --set memory.bvf.latency=200 --out slow --stl slow/stl >/dev/null ||
+    fail "replay with a slower memory failed"
+  cmp -s run/stl/bvf.stl slow/stl/bvf.stl && fail "a 200-cycle BVF memory left the BVF trace's cycles unchanged"
+  ;;
 *)
   fail "unknown test"
   ;;
