@@ -195,7 +195,7 @@ struct bvf_rig {
 
     static std::vector<scene_object> objects(const scene_data& scene) {
         std::vector<scene_object> o = scene.objects;
-        o.push_back({"plain", -1, -1, {10, 20, 30, 255}});  // object 1: no maps
+        o.push_back({"plain", -1, -1, {10, 20, 30, 255}, phong_params{}});  // object 1: no maps
         return o;
     }
     static mapped_texture mapped(encoded_texture t) {

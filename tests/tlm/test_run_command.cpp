@@ -2,11 +2,14 @@
 // no SystemC in this one).
 #include "testbench/image_files.h"
 #include "testbench/pipeline_parameters.h"
+#include "tests/support/scratch_files.h"
 
 #include <nlohmann/json.hpp>
 
 #undef CHECK
 #include <catch2/catch.hpp>
+
+#include "tests/tlm/report_fields.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -32,13 +35,6 @@ std::string slurp(const fs::path& p) {
     return s.str();
 }
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("bumpsim_tlm_test_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
 result run_bumpsim(const std::string& args, const fs::path& dir) {
     const std::string cmd = std::string(BUMPSIM_EXE) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
                             (dir / "stderr").string();
@@ -52,22 +48,13 @@ result run_bumpsim(const std::string& args, const fs::path& dir) {
 
 const char* small = "--set frame.width=64 --set frame.height=48 --set scene.map_size=64";
 
-const nlohmann::json& at(const nlohmann::json& j, const std::string& dotted) {
-    const nlohmann::json* node = &j;
-    std::stringstream s(dotted);
-    std::string part;
-    while (std::getline(s, part, '.')) {
-        INFO(dotted);
-        REQUIRE(node->contains(part));
-        node = &(*node)[part];
-    }
-    return *node;
-}
+const nlohmann::json& at(const nlohmann::json& j, const std::string& dotted) { return test::report_field(j, dotted); }
 
 }  // namespace
 
 TEST_CASE("bumpsim run writes frame.png and a report with every documented field", "[cli]") {
-    const fs::path dir = fresh_dir("run");
+    const test::scratch_dir scratch;  // removed with its contents at the end
+    const fs::path dir = scratch.path();
     const result r = run_bumpsim(std::string("run --scene sphere ") + small + " --out " + (dir / "out").string(), dir);
     INFO(r.err);
     REQUIRE(r.status == 0);
@@ -100,7 +87,8 @@ TEST_CASE("bumpsim run writes frame.png and a report with every documented field
 }
 
 TEST_CASE("bumpsim run twice gives the same report apart from host timing", "[cli][determinism]") {
-    const fs::path dir = fresh_dir("twice");
+    const test::scratch_dir scratch;  // removed with its contents at the end
+    const fs::path dir = scratch.path();
     const std::string args = std::string("run --scene plane ") + small + " --set bvf.sampling=bilinear --set cache.size=2048";
     REQUIRE(run_bumpsim(args + " --out " + (dir / "a").string(), dir).status == 0);
     REQUIRE(run_bumpsim(args + " --out " + (dir / "b").string(), dir).status == 0);
@@ -115,7 +103,8 @@ TEST_CASE("bumpsim run twice gives the same report apart from host timing", "[cl
 }
 
 TEST_CASE("bumpsim run: bad input exits 2 with a message naming the key and writes nothing", "[cli][errors]") {
-    const fs::path dir = fresh_dir("bad");
+    const test::scratch_dir scratch;  // removed with its contents at the end
+    const fs::path dir = scratch.path();
     std::ofstream(dir / "bad.toml") << "# a comment\n[vru]\nlatency = -3\n";
     const std::pair<std::string, std::string> cases[] = {
         {"--set vru.latency=-1", "vru.latency"},
@@ -137,7 +126,8 @@ TEST_CASE("bumpsim run: bad input exits 2 with a message naming the key and writ
 }
 
 TEST_CASE("bumpsim config --dump prints every parameter with its unit and description", "[cli][config]") {
-    const fs::path dir = fresh_dir("dump");
+    const test::scratch_dir scratch;  // removed with its contents at the end
+    const fs::path dir = scratch.path();
     const result r = run_bumpsim("config --dump --set vru.latency=5", dir);
     REQUIRE(r.status == 0);
     parameters p;

@@ -14,6 +14,8 @@
 #undef CHECK
 #include <catch2/catch.hpp>
 
+#include "tests/tlm/report_fields.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -63,15 +65,7 @@ traced_run run(const test::scratch_dir& dir, const std::string& name, bool trace
 }
 
 uint64_t field(const json& report, const std::string& dotted) {
-    const json* node = &report;
-    std::stringstream s(dotted);
-    std::string part;
-    while (std::getline(s, part, '.')) {
-        INFO(dotted);
-        REQUIRE(node->contains(part));
-        node = &(*node)[part];
-    }
-    return node->get<uint64_t>();
+    return test::report_field(report, dotted).get<uint64_t>();
 }
 
 // A small VCD reader: the declarations ($var in nested $scope), comments, the timescale and
