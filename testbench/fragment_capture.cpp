@@ -1,5 +1,7 @@
 #include "testbench/fragment_capture.h"
 
+#include <nlohmann/json.hpp>
+
 #include <ostream>
 #include <utility>
 
@@ -23,7 +25,10 @@ fragment_capture::fragment_capture(const fragment_capture_options& o, const scen
     if (!o.csv.empty()) {
         const pixel_rect rect = o.rect.empty() ? central_rect(scene.width, scene.height)
                                                : parse_pixel_rect(o.rect, "--fragments-rect", scene.width, scene.height);
-        csv_ = std::make_unique<fragment_csv>(o.csv, rect, scene, config);
+        csv_ = std::make_unique<fragment_csv>(
+            o.csv, rect, scene, config,
+            std::vector<std::string>{"bumpsim fragments: scene " + scene_arg,
+                                     "configuration " + params.effective_json().dump()});
     }
     if (!o.record.empty()) {
         const raster_options& r = config.frame.raster;

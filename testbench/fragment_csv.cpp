@@ -152,8 +152,9 @@ std::vector<double> fragment_row(const fragment& f, const fragment_row_inputs& i
 }
 
 fragment_csv::fragment_csv(const std::string& path, const pixel_rect& rect, const scene_data& scene,
-                           const pipeline_config& config)
+                           const pipeline_config& config, const std::vector<std::string>& comment)
     : path_(path),
+      comment_(comment),
       rect_(rect),
       scene_(scene),
       texture_(config.frame.texture),
@@ -182,6 +183,7 @@ void fragment_csv::shaded(const fragment_batch& batch) {
 void fragment_csv::commit() {
     std::sort(rows_.begin(), rows_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::ostream& out = file_.stream();
+    for (const std::string& line : comment_) out << "# " << line << "\n";
     const std::vector<std::string> columns = fragment_csv_columns(scene_.light_count);
     for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
     out << "\n";

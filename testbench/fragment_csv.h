@@ -52,9 +52,10 @@ std::vector<double> fragment_row(const fragment& f, const fragment_row_inputs& i
 
 class fragment_csv : public fragment_tap {
 public:
-    // Opens the output's temporary file (user_error naming `path`).
+    // Opens the output's temporary file (user_error naming `path`). `comment`: lines written
+    // before the header, each prefixed with "# " (the run's scene and configuration).
     fragment_csv(const std::string& path, const pixel_rect& rect, const scene_data& scene,
-                 const pipeline_config& config);
+                 const pipeline_config& config, const std::vector<std::string>& comment = {});
     void shaded(const fragment_batch& batch) override;
     // Writes the rows (sorted by y, then x) and renames the file into place.
     void commit();
@@ -63,6 +64,7 @@ public:
 
 private:
     std::string path_;
+    std::vector<std::string> comment_;
     pixel_rect rect_;
     const scene_data& scene_;
     texture_options texture_;

@@ -42,7 +42,8 @@ csv_table read_csv(const std::string& path) {
     csv_table t;
     std::istringstream in(test::read_text(path));
     std::string line;
-    REQUIRE(std::getline(in, line));
+    do REQUIRE(std::getline(in, line));
+    while (line.rfind("# ", 0) == 0);  // the scene and configuration
     std::stringstream header(line);
     for (std::string c; std::getline(header, c, ',');) t.columns.push_back(c);
     while (std::getline(in, line)) {
