@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 namespace bumpsim {
@@ -18,6 +19,16 @@ void make_output_dir(const std::string& dir, const std::string& option) {
     if (ec || !std::filesystem::is_directory(dir))
         throw user_error(option + " " + dir + ": cannot create the output directory" +
                          (ec ? ": " + ec.message() : std::string()));
+}
+
+std::string describe_pipeline(const pipeline_config& c) {
+    std::ostringstream t;
+    t << "VRU " << c.frame.shading.rotation << ", IU " << c.frame.shading.illumination << ", "
+      << c.frame.shading.numeric.describe() << "; " << sampling_mode_name(c.frame.texture.sampling) << " "
+      << texel_format_name(c.frame.texture.normal_format) << " texels, "
+      << (c.cache.enabled() ? std::to_string(c.cache.size_bytes) + "-byte cache" : std::string("no cache")) << "; "
+      << c.clock_mhz << " MHz";
+    return t.str();
 }
 
 image8 rgb_image(const pipeline& p) {

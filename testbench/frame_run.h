@@ -18,6 +18,10 @@ namespace bumpsim {
 // Create `dir` (and parents); user_error naming `option` when that fails.
 void make_output_dir(const std::string& dir, const std::string& option = "--out");
 
+// The pipeline's configuration in one line for a summary's title: "VRU paper, IU paper, <numeric>;
+// nearest polar texels, no cache; 200 MHz".
+std::string describe_pipeline(const pipeline_config& c);
+
 // The framebuffer as an 8-bit RGB image.
 image8 rgb_image(const pipeline& p);
 

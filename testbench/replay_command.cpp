@@ -95,11 +95,7 @@ std::string title_of(const replay_options& o, const recorded_source& r, const pi
     std::ostringstream t;
     const fragment_record_header& h = r.header();
     t << "bumpsim replay: " << o.record << " (" << r.fragment_count() << " fragments), scene " << h.scene << ", "
-      << h.width << " x " << h.height << "; VRU " << c.frame.shading.rotation << ", IU " << c.frame.shading.illumination
-      << ", " << c.frame.shading.numeric.describe() << "; " << sampling_mode_name(c.frame.texture.sampling) << " "
-      << texel_format_name(c.frame.texture.normal_format) << " texels, "
-      << (c.cache.enabled() ? std::to_string(c.cache.size_bytes) + "-byte cache" : std::string("no cache")) << "; "
-      << c.clock_mhz << " MHz";
+      << h.width << " x " << h.height << "; " << describe_pipeline(c);
     return t.str();
 }
 

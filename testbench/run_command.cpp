@@ -44,12 +44,7 @@ parameters effective_parameters(const config_cli& cli, const std::string& preset
 std::string title_of(const run_options& o, const pipeline_config& c, const scene_data& s) {
     std::ostringstream t;
     t << "bumpsim run: scene " << o.scene << ", " << s.width << " x " << s.height << ", "
-      << s.triangles.size() << " triangles; VRU " << c.frame.shading.rotation << ", IU "
-      << c.frame.shading.illumination << ", " << c.frame.shading.numeric.describe() << "; "
-      << sampling_mode_name(c.frame.texture.sampling) << " "
-      << texel_format_name(c.frame.texture.normal_format) << " texels, "
-      << (c.cache.enabled() ? std::to_string(c.cache.size_bytes) + "-byte cache" : std::string("no cache"))
-      << "; " << c.clock_mhz << " MHz";
+      << s.triangles.size() << " triangles; " << describe_pipeline(c);
     return t.str();
 }
 
