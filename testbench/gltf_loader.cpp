@@ -9,10 +9,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
 
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cstring>
 
@@ -27,6 +29,11 @@ bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*,
     image->as_is = true;
     return true;
 }
+
+// Limits of what a glTF file may ask for (docs/scenes.md): elements per accessor, and the
+// specification's largest byte stride.
+constexpr size_t max_accessor_elements = size_t(1) << 24;
+constexpr int max_byte_stride = 252;
 
 struct gltf_context {
     const tinygltf::Model& g;
@@ -44,19 +51,33 @@ std::vector<double> read_accessor(const gltf_context& c, int index, int componen
     if (have != components)
         c.fail(what + ": accessor " + std::to_string(index) + " has " + std::to_string(have) + " components, expected " +
                std::to_string(components));
-    std::vector<double> out(a.count * size_t(components), 0.0);
-    if (a.bufferView < 0) return out;  // glTF: no buffer view means zeros
+    // Every size is checked before anything is allocated: a count that would wrap or exhaust
+    // memory is refused with the limit it exceeds.
+    if (a.count > max_accessor_elements)
+        c.fail(what + ": accessor " + std::to_string(index) + " has " + std::to_string(a.count) +
+               " elements, more than the limit of " + std::to_string(max_accessor_elements));
+    if (a.bufferView < 0) return std::vector<double>(a.count * size_t(components), 0.0);  // glTF: zeros
     if (size_t(a.bufferView) >= c.g.bufferViews.size()) c.fail(what + ": buffer view does not exist");
     const tinygltf::BufferView& view = c.g.bufferViews[a.bufferView];
     if (view.buffer < 0 || size_t(view.buffer) >= c.g.buffers.size()) c.fail(what + ": buffer does not exist");
     const std::vector<unsigned char>& data = c.g.buffers[view.buffer].data;
     const int size = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
     const int stride = a.ByteStride(view);
-    if (size <= 0 || stride <= 0) c.fail(what + ": bad component type or stride");
-    const size_t start = view.byteOffset + a.byteOffset;
-    const size_t need = a.count == 0 ? 0 : (a.count - 1) * size_t(stride) + size_t(size) * components;
-    if (a.byteOffset + need > view.byteLength || start + need > data.size())
+    if (size <= 0 || stride <= 0 || stride > max_byte_stride)
+        c.fail(what + ": accessor " + std::to_string(index) + ": bad component type or byte stride " +
+               std::to_string(stride) + " (glTF allows 4 to " + std::to_string(max_byte_stride) + ")");
+    const size_t element_bytes = size_t(size) * components;
+    if (view.byteStride != 0 && size_t(stride) < element_bytes)
+        c.fail(what + ": accessor " + std::to_string(index) + ": byte stride " + std::to_string(stride) +
+               " is smaller than one element (" + std::to_string(element_bytes) + " bytes)");
+    // count <= 2^24 and stride <= 252: no product below can wrap.
+    const size_t need = a.count == 0 ? 0 : (a.count - 1) * size_t(stride) + element_bytes;
+    if (a.byteOffset > view.byteLength || need > view.byteLength - a.byteOffset ||
+        view.byteOffset > data.size() || view.byteOffset + a.byteOffset > data.size() ||
+        need > data.size() - view.byteOffset - a.byteOffset)
         c.fail(what + ": accessor " + std::to_string(index) + " reaches past the end of its buffer");
+    const size_t start = view.byteOffset + a.byteOffset;
+    std::vector<double> out(a.count * size_t(components), 0.0);
     for (size_t e = 0; e < a.count; ++e)
         for (int k = 0; k < components; ++k) {
             const unsigned char* p = &data[start + e * stride + size_t(k) * size];
@@ -186,7 +207,10 @@ struct primitive_loader {
             for (size_t i = 0; i < piece.positions.size(); ++i) piece.indices.push_back(uint32_t(i));
         }
         int mat = p.material;
-        if (mat < 0 || mat >= default_material) {
+        if (mat >= default_material)
+            c.fail(where + ": material " + std::to_string(mat) + " does not exist (the file has " +
+                   std::to_string(default_material) + " materials)");
+        if (mat < 0) {
             mat = default_material;
             used_default = true;
         }
@@ -220,6 +244,8 @@ struct primitive_loader {
         if (depth > 64) c.fail("node hierarchy deeper than 64 (a cycle?)");
         const tinygltf::Node& n = c.g.nodes[index];
         const glm::dmat4 world = parent * local_matrix(n);
+        if (n.mesh >= 0 && !(std::fabs(glm::determinant(glm::dmat3(world))) > 0.0))
+            c.fail("node " + std::to_string(index) + ": its transform is singular (a zero scale?): the mesh would vanish");
         if (n.mesh >= 0) {
             if (size_t(n.mesh) >= c.g.meshes.size()) c.fail("node " + std::to_string(index) + ": mesh does not exist");
             const tinygltf::Mesh& gm = c.g.meshes[n.mesh];
@@ -235,6 +261,27 @@ bool is_regular_file(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+// tinygltf's file reads (the .gltf itself and every buffer it names), refusing what is not a
+// regular file or is larger than any model bumpsim takes, before a byte is allocated.
+constexpr uint64_t max_model_file_bytes = uint64_t(1) << 30;
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) {
+        if (err) *err += "file not found: " + path + "\n";
+        return false;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        if (err) *err += path + " is not a regular file (a directory or a device?)\n";
+        return false;
+    }
+    if (uint64_t(st.st_size) > max_model_file_bytes) {
+        if (err) *err += path + " is larger than the limit of " + std::to_string(max_model_file_bytes) + " bytes\n";
+        return false;
+    }
+    return tinygltf::ReadWholeFile(out, err, path, nullptr);
+}
+
 }  // namespace
 
 loaded_model load_gltf(const std::string& path, const model_load_options& options) {
@@ -242,6 +289,8 @@ loaded_model load_gltf(const std::string& path, const model_load_options& option
     tinygltf::Model g;
     tinygltf::TinyGLTF reader;
     reader.SetImageLoader(keep_encoded, nullptr);
+    reader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file,
+                           &tinygltf::WriteWholeFile, nullptr});
     std::string err, warn;
     const bool binary = path.size() >= 4 && (path.compare(path.size() - 4, 4, ".glb") == 0 || path.compare(path.size() - 4, 4, ".GLB") == 0);
     const bool ok = binary ? reader.LoadBinaryFromFile(&g, &err, &warn, path) : reader.LoadASCIIFromFile(&g, &err, &warn, path);
@@ -260,7 +309,10 @@ loaded_model load_gltf(const std::string& path, const model_load_options& option
 
     primitive_loader load{c, options, needs_uv, default_material, model};
     if (!g.scenes.empty()) {
-        const int scene = g.defaultScene >= 0 && size_t(g.defaultScene) < g.scenes.size() ? g.defaultScene : 0;
+        if (g.defaultScene >= 0 && size_t(g.defaultScene) >= g.scenes.size())
+            c.fail("scene " + std::to_string(g.defaultScene) + " does not exist (the file has " +
+                   std::to_string(g.scenes.size()) + " scenes)");
+        const int scene = g.defaultScene >= 0 ? g.defaultScene : 0;
         for (int n : g.scenes[scene].nodes) load.node(n, glm::dmat4(1.0), 0);
     } else {
         for (size_t m = 0; m < g.meshes.size(); ++m)

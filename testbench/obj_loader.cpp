@@ -5,7 +5,12 @@
 
 #include <tiny_obj_loader.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -17,26 +22,98 @@
 namespace bumpsim {
 namespace {
 
-// tinyobjloader reads "nan" as 0 and gives no line numbers for coordinates: check them first.
-void check_coordinates(const std::string& path) {
+// Limits of what an OBJ file may ask for (docs/scenes.md): tinyobjloader's triangulation takes
+// time quadratic in a polygon's vertex count.
+constexpr size_t max_face_vertices = 4096;
+
+std::string at_line(const std::string& path, int number) { return path + ":" + std::to_string(number) + ": "; }
+
+double finite_number(const std::string& token, const std::string& where, const std::string& what) {
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0') throw user_error(where + what + " '" + token + "' is not a number");
+    if (!std::isfinite(value))  // nan, inf, or out of range (1e999)
+        throw user_error(where + what + " '" + token + "' is not a finite number");
+    return value;
+}
+
+// One face corner "v", "v/vt", "v//vn" or "v/vt/vn": each index a non-zero integer that fits
+// tinyobjloader's int (it would read 4294967299 as 3).
+void check_face_corner(const std::string& token, const std::string& where) {
+    size_t begin = 0;
+    for (int part = 0; part < 3 && begin <= token.size(); ++part) {
+        const size_t slash = std::min(token.find('/', begin), token.size());
+        const std::string index = token.substr(begin, slash - begin);
+        if (!index.empty() || part == 0) {
+            char* end = nullptr;
+            errno = 0;
+            const long long value = std::strtoll(index.c_str(), &end, 10);
+            if (index.empty() || *end != '\0' || end == index.c_str())
+                throw user_error(where + "face corner '" + token + "' is not of the form v, v/vt, v//vn or v/vt/vn");
+            if (errno == ERANGE || value == 0 || value > INT32_MAX || value < -INT32_MAX)
+                throw user_error(where + "face index '" + index + "' is out of range (1 to 2147483647, or negative)");
+        }
+        begin = slash + 1;
+    }
+}
+
+void require_regular_file(const std::string& path, const std::string& what) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) throw user_error(path + ": no such " + what);
+    if (!S_ISREG(st.st_mode)) throw user_error(path + ": is not a regular file (a directory?)");
+}
+
+// tinyobjloader reads "nan" as 0, wraps face indices past 2^31 and gives no line numbers for
+// coordinates: check them first. Returns the MTL files the OBJ names.
+std::vector<std::string> check_obj_text(const std::string& path, const std::string& folder) {
+    require_regular_file(path, "file");
     std::ifstream in(path);
-    if (!in) throw user_error(path + ": no such file or not readable");
+    if (!in) throw user_error(path + ": not readable");
+    std::vector<std::string> mtl_files;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         std::istringstream words(line);
         std::string keyword, token;
         words >> keyword;
-        if (keyword != "v" && keyword != "vn" && keyword != "vt") continue;
-        while (words >> token) {
-            if (token[0] == '#') break;
-            char* end = nullptr;
-            const double value = std::strtod(token.c_str(), &end);
-            if (end == token.c_str() || *end != '\0')
-                throw user_error(path + ":" + std::to_string(number) + ": '" + keyword + "' coordinate '" + token +
-                                 "' is not a number");
-            if (!std::isfinite(value))  // nan, inf, or out of range (1e999)
-                throw user_error(path + ":" + std::to_string(number) + ": '" + keyword + "' coordinate '" + token +
-                                 "' is not a finite number");
+        const std::string where = at_line(path, number);
+        if (keyword == "v" || keyword == "vn" || keyword == "vt") {
+            while (words >> token && token[0] != '#') finite_number(token, where, "'" + keyword + "' coordinate");
+        } else if (keyword == "f") {
+            size_t corners = 0;
+            while (words >> token && token[0] != '#') {
+                check_face_corner(token, where);
+                if (++corners > max_face_vertices)
+                    throw user_error(where + "a face of more than " + std::to_string(max_face_vertices) +
+                                     " vertices (the limit)");
+            }
+        } else if (keyword == "mtllib") {
+            while (words >> token && token[0] != '#') mtl_files.push_back(token[0] == '/' ? token : folder + token);
+        }
+    }
+    return mtl_files;
+}
+
+// MTL values tinyobjloader would take as they are (or read "nan" as 0): colours in [0, 1],
+// Ns in [0, 1024].
+void check_mtl_text(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return;  // a missing MTL: tinyobjloader's message below
+    require_regular_file(path, "file");
+    std::ifstream in(path);
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        std::istringstream words(line);
+        std::string keyword, token;
+        words >> keyword;
+        const bool colour = keyword == "Ka" || keyword == "Kd" || keyword == "Ks";
+        if (!colour && keyword != "Ns") continue;
+        const double hi = colour ? 1.0 : 1024.0;
+        while (words >> token && token[0] != '#') {
+            if (colour && (token == "spectral" || token == "xyz")) break;  // other forms: not read by bumpsim
+            const double v = finite_number(token, at_line(path, number), "'" + keyword + "' value");
+            if (v < 0.0 || v > hi)
+                throw user_error(at_line(path, number) + "'" + keyword + "' value " + token + " is out of range [0, " +
+                                 (colour ? "1" : "1024") + "]");
         }
     }
 }
@@ -83,10 +160,10 @@ material material_of(const tinyobj::material_t& mt, const std::string& folder, s
 }  // namespace
 
 loaded_model load_obj(const std::string& path, const model_load_options& options) {
-    check_coordinates(path);
+    const std::string folder = folder_of(path);
+    for (const std::string& mtl : check_obj_text(path, folder)) check_mtl_text(mtl);
     loaded_model model;
     model.path = path;
-    const std::string folder = folder_of(path);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;

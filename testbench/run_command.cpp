@@ -94,7 +94,8 @@ void add_config_command(CLI::App& app, command_runner& run) {
                   "effective value, unit, description, range and source (valid TOML).");
     cmd->add_flag("--dump", *dump, "print the effective configuration")->required();
     add_config_options(*cmd, *cli);
-    cmd->callback([&run, cli] {
+    // `dump` is captured so that it lives as long as the option that writes to it.
+    cmd->callback([&run, cli, dump] {
         run = [cli] {
             effective_parameters(*cli).print_dump(std::cout);
             return 0;

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <functional>
 #include <limits>
 
 using namespace bumpsim;
@@ -174,5 +176,54 @@ TEST_CASE("glTF errors name the file and what is wrong") {
         const std::string path = write_gltf(dir);
         std::remove(dir.file("normal.png").c_str());
         CHECK_THROWS_WITH(load_gltf(path), Catch::Contains("normal.png") && Catch::Contains("not found"));
+    }
+}
+
+namespace {
+
+// The quad with one edit of its JSON, written as hostile.gltf.
+std::string write_edited(const scratch_dir& dir, const std::function<void(json&)>& edit) {
+    auto [bin, g] = quad_gltf(dir);
+    g["buffers"] = json::array(
+        {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(bin)}}});
+    edit(g);
+    test::write_text(dir.file("hostile.gltf"), g.dump(2));
+    return dir.file("hostile.gltf");
+}
+
+}  // namespace
+
+TEST_CASE("glTF: what a file asks for is checked before it is used or allocated") {
+    scratch_dir dir;
+    SECTION("a count whose size would wrap past 2^64") {
+        const auto path = write_edited(dir, [](json& g) { g["accessors"][0]["count"] = 6148914691236517206ull; });
+        CHECK_THROWS_WITH(load_gltf(path), Catch::Contains("POSITION") && Catch::Contains("more than the limit"));
+    }
+    SECTION("a count of four billion") {
+        const auto path = write_edited(dir, [](json& g) { g["accessors"][1]["count"] = 4000000000ull; });
+        CHECK_THROWS_WITH(load_gltf(path), Catch::Contains("NORMAL") && Catch::Contains("more than the limit"));
+    }
+    SECTION("a byte stride past the specification's 252") {
+        const auto path = write_edited(dir, [](json& g) { g["bufferViews"][0]["byteStride"] = 4096; });
+        CHECK_THROWS_AS(load_gltf(path), user_error);
+    }
+    SECTION("a buffer URI that is a folder") {
+        std::filesystem::create_directory(dir.file("folder.bin"));
+        const auto path = write_edited(dir, [](json& g) { g["buffers"][0]["uri"] = "folder.bin"; });
+        CHECK_THROWS_WITH(load_gltf(path), Catch::Contains("folder.bin") && Catch::Contains("not a regular file"));
+    }
+    SECTION("a scene index out of range") {
+        const auto path = write_edited(dir, [](json& g) { g["scene"] = 3; });
+        CHECK_THROWS_WITH(load_gltf(path), Catch::Contains("scene 3 does not exist"));
+    }
+    SECTION("a material index out of range") {
+        const auto path =
+            write_edited(dir, [](json& g) { g["meshes"][0]["primitives"][0]["material"] = 7; });
+        CHECK_THROWS_WITH(load_gltf(path), Catch::Contains("material 7 does not exist"));
+    }
+    SECTION("a zero node scale") {
+        const auto path =
+            write_edited(dir, [](json& g) { g["nodes"][0]["scale"] = json::array({1.0, 0.0, 1.0}); });
+        CHECK_THROWS_WITH(load_gltf(path), Catch::Contains("node 0") && Catch::Contains("singular"));
     }
 }

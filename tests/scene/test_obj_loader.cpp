@@ -7,6 +7,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <filesystem>
+
 using namespace bumpsim;
 using bumpsim::test::scratch_dir;
 using bumpsim::test::write_text;
@@ -151,4 +154,41 @@ TEST_CASE("OBJ: degenerate triangles are dropped with a count, or rejected") {
     model_load_options strict;
     strict.validation.degenerate = degenerate_policy::error;
     CHECK_THROWS_WITH(load_obj(obj, strict), Catch::Contains("quad.obj") && Catch::Contains("degenerate"));
+}
+
+TEST_CASE("OBJ and MTL: indices and values are range-checked with their line; sizes are limited") {
+    scratch_dir dir;
+    SECTION("a face index past 2^32 is not read modulo 2^32") {
+        write_text(dir.file("wrap.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967299\n");
+        CHECK_THROWS_WITH(load_obj(dir.file("wrap.obj")),
+                          Catch::Contains("wrap.obj:4:") && Catch::Contains("'4294967299' is out of range"));
+    }
+    SECTION("a face corner that is not an index") {
+        write_text(dir.file("word.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x3\n");
+        CHECK_THROWS_WITH(load_obj(dir.file("word.obj")), Catch::Contains("word.obj:4:") && Catch::Contains("'x3'"));
+    }
+    SECTION("a polygon of more vertices than the limit") {
+        std::string text, face = "f";
+        for (int i = 0; i < 5000; ++i) {
+            text += "v " + std::to_string(std::cos(i * 0.001)) + " " + std::to_string(std::sin(i * 0.001)) + " 0\n";
+            face += " " + std::to_string(i + 1);
+        }
+        write_text(dir.file("ngon.obj"), text + face + "\n");
+        CHECK_THROWS_WITH(load_obj(dir.file("ngon.obj")), Catch::Contains("ngon.obj:5001:") && Catch::Contains("4096"));
+    }
+    SECTION("a folder given as the OBJ") {
+        std::filesystem::create_directory(dir.file("folder.obj"));
+        CHECK_THROWS_WITH(load_obj(dir.file("folder.obj")), Catch::Contains("folder.obj") && Catch::Contains("not a regular file"));
+    }
+    SECTION("MTL colours outside [0, 1], Ns outside [0, 1024], NaN") {
+        const std::string faces = "usemtl brick\nf 1/1/1 2/2/1 3/3/1\n";
+        CHECK_THROWS_WITH(load_obj(write_quad(dir, "", faces, "newmtl brick\nKa 5 5 5\n")),
+                          Catch::Contains("quad.mtl:2:") && Catch::Contains("'Ka' value 5 is out of range"));
+        CHECK_THROWS_WITH(load_obj(write_quad(dir, "", faces, "newmtl brick\nKs 1e30 0 0\n")),
+                          Catch::Contains("quad.mtl:2:") && Catch::Contains("'Ks'"));
+        CHECK_THROWS_WITH(load_obj(write_quad(dir, "", faces, "newmtl brick\nNs -5\n")),
+                          Catch::Contains("quad.mtl:2:") && Catch::Contains("'Ns' value -5"));
+        CHECK_THROWS_WITH(load_obj(write_quad(dir, "", faces, "newmtl brick\n\nKd nan 0 0\n")),
+                          Catch::Contains("quad.mtl:3:") && Catch::Contains("not a finite number"));
+    }
 }
