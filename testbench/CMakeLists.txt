@@ -1,9 +1,8 @@
 # bumpsim_config: the parameter registry (declared once; defaults -> TOML file -> --set).
-add_library(bumpsim_config STATIC parameters.cpp config_file.cpp)
+add_library(bumpsim_config STATIC parameters.cpp config_file.cpp toml_text.cpp)
 target_include_directories(bumpsim_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_config
-  PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus)
+  PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 # bumpsim_files: every output file written beside its final name and renamed on commit.
 add_library(bumpsim_files STATIC atomic_file.cpp)

@@ -2,6 +2,7 @@
 // the effective configuration as a dump and as a TOML file.
 #include "testbench/parameters.h"
 
+#include "testbench/toml_text.h"
 #include "testbench/user_error.h"
 
 #include <toml++/toml.h>
@@ -93,14 +94,7 @@ void parameters::load_file(const std::string& path) {
     text << in.rdbuf();
     if (in.bad()) throw user_error(path + ": cannot read: " + std::strerror(errno));
 
-    toml::table root;
-    try {
-        root = toml::parse(text.str(), path);
-    } catch (const toml::parse_error& e) {
-        const auto& at = e.source().begin;
-        throw user_error(path + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
-                         ": " + std::string(e.description()));
-    }
+    const toml::table root = parse_toml_text(text.str(), path);
 
     struct staged_value {
         std::size_t index;
@@ -122,6 +116,9 @@ void parameters::load_file(const std::string& path) {
                     const auto* sub = node.as_table();
                     if (sub && (known_table || !sub->empty()))
                         walk(*sub, key);  // an unknown table: its keys are reported one by one
+                    else if (segment.find('.') != std::string::npos)
+                        errors.push_back({key_at, "\"" + segment + "\" is quoted: TOML reads it as one key whose "
+                                                  "name has a dot; write " + segment + " without the quotes"});
                     else
                         errors.push_back({key_at, unknown_key_message(key)});
                     continue;

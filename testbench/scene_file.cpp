@@ -3,6 +3,7 @@
 #include "testbench/scene_file.h"
 
 #include "testbench/model_file.h"
+#include "testbench/toml_text.h"
 #include "testbench/user_error.h"
 
 #include <toml++/toml.h>
@@ -352,14 +353,7 @@ void for_each_table(const toml::table& root, const std::string& name, const std:
 }  // namespace
 
 scene_description parse_scene(const std::string& text, const std::string& source, const std::string& folder) {
-    toml::table root;
-    try {
-        root = toml::parse(text, source);
-    } catch (const toml::parse_error& e) {
-        const auto& at = e.source().begin;
-        throw user_error(source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " +
-                         std::string(e.description()));
-    }
+    const toml::table root = parse_toml_text(text, source);
     const parse_context ctx{source, folder};
     scene_description d;
     d.source = source;

@@ -2,6 +2,7 @@
 // key fastest, then the listed points.
 #include "testbench/sweep_spec.h"
 
+#include "testbench/toml_text.h"
 #include "testbench/user_error.h"
 
 #include <toml++/toml.h>
@@ -282,14 +283,7 @@ sweep_spec load_sweep_spec(const std::string& path) {
 
 sweep_spec parse_sweep_spec(const std::string& text, const std::string& path) {
     const spec_reader in(path);
-    toml::table root;
-    try {
-        root = toml::parse(text, path);
-    } catch (const toml::parse_error& e) {
-        const auto& at = e.source().begin;
-        throw user_error(path + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
-                         ": " + std::string(e.description()));
-    }
+    const toml::table root = parse_toml_text(text, path);
     sweep_spec spec;
     spec.path = path;
     spec.text = text;

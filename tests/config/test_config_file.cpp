@@ -143,6 +143,22 @@ TEST_CASE("malformed TOML is toml++'s message at file:line:col", "[config]") {
     CHECK_THAT(load_error("[vru\n"), Contains("FILE:1:5: "));
 }
 
+TEST_CASE("nesting past the limit is refused before the parser recurses into it", "[config]") {
+    std::string deep_header = "[a";
+    for (int i = 0; i < 50000; ++i) deep_header += ".a";
+    CHECK_THAT(load_error(deep_header + "]\nx = 1\n"), Contains("FILE:1:") && Contains("nested deeper than 64 levels"));
+    CHECK_THAT(load_error("x = " + std::string(100, '[') + std::string(100, ']') + "\n"),
+               Contains("FILE:1:") && Contains("nested deeper than 64 levels"));
+    // Numbers, strings and comments with dots and brackets are not nesting.
+    CHECK_THAT(load_error("# [[[[.......]]]]\nvru.latency = \"" + std::string(80, '[') + "\"\n"),
+               Contains("expected an integer, got the string"));
+}
+
+TEST_CASE("a quoted key with a dot is explained, not suggested as itself", "[config]") {
+    CHECK_THAT(load_error("\"vru.latency\" = 4\n"),
+               Contains("FILE:1:1: \"vru.latency\" is quoted") && !Contains("did you mean"));
+}
+
 TEST_CASE("a file that cannot be read is an error naming it", "[config]") {
     parameters p = example_parameters();
     const std::string missing =
