@@ -3,11 +3,15 @@
 #include "testbench/user_error.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <climits>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <random>
 
 namespace bumpsim {
@@ -33,10 +37,68 @@ std::string create_temp_beside(const std::string& path) {
     throw user_error(path + ": cannot create a temporary file beside it");
 }
 
+bool written_directly(mode_t mode) { return S_ISCHR(mode) || S_ISBLK(mode) || S_ISFIFO(mode); }
+
 }  // namespace
 
+output_target resolve_output_target(const std::string& path) {
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) {
+        if (errno == ENOENT) return {path, false};
+        throw user_error(path + ": cannot use as an output file: " + std::strerror(errno));
+    }
+    if (S_ISLNK(st.st_mode)) {
+        char resolved[PATH_MAX];
+        if (!::realpath(path.c_str(), resolved))
+            throw user_error(path + ": a symbolic link to nothing (" + std::strerror(errno) +
+                             "); refused as an output file");
+        struct stat target {};
+        if (::stat(resolved, &target) != 0)
+            throw user_error(path + ": cannot use as an output file: " + std::strerror(errno));
+        if (S_ISREG(target.st_mode)) return {resolved, false};
+        if (written_directly(target.st_mode)) return {path, true};
+        throw user_error(path + ": a symbolic link to a directory or socket; refused as an output file");
+    }
+    if (S_ISREG(st.st_mode)) return {path, false};
+    if (written_directly(st.st_mode)) return {path, true};
+    if (S_ISDIR(st.st_mode)) throw user_error(path + ": is a directory, not an output file");
+    throw user_error(path + ": is a socket or another special file; refused as an output file");
+}
+
+void require_distinct_outputs(const std::vector<named_output>& outputs) {
+    namespace fs = std::filesystem;
+    auto canonical = [](const std::string& p) {
+        std::error_code ec;
+        const fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+        return ec ? fs::absolute(p).lexically_normal() : c;
+    };
+    for (size_t i = 0; i < outputs.size(); ++i) {
+        if (outputs[i].path.empty()) continue;
+        const fs::path a = canonical(outputs[i].path);
+        for (size_t j = i + 1; j < outputs.size(); ++j) {
+            if (outputs[j].path.empty()) continue;
+            const fs::path b = canonical(outputs[j].path);
+            auto writes_into = [](const named_output& folder, const fs::path& f, const fs::path& file) {
+                const std::string name = file.filename().string();
+                const std::string& suffix = folder.folder_of_suffix;
+                return !suffix.empty() && file.parent_path() == f && name.size() >= suffix.size() &&
+                       name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+            };
+            if (a == b || writes_into(outputs[i], a, b) || writes_into(outputs[j], b, a))
+                throw user_error(outputs[i].option + " " + outputs[i].path + " and " + outputs[j].option + " " +
+                                 outputs[j].path + " would write the same file: give each output its own path");
+        }
+    }
+}
+
 atomic_output_file::atomic_output_file(std::string path)
-    : path_(std::move(path)), temp_path_(create_temp_beside(path_)) {
+    : path_(std::move(path)), target_(resolve_output_target(path_)) {
+    if (target_.write_through) {
+        out_.open(target_.path, std::ios::binary);
+        if (!out_) throw user_error(path_ + ": cannot open output file: " + std::strerror(errno));
+        return;
+    }
+    temp_path_ = create_temp_beside(target_.path);
     out_.open(temp_path_, std::ios::binary | std::ios::trunc);
     if (!out_) {
         std::remove(temp_path_.c_str());
@@ -47,7 +109,7 @@ atomic_output_file::atomic_output_file(std::string path)
 atomic_output_file::~atomic_output_file() {
     if (committed_) return;
     out_.close();
-    std::remove(temp_path_.c_str());
+    if (!temp_path_.empty()) std::remove(temp_path_.c_str());
 }
 
 void atomic_output_file::commit() {
@@ -56,7 +118,11 @@ void atomic_output_file::commit() {
     out_.close();
     if (!written || out_.fail())
         throw user_error(path_ + ": write failed: " + std::strerror(errno));  // ~ removes temp
-    if (std::rename(temp_path_.c_str(), path_.c_str()) != 0)
+    if (target_.write_through) {
+        committed_ = true;
+        return;
+    }
+    if (std::rename(temp_path_.c_str(), target_.path.c_str()) != 0)
         throw user_error(path_ + ": cannot rename " + temp_path_ + " onto it: " +
                          std::strerror(errno));
     committed_ = true;

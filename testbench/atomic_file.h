@@ -1,12 +1,37 @@
 // An output file that appears complete or not at all: written to FILE.tmp.XXXXXX in the same
 // directory, renamed to FILE on commit(), removed if commit() is never reached (an exception,
 // a user_error half-way through a CSV). Every file the CLI writes goes through this.
+//
+// What the path names is never replaced by something else: a symlink is followed (the file it
+// points to is replaced atomically, the link stays); a device or a FIFO (/dev/null, a terminal,
+// a pipe) is written through directly; a directory, a socket or a dangling symlink is refused.
 #pragma once
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace bumpsim {
+
+// Where and how an output path is written (see above). Throws user_error naming `path` for a
+// target that is refused.
+struct output_target {
+    std::string path;            // the file to write or rename onto (a symlink resolved)
+    bool write_through = false;  // a device or FIFO: written directly, no temporary file
+};
+output_target resolve_output_target(const std::string& path);
+
+// One output a command will write, named by the option that gave it. `folder_of_suffix`: the
+// path is a folder the command writes FOLDER/*<suffix> files into (e.g. --stl DIR: *.stl).
+struct named_output {
+    std::string option;
+    std::string path;
+    std::string folder_of_suffix;
+};
+// Throws user_error naming both options when two outputs are the same file (after resolving
+// symlinks and relative paths), or a file lands where a folder output writes its files. Empty
+// paths (an output not asked for) are skipped. Called before anything is simulated or written.
+void require_distinct_outputs(const std::vector<named_output>& outputs);
 
 class atomic_output_file {
 public:
@@ -24,7 +49,8 @@ public:
 
 private:
     std::string path_;
-    std::string temp_path_;
+    output_target target_;
+    std::string temp_path_;  // empty when written through
     std::ofstream out_;
     bool committed_ = false;
 };

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "model/fragment_source.h"
+#include "testbench/atomic_file.h"
 #include "testbench/fragment_csv.h"
 #include "testbench/fragment_record.h"
 #include "testbench/parameters.h"
@@ -16,6 +17,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace bumpsim {
 
@@ -23,6 +25,10 @@ struct fragment_capture_options {
     std::string csv;     // --fragments-csv FILE ("" = none)
     std::string rect;    // --fragments-rect X0,Y0,X1,Y1 ("" = central_rect)
     std::string record;  // --record-fragments FILE ("" = none)
+    // The outputs asked for, for require_distinct_outputs (testbench/atomic_file.h).
+    std::vector<named_output> outputs() const {
+        return {{"--fragments-csv", csv, ""}, {"--record-fragments", record, ""}};
+    }
 };
 void add_fragment_capture_options(CLI::App& cmd, fragment_capture_options& o);
 

@@ -66,6 +66,12 @@ std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pip
     return p;
 }
 
+void require_distinct_frame_outputs(const std::string& out_dir, const std::vector<std::vector<named_output>>& others) {
+    std::vector<named_output> all{{"--out", out_dir + "/frame.png", ""}, {"--out", out_dir + "/report.json", ""}};
+    for (const auto& group : others) all.insert(all.end(), group.begin(), group.end());
+    require_distinct_outputs(all);
+}
+
 run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const std::string& scene_label,
                               const nlohmann::json& configuration, const std::string& png_name,
                               const std::string& json_name) {

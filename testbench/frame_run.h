@@ -5,6 +5,7 @@
 #pragma once
 
 #include "model/image.h"
+#include "testbench/atomic_file.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace bumpsim {
 
@@ -34,6 +36,10 @@ void add_host_stats(pipeline& p, double elaboration_seconds, double simulation_s
 // std::logic_error when the pipeline stops before the end of its frame (a model bug).
 std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,
                                          const std::function<void(pipeline&)>& before_start = nullptr);
+
+// Throws user_error when two outputs of a frame would be one file: DIR/frame.png and
+// DIR/report.json (`out_dir`, option --out) and the `others` (trace and capture files).
+void require_distinct_frame_outputs(const std::string& out_dir, const std::vector<std::vector<named_output>>& others);
 
 // DIR/frame.png (or `png_name`) and DIR/report.json, the report written last (atomic): its
 // presence means a complete run.

@@ -117,6 +117,7 @@ int replay_frame(const replay_options& o) {
         throw user_error(o.record + ": the scene \"" + h.scene +
                          "\" built now is not the one recorded (its file, maps or geometry changed); record it again");
     const std::string title = title_of(o, *source, config);
+    require_distinct_frame_outputs(o.out, {o.capture.outputs(), o.traces.outputs(), {{"the record", o.record, ""}}});
     fragment_capture capture(o.capture, scene, config, params, h.scene);
     frame_traces traces(o.traces, {h.scene, config.clock_mhz, params.effective_json()});
     make_output_dir(o.out);

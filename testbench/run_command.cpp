@@ -53,6 +53,7 @@ int run_frame(const run_options& o) {
     const parameters params = effective_parameters(o.config, o.preset);
     const pipeline_config config = pipeline_config_from(params);
     const scene_data scene = resolve_scene(o.scene, params);
+    require_distinct_frame_outputs(o.out, {o.capture.outputs(), o.traces.outputs()});
     fragment_capture capture(o.capture, scene, config, params, o.scene);
     frame_traces traces(o.traces, {o.scene, config.clock_mhz, params.effective_json()});
     make_output_dir(o.out);

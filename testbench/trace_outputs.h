@@ -31,6 +31,10 @@ struct trace_options {
     std::string perfetto;  // FILE.json: trace events (ui.perfetto.dev)
     std::string stl;       // DIR: <memory>.stl per memory (DRAMSys trace player)
     bool any() const { return !vcd.empty() || !perfetto.empty() || !stl.empty(); }
+    // The outputs asked for, for require_distinct_outputs (testbench/atomic_file.h).
+    std::vector<named_output> outputs() const {
+        return {{"--vcd", vcd, ""}, {"--perfetto", perfetto, ""}, {"--stl", stl, ".stl"}};
+    }
 };
 
 void add_trace_options(CLI::App& cmd, trace_options& o);

@@ -318,6 +318,31 @@ replay_traces)
     fail "replay with a slower memory failed"
   cmp -s run/stl/bvf.stl slow/stl/bvf.stl && fail "a 200-cycle BVF memory left the BVF trace's cycles unchanged"
   ;;
+output_paths_are_safe)
+  # An output path is never replaced by something else: a symlink keeps pointing at its file,
+  # which gets the content; a device is written through; a folder is refused; two outputs on one
+  # path are refused before anything runs (docs/pipeline.md).
+  printf 'phi_a,theta_a,phi_n,theta_n\n0.1,0.2,0.3,0.4\n' > in.csv
+  echo old > real.csv; ln -s real.csv link.csv
+  "$bumpsim" rotate --algorithm paper --tables 10 --input in.csv --output link.csv >/dev/null || fail "rotate via a symlink"
+  [ -L link.csv ] || fail "the symlink was replaced"
+  grep -q phi_r real.csv || fail "the symlink's target did not get the output"
+  "$bumpsim" rotate --algorithm paper --tables 10 --input in.csv --output /dev/null >/dev/null || fail "rotate to /dev/null"
+  [ -c /dev/null ] || fail "/dev/null is no longer a device"
+  if [ -c /dev/full ]; then
+    expect_user_error none "/dev/full: write failed" -- rotate --algorithm paper --tables 10 --input in.csv --output /dev/full
+    [ -c /dev/full ] || fail "/dev/full is no longer a device"
+  fi
+  mkdir folder.csv
+  expect_user_error none "folder.csv: is a directory" -- rotate --algorithm paper --tables 10 --input in.csv --output folder.csv
+  ln -s nowhere dangling.csv
+  expect_user_error none "dangling.csv: a symbolic link to nothing" -- rotate --algorithm paper --tables 10 --input in.csv --output dangling.csv
+  small="--set frame.width=16 --set frame.height=16"
+  expect_user_error out "--vcd f and --perfetto f would write the same file" -- run $small --out out --vcd f --perfetto f
+  [ -e f ] && fail "a trace file was written although the run was refused"
+  expect_user_error out "--out out/report.json and --fragments-csv out/report.json" -- run $small --out out --fragments-csv out/report.json
+  expect_user_error out "--perfetto out/bvf.stl and --stl out" -- run $small --out out --stl out --perfetto out/bvf.stl
+  ;;
 *)
   fail "unknown test"
   ;;
