@@ -3,6 +3,7 @@
 #include "testbench/user_error.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -12,6 +13,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <array>
+#include <atomic>
 #include <random>
 
 namespace bumpsim {
@@ -37,9 +40,60 @@ std::string create_temp_beside(const std::string& path) {
     throw user_error(path + ": cannot create a temporary file beside it");
 }
 
+// The paths removed on an interrupt: fixed slots, so that the handler touches no allocator.
+constexpr int interrupt_slots = 256;
+struct interrupt_slot {
+    std::atomic<int> state{0};  // 0 free, 1 being filled, 2 armed
+    char path[PATH_MAX];
+};
+std::array<interrupt_slot, interrupt_slots> interrupt_paths;
+
+void remove_interrupted(int sig) {
+    for (auto& s : interrupt_paths)
+        if (s.state.load() == 2) ::unlink(s.path);
+    for (auto& s : interrupt_paths)
+        if (s.state.load() == 2) ::rmdir(s.path);
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+void install_interrupt_handlers() {
+    static const bool installed = [] {
+        for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+            struct sigaction old {};
+            if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
+            struct sigaction act {};
+            act.sa_handler = remove_interrupted;
+            ::sigemptyset(&act.sa_mask);
+            for (int other : {SIGINT, SIGTERM, SIGHUP}) ::sigaddset(&act.sa_mask, other);
+            ::sigaction(sig, &act, nullptr);
+        }
+        return true;
+    }();
+    (void)installed;
+}
+
 bool written_directly(mode_t mode) { return S_ISCHR(mode) || S_ISBLK(mode) || S_ISFIFO(mode); }
 
 }  // namespace
+
+removed_on_interrupt::removed_on_interrupt(const std::string& path) {
+    if (path.size() >= PATH_MAX) return;
+    install_interrupt_handlers();
+    for (int i = 0; i < interrupt_slots; ++i) {
+        int expected = 0;
+        if (!interrupt_paths[i].state.compare_exchange_strong(expected, 1)) continue;
+        std::memcpy(interrupt_paths[i].path, path.c_str(), path.size() + 1);
+        interrupt_paths[i].state.store(2);
+        slot_ = i;
+        return;
+    }
+}
+
+void removed_on_interrupt::release() {
+    if (slot_ >= 0) interrupt_paths[slot_].state.store(0);
+    slot_ = -1;
+}
 
 output_target resolve_output_target(const std::string& path) {
     struct stat st {};
@@ -99,6 +153,7 @@ atomic_output_file::atomic_output_file(std::string path)
         return;
     }
     temp_path_ = create_temp_beside(target_.path);
+    temp_guard_ = std::make_unique<removed_on_interrupt>(temp_path_);
     out_.open(temp_path_, std::ios::binary | std::ios::trunc);
     if (!out_) {
         std::remove(temp_path_.c_str());
@@ -125,6 +180,7 @@ void atomic_output_file::commit() {
     if (std::rename(temp_path_.c_str(), target_.path.c_str()) != 0)
         throw user_error(path_ + ": cannot rename " + temp_path_ + " onto it: " +
                          std::strerror(errno));
+    temp_guard_->release();
     committed_ = true;
 }
 

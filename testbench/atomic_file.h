@@ -8,6 +8,7 @@
 #pragma once
 
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,23 @@ struct named_output {
 // paths (an output not asked for) are skipped. Called before anything is simulated or written.
 void require_distinct_outputs(const std::vector<named_output>& outputs);
 
+// A path removed if the process is interrupted (SIGINT, SIGTERM, SIGHUP) while this object
+// lives: a temporary output file, a private scratch folder, an output folder made for a run.
+// The handler unlinks every such file, then removes every such folder if it is empty, and ends
+// the process by the signal's default action; a signal whose disposition was not the default
+// (e.g. SIGHUP ignored under nohup) is left alone. release() keeps the path from then on.
+class removed_on_interrupt {
+public:
+    explicit removed_on_interrupt(const std::string& path);
+    ~removed_on_interrupt() { release(); }
+    removed_on_interrupt(const removed_on_interrupt&) = delete;
+    removed_on_interrupt& operator=(const removed_on_interrupt&) = delete;
+    void release();
+
+private:
+    int slot_ = -1;  // -1: not registered (the table was full, or released)
+};
+
 class atomic_output_file {
 public:
     // Creates the temporary file; throws user_error naming `path` when it cannot.
@@ -51,6 +69,7 @@ private:
     std::string path_;
     output_target target_;
     std::string temp_path_;  // empty when written through
+    std::unique_ptr<removed_on_interrupt> temp_guard_;
     std::ofstream out_;
     bool committed_ = false;
 };

@@ -15,6 +15,10 @@ namespace bumpsim {
 
 void make_output_dir(const std::string& dir, const std::string& option) {
     std::error_code ec;
+    // A folder made here and still empty when the run is interrupted goes too (atomic_file.h);
+    // kept for the process's life, as its outputs appear in it.
+    static std::vector<std::unique_ptr<removed_on_interrupt>> made;
+    if (!std::filesystem::exists(dir, ec)) made.push_back(std::make_unique<removed_on_interrupt>(dir));
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir))
         throw user_error(option + " " + dir + ": cannot create the output directory" +

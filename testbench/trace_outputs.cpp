@@ -59,6 +59,8 @@ frame_traces::frame_traces(const trace_options& o, trace_header header) : option
     if (!o.vcd.empty()) {
         vcd_file_ = std::make_unique<atomic_output_file>(o.vcd);
         vcd_scratch_ = make_scratch_dir();
+        vcd_scratch_guard_ = std::make_unique<removed_on_interrupt>(vcd_scratch_);
+        vcd_scratch_file_guard_ = std::make_unique<removed_on_interrupt>(vcd_scratch_ + "/trace.vcd");
     }
     if (!o.perfetto.empty()) perfetto_file_ = std::make_unique<atomic_output_file>(o.perfetto);
     if (!o.stl.empty()) {

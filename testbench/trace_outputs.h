@@ -58,6 +58,7 @@ private:
     std::unique_ptr<atomic_output_file> vcd_file_, perfetto_file_;
     std::vector<std::unique_ptr<atomic_output_file>> stl_files_;  // one per memory, in trace_memory order
     std::string vcd_scratch_;  // private directory SystemC writes the VCD into ("" when none)
+    std::unique_ptr<removed_on_interrupt> vcd_scratch_guard_, vcd_scratch_file_guard_;
     trace_recorder recorder_;
     trace_fanout fanout_;
     std::unique_ptr<vcd_tap> vcd_;  // declared last: closed before the scratch directory goes

@@ -5,7 +5,8 @@ set(cli_tests
   shade_small_csv shade_bad_input tables_hex eval_small
   run_scene_file run_bad_scene_file  # bumpsim run --scene FILE.toml (docs/scenes.md)
   replay_traces                      # bumpsim replay --perfetto --stl (docs/replay.md, docs/traces.md)
-  output_paths_are_safe)             # symlinks, devices, folders, two outputs on one path
+  output_paths_are_safe              # symlinks, devices, folders, two outputs on one path
+  interrupted_run_leaves_nothing)    # SIGINT/SIGTERM/SIGHUP during a frame
 foreach(t IN LISTS cli_tests)
   add_test(NAME cli.${t}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:bumpsim>

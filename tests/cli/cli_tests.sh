@@ -343,6 +343,28 @@ output_paths_are_safe)
   expect_user_error out "--out out/report.json and --fragments-csv out/report.json" -- run $small --out out --fragments-csv out/report.json
   expect_user_error out "--perfetto out/bvf.stl and --stl out" -- run $small --out out --stl out --perfetto out/bvf.stl
   ;;
+interrupted_run_leaves_nothing)
+  # SIGINT, SIGTERM or SIGHUP while a frame is simulated: no temporary file, no empty folder the
+  # run made, no private VCD folder is left (testbench/atomic_file.h). The frame is large enough
+  # that the signal arrives during the simulation: its outputs' temporary files exist by then.
+  big="--preset exact-angular --set frame.width=4096 --set frame.height=4096"
+  vcd_folders_before=$(ls -d "${TMPDIR:-/tmp}"/bumpsim-vcd-* 2>/dev/null | wc -l)
+  interrupt() {  # interrupt SIGNAL COMMAND...: start it, wait for its temporary files, signal it
+    local sig=$1; shift
+    env --default-signal="$sig" "$bumpsim" "$@" >/dev/null 2>&1 &
+    local pid=$! i
+    for i in $(seq 1 600); do compgen -G "*.tmp.*" >/dev/null && break; sleep 0.05; done
+    compgen -G "*.tmp.*" >/dev/null || fail "$sig: no temporary output appeared"
+    kill -"$sig" "$pid"; wait "$pid"; local rc=$?
+    [ $rc -gt 128 ] || fail "$sig: exit status $rc, expected death by the signal (the frame finished first?)"
+    [ -z "$(ls -A)" ] || fail "$sig: left behind: $(ls -A | tr '\n' ' ')"
+  }
+  for sig in INT TERM HUP; do
+    interrupt $sig run $big --out out --record-fragments r.frag --fragments-csv f.csv --vcd t.vcd --perfetto t.json --stl stl
+  done
+  [ "$(ls -d "${TMPDIR:-/tmp}"/bumpsim-vcd-* 2>/dev/null | wc -l)" -eq "$vcd_folders_before" ] ||
+    fail "a private VCD folder was left in ${TMPDIR:-/tmp}"
+  ;;
 *)
   fail "unknown test"
   ;;
