@@ -2,6 +2,8 @@
 
 #include "testbench/user_error.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -90,6 +92,11 @@ void encode_fragment(encoder& e, const fragment& f) {
     }
 }
 
+// Texture coordinates a record may hold (scene files allow uv_repeat up to 1e6).
+constexpr double max_record_uv = 1e9;
+// Objects a record's header may name.
+constexpr uint32_t max_record_objects = 1u << 20;
+
 polar get_polar(decoder& d) {
     polar p;
     p.phi = d.get_real();
@@ -122,6 +129,19 @@ void decode_fragment(decoder& d, const fragment_record_header& h, const raster_b
         f.l[k] = get_polar(d);
         if (f.specular) f.h[k] = get_polar(d);
     }
+    // What the rasterizer can produce (model/raster.cpp): angles wrapped, theta in [0, pi], a
+    // finite texture coordinate. A checksum only says the bytes are the writer's, not that the
+    // writer was bumpsim.
+    auto angle_ok = [](const polar& p) {
+        return p.phi >= 0.0 && p.phi < two_pi && p.theta >= 0.0 && p.theta <= pi;  // false for NaN
+    };
+    bool ok = angle_ok(f.n) && f.twist >= 0.0 && f.twist < two_pi && std::fabs(f.u) <= max_record_uv &&
+              std::fabs(f.v) <= max_record_uv;
+    for (int k = 0; k < f.light_count; ++k) ok = ok && angle_ok(f.l[k]) && (!f.specular || angle_ok(f.h[k]));
+    if (!ok)
+        d.fail("has a fragment at (" + std::to_string(f.x) + ", " + std::to_string(f.y) +
+               ") with an angle outside [0, 2 pi) x [0, pi], a twist outside [0, 2 pi) or a texture "
+               "coordinate beyond 1e9");
 }
 
 template <class T> uint64_t hash_value(uint64_t h, T v) { return fnv1a(h, &v, sizeof v); }
@@ -251,7 +271,13 @@ block_result recording_source::process_block(int index, uint32_t* depth, std::ve
 // The file's bytes in order, summed into the checksum as they are read.
 class record_file_reader {
 public:
-    explicit record_file_reader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    explicit record_file_reader(const std::string& path) : path_(path) {
+        // Read twice (checked whole, then played): a pipe or a folder cannot be.
+        struct stat st {};
+        if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+            throw user_error(path + ": a fragment record must be a regular file (it is read twice); this is " +
+                             (S_ISDIR(st.st_mode) ? "a directory" : "a pipe, a device or a socket"));
+        in_.open(path, std::ios::binary);
         if (!in_) throw user_error(path + ": cannot open the fragment record: " + std::strerror(errno));
     }
 
@@ -305,8 +331,9 @@ public:
         const uint64_t bx = h.block_width ? (uint64_t{h.width} + h.block_width - 1) / h.block_width : 0;
         const uint64_t by = h.block_height ? (uint64_t{h.height} + h.block_height - 1) / h.block_height : 0;
         if (h.width == 0 || h.height == 0 || h.width > 65535 || h.height > 65535 || bx * by != h.block_count ||
-            h.light_count < 1 || h.light_count > max_lights)
-            d.fail("has an impossible frame size, block shape or light count");
+            h.light_count < 1 || h.light_count > max_lights || h.object_count < 1 ||
+            h.object_count > max_record_objects)
+            d.fail("has an impossible frame size, block shape, light or object count");
         return h;
     }
 
@@ -337,9 +364,14 @@ public:
         read(payload_, payload_bytes_, "fragments of a block");
         const raster_block region = block_region(h, index);
         decoder d(payload_, path_, "block");
+        covered_.assign(static_cast<size_t>(region.width) * region.height, false);
         for (uint32_t i = 0; i < count; ++i) {
             out.emplace_back();
+            const fragment& f = out.back();
             decode_fragment(d, h, region, out.back());
+            auto&& seen = covered_[static_cast<size_t>(f.y - region.y0) * region.width + (f.x - region.x0)];
+            if (seen) d.fail("has two fragments of pixel (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ")");
+            seen = true;
         }
         if (!d.done()) d.fail("is longer than its fragments");
     }
@@ -379,6 +411,7 @@ private:
     uint64_t checksum_ = fnv_offset;
     std::string scratch_ = std::string(8, '\0');
     std::string payload_;
+    std::vector<bool> covered_;  // the pixels of the block being read that have a fragment
     uint32_t payload_bytes_ = 0;
     bool summing_ = true;
 };
@@ -393,8 +426,16 @@ recorded_source::recorded_source(const std::string& path)
     raster_counts summed;
     uint64_t blocks = 0;
     std::vector<fragment> scratch;
+    object_flags_.assign(header_.object_count, 0);
     while (reader_->read_block_head(header_, previous, index, r)) {
         reader_->read_fragments(header_, index, r.shaded, scratch);
+        for (const fragment& f : scratch) {
+            object_flags_[f.object] |= f.specular ? seen_specular : seen_diffuse_only;
+            if (f.light_count != header_.light_count)
+                throw user_error(path + ": corrupted fragment record: a fragment of " +
+                                 std::to_string(f.light_count) + " lights in a record of " +
+                                 std::to_string(header_.light_count));
+        }
         previous = index;
         ++blocks;
         summed.depth_tests += r.depth_tests;
@@ -407,6 +448,28 @@ recorded_source::recorded_source(const std::string& path)
 }
 
 recorded_source::~recorded_source() = default;
+
+void recorded_source::check_scene(const scene_data& scene, const std::string& path) const {
+    const fragment_record_header& h = header_;
+    auto refuse = [&](const std::string& what) {
+        throw user_error(path + ": the record does not fit the scene \"" + h.scene + "\" built now: " + what +
+                         "; record it again");
+    };
+    if (h.width != static_cast<uint32_t>(scene.width) || h.height != static_cast<uint32_t>(scene.height))
+        refuse("a frame of " + std::to_string(h.width) + " x " + std::to_string(h.height) + " recorded, " +
+               std::to_string(scene.width) + " x " + std::to_string(scene.height) + " now");
+    if (h.object_count != scene.objects.size())
+        refuse(std::to_string(h.object_count) + " objects recorded, " + std::to_string(scene.objects.size()) + " now");
+    if (h.light_count != static_cast<uint32_t>(scene.light_count))
+        refuse(std::to_string(h.light_count) + " lights recorded, " + std::to_string(scene.light_count) + " now");
+    for (size_t o = 0; o < object_flags_.size(); ++o) {
+        const uint8_t expected = specular_enabled(scene.objects[o].phong) ? seen_specular : seen_diffuse_only;
+        if (object_flags_[o] & ~expected)
+            refuse("object " + std::to_string(o) + "'s fragments have " +
+                   (expected == seen_specular ? "no specular term" : "a specular term") + " and its material " +
+                   (expected == seen_specular ? "has one" : "has none"));
+    }
+}
 
 bool recorded_source::next_block(int& index, raster_block& region) {
     if (!reader_->read_block_head(header_, pending_, pending_, pending_result_)) {

@@ -91,6 +91,10 @@ public:
     explicit recorded_source(const std::string& path);
     ~recorded_source() override;
     const fragment_record_header& header() const { return header_; }
+    // The record against the scene a replay rebuilt from it (`path`: the record's name for the
+    // message): frame size, object and light counts, every fragment's specular flag against its
+    // object's material. user_error when they disagree; before anything is simulated.
+    void check_scene(const scene_data& scene, const std::string& path) const;
     uint64_t fragment_count() const { return fragments_; }
 
     bool next_block(int& index, raster_block& region) override;
@@ -104,6 +108,8 @@ private:
     raster_counts counts_;     // from the trailer
     uint64_t fragments_ = 0;
     int pending_ = -1;         // the block whose head next_block read
+    static constexpr uint8_t seen_diffuse_only = 1, seen_specular = 2;
+    std::vector<uint8_t> object_flags_;  // per object: which kinds of fragment the record has
     block_result pending_result_;
 };
 

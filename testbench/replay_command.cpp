@@ -9,6 +9,7 @@
 #include "testbench/frame_run.h"
 #include "testbench/pipeline_parameters.h"
 #include "testbench/report.h"
+#include "testbench/scene.h"
 #include "testbench/scene_catalog.h"
 #include "testbench/trace_outputs.h"
 #include "testbench/user_error.h"
@@ -111,11 +112,16 @@ int replay_frame(const replay_options& o) {
     apply(params, o.config);
     check_fragment_keys(recorded, params, o.record);
     const pipeline_config config = pipeline_config_from(params);
+    if (!is_builtin_scene(h.scene) && !std::filesystem::exists(h.scene))
+        throw user_error(o.record + ": the scene it was recorded from, \"" + h.scene +
+                         "\", is neither a built-in scene nor a file here (replay from the folder it was "
+                         "recorded in)");
     const scene_data scene = resolve_scene(h.scene, params);
     if (scene_fingerprint(scene) != h.scene_hash || static_cast<uint32_t>(config.frame.raster.block_width) != h.block_width ||
         static_cast<uint32_t>(config.frame.raster.block_height) != h.block_height)
         throw user_error(o.record + ": the scene \"" + h.scene +
                          "\" built now is not the one recorded (its file, maps or geometry changed); record it again");
+    source->check_scene(scene, o.record);
     const std::string title = title_of(o, *source, config);
     require_distinct_frame_outputs(o.out, {o.capture.outputs(), o.traces.outputs(), {{"the record", o.record, ""}}});
     fragment_capture capture(o.capture, scene, config, params, h.scene);

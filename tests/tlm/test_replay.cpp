@@ -20,6 +20,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -113,9 +114,16 @@ scene_data two_light_scene() {
     return s;
 }
 
+// Edits made to a record as it is written, for records that lie with a valid checksum.
+struct record_tamper {
+    std::function<void(fragment_record_header&)> header;
+    std::function<void(std::vector<fragment>&)> block;  // each block's fragments (same count)
+};
+
 // The raster core's stream of `s` recorded to `path` with the plain loop (nothing simulated).
 // Tile-shaped blocks of 8 x 8, so that every block starts from a cleared depth buffer.
-void record_with_core(const scene_data& s, const raster_options& options, const std::string& path) {
+void record_with_core(const scene_data& s, const raster_options& options, const std::string& path,
+                      const record_tamper& tamper = {}) {
     REQUIRE(options.block_width == 8);
     REQUIRE(options.block_height == 8);
     fragment_record_header h;
@@ -128,15 +136,19 @@ void record_with_core(const scene_data& s, const raster_options& options, const 
     h.object_count = static_cast<uint32_t>(s.objects.size());
     h.block_count = ((s.width + 7) / 8) * ((s.height + 7) / 8);
     h.configuration = "# not used here\n";
+    if (tamper.header) tamper.header(h);
     fragment_record_writer writer(path, h);
-    recording_source source(std::make_unique<raster_core_source>(s, options), writer);
+    raster_core_source source(s, options);
     std::vector<uint32_t> words(64);
     std::vector<fragment> fs;
     int b = 0;
     raster_block blk;
     while (source.next_block(b, blk)) {
         std::fill(words.begin(), words.end(), depth_clear);  // the blocks do not overlap
-        source.process_block(b, words.data(), fs);
+        fs.clear();
+        const block_result r = source.process_block(b, words.data(), fs);
+        if (tamper.block) tamper.block(fs);
+        writer.write_block(b, r, fs.data(), fs.size());
     }
     writer.commit(source.counts());
 }
@@ -394,4 +406,53 @@ TEST_CASE("bumpsim replay refuses a change that needs rasterizing again, naming 
     expect_rejected("run" + small + " --fragments-csv " + (d / "f.csv") + " --fragments-rect 0,0,64,10 --out " + out,
                     {"--fragments-rect", "0,0,64,10"}, d, out);
     CHECK(!fs::exists(d / "f.csv"));
+}
+
+TEST_CASE("a fragment record that lies with a valid checksum is refused, naming the file", "[replay]") {
+    const scene_data s = two_light_scene();
+    pipeline_config c = test::small_config();
+    c.frame.raster.block_width = c.frame.raster.block_height = 8;
+    test::scratch_dir d;
+    auto refused_reading = [&](const std::string& name, const record_tamper& t, const std::string& why) {
+        record_with_core(s, c.frame.raster, d / name, t);
+        INFO(name);
+        CHECK_THROWS_WITH(recorded_source(d / name), Catch::Contains(d / name) && Catch::Contains(why));
+    };
+    auto first_fragment = [](std::function<void(fragment&)> edit) {
+        return record_tamper{nullptr, [edit](std::vector<fragment>& fs) {
+                                 if (!fs.empty()) edit(fs.front());
+                             }};
+    };
+    refused_reading("theta.bfr", first_fragment([](fragment& f) { f.n.theta = 7.0; }), "angle outside");
+    refused_reading("phi.bfr", first_fragment([](fragment& f) { f.l[0].phi = -1e300; }), "angle outside");
+    refused_reading("uv.bfr", first_fragment([](fragment& f) { f.u = 1e300; }), "texture coordinate");
+    refused_reading("twist.bfr", first_fragment([](fragment& f) { f.twist = 1e300; }), "twist");
+    refused_reading("twice.bfr", record_tamper{nullptr, [](std::vector<fragment>& fs) {
+                                                   if (fs.size() > 1) fs[1].x = fs[0].x, fs[1].y = fs[0].y;
+                                               }},
+                    "two fragments of pixel");
+    refused_reading("object.bfr", first_fragment([](fragment& f) { f.object = 9; }), "object the scene does not have");
+
+    // Readable, but not the scene's: refused when held against the scene a replay rebuilds.
+    auto refused_for_scene = [&](const std::string& name, const record_tamper& t, const std::string& why) {
+        record_with_core(s, c.frame.raster, d / name, t);
+        INFO(name);
+        const recorded_source r(d / name);
+        CHECK_THROWS_WITH(r.check_scene(s, name), Catch::Contains(name) && Catch::Contains(why));
+    };
+    record_with_core(s, c.frame.raster, d / "good.bfr");
+    CHECK_NOTHROW(recorded_source(d / "good.bfr").check_scene(s, "good.bfr"));
+    refused_for_scene("height.bfr",
+                      record_tamper{[](fragment_record_header& h) { h.height = 40, h.block_count = 30; }, nullptr},
+                      "a frame of 48 x 40 recorded, 48 x 32 now");
+    refused_for_scene("objects.bfr", record_tamper{[](fragment_record_header& h) { h.object_count = 5; }, nullptr},
+                      "5 objects recorded, 2 now");
+    scene_data one_light = s;
+    one_light.light_count = 1;
+    CHECK_THROWS_WITH(recorded_source(d / "good.bfr").check_scene(one_light, "good.bfr"),
+                      Catch::Contains("2 lights recorded, 1 now"));
+    scene_data no_specular = s;
+    for (scene_object& o : no_specular.objects) o.phong.ks = 0.0;
+    CHECK_THROWS_WITH(recorded_source(d / "good.bfr").check_scene(no_specular, "good.bfr"),
+                      Catch::Contains("specular term"));
 }
