@@ -6,7 +6,7 @@
 // counted, so that an algorithm's hardware cost is read off the code that computes it.
 #pragma once
 
-#include "model/fixed_point.h"
+#include "model/numeric/fixed_point.h"
 #include "tables/table_set.h"
 
 #include <array>

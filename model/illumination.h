@@ -3,7 +3,7 @@
 #pragma once
 
 #include "model/datapath.h"
-#include "model/polar.h"
+#include "model/numeric/polar.h"
 #include "tables/table_set.h"
 
 #include <memory>

@@ -2,7 +2,7 @@
 // in a stated fixed-point format, and an access counter.
 #pragma once
 
-#include "model/fixed_point.h"
+#include "model/numeric/fixed_point.h"
 
 #include <cstdint>
 #include <functional>

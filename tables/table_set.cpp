@@ -1,6 +1,6 @@
 #include "tables/table_set.h"
 
-#include "model/polar.h"
+#include "model/numeric/polar.h"
 
 #include <algorithm>
 #include <cmath>

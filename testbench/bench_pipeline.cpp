@@ -3,9 +3,9 @@
 // second and their ratio. Run on demand (not a test: timings are not deterministic).
 //
 //   bumpsim_bench [--scene NAME|FILE.toml] [--config FILE] [--set key=value ...] [--loops N]
-#include "model/reference_loop.h"
+#include "model/render/reference_loop.h"
 #include "testbench/pipeline_parameters.h"
-#include "testbench/scene_catalog.h"
+#include "testbench/scene/scene_catalog.h"
 #include "testbench/user_error.h"
 #include "tlm/pipeline.h"
 

@@ -2,14 +2,14 @@
 // simulation, and the two frames compared through OpenImageIO: DIR/a.png, DIR/b.png, DIR/diff.png
 // (false colour), DIR/montage.png (a | b | diff), DIR/a_report.json, DIR/b_report.json and,
 // written last, DIR/compare.json (docs/compare.md).
-#include "testbench/atomic_file.h"
+#include "testbench/config/atomic_file.h"
 #include "testbench/commands.h"
 #include "testbench/frame_run.h"
-#include "testbench/image_compare.h"
-#include "testbench/image_files.h"
+#include "testbench/scene/image_compare.h"
+#include "testbench/scene/image_files.h"
 #include "testbench/pipeline_parameters.h"
-#include "testbench/presets.h"
-#include "testbench/scene_catalog.h"
+#include "testbench/config/presets.h"
+#include "testbench/scene/scene_catalog.h"
 #include "testbench/user_error.h"
 #include "tlm/pipeline.h"
 

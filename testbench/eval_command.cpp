@@ -1,7 +1,7 @@
 // `bumpsim eval`: the unit-level error tables; also what `bumpsim` alone runs.
-#include "testbench/atomic_file.h"
+#include "testbench/config/atomic_file.h"
 #include "testbench/commands.h"
-#include "testbench/eval_report.h"
+#include "testbench/unit/eval_report.h"
 
 #include <iostream>
 #include <memory>

@@ -5,10 +5,10 @@
 // after a complete frame (atomic_file.h), and not at all otherwise. docs/replay.md.
 #pragma once
 
-#include "model/fragment_source.h"
-#include "testbench/fragment_csv.h"
-#include "testbench/fragment_record.h"
-#include "testbench/parameters.h"
+#include "model/render/fragment_source.h"
+#include "traces/fragment_csv.h"
+#include "traces/fragment_record.h"
+#include "testbench/config/parameters.h"
 #include "tlm/pipeline.h"
 
 #include <CLI/CLI.hpp>

@@ -1,7 +1,7 @@
 #include "testbench/frame_run.h"
 
-#include "testbench/atomic_file.h"
-#include "testbench/image_files.h"
+#include "testbench/config/atomic_file.h"
+#include "testbench/scene/image_files.h"
 #include "testbench/report.h"
 #include "testbench/user_error.h"
 

@@ -4,7 +4,7 @@
 // elaborates once per process).
 #pragma once
 
-#include "model/image.h"
+#include "model/surface/image.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>

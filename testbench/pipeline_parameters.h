@@ -3,8 +3,8 @@
 // configuration and the scene settings. The defaults are the paper's architecture.
 #pragma once
 
-#include "testbench/parameters.h"
-#include "testbench/scene.h"
+#include "testbench/config/parameters.h"
+#include "testbench/scene/scene.h"
 #include "tlm/pipeline_config.h"
 
 namespace bumpsim {

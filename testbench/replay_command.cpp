@@ -5,11 +5,11 @@
 // recorded (docs/replay.md).
 #include "testbench/commands.h"
 #include "testbench/fragment_capture.h"
-#include "testbench/fragment_record.h"
+#include "traces/fragment_record.h"
 #include "testbench/frame_run.h"
 #include "testbench/pipeline_parameters.h"
 #include "testbench/report.h"
-#include "testbench/scene_catalog.h"
+#include "testbench/scene/scene_catalog.h"
 #include "testbench/trace_outputs.h"
 #include "testbench/user_error.h"
 #include "tlm/pipeline.h"

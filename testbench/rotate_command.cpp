@@ -1,11 +1,11 @@
 // `bumpsim rotate`: the vector rotation unit alone, on vectors from a CSV file.
 #include "model/rotation.h"
-#include "testbench/atomic_file.h"
+#include "testbench/config/atomic_file.h"
 #include "testbench/commands.h"
 #include "testbench/model_bug.h"
-#include "testbench/op_report.h"
-#include "testbench/polar_csv.h"
-#include "testbench/unit_options.h"
+#include "testbench/unit/op_report.h"
+#include "testbench/unit/polar_csv.h"
+#include "testbench/unit/unit_options.h"
 
 #include <iostream>
 #include <memory>

@@ -2,9 +2,9 @@
 // Exit status: 0 when every point is ok (and every plot drawn), 1 when some point is an error
 // row or a plot failed (the results are written all the same), 2 for bad input.
 #include "testbench/commands.h"
-#include "testbench/sweep_merge.h"
-#include "testbench/sweep_plot.h"
-#include "testbench/sweep_run.h"
+#include "testbench/sweep/sweep_merge.h"
+#include "testbench/sweep/sweep_plot.h"
+#include "testbench/sweep/sweep_run.h"
 
 #include <iostream>
 #include <memory>

@@ -1,9 +1,9 @@
 // `bumpsim tables`: every ROM of a numeric configuration as a Verilog $readmemh file.
 #include "tables/hex_export.h"
 #include "tables/table_set.h"
-#include "testbench/atomic_file.h"
+#include "testbench/config/atomic_file.h"
 #include "testbench/commands.h"
-#include "testbench/unit_options.h"
+#include "testbench/unit/unit_options.h"
 #include "testbench/user_error.h"
 
 #include <algorithm>

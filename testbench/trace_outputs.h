@@ -10,11 +10,11 @@
 // when the frame fails, nothing is left behind.
 #pragma once
 
-#include "testbench/atomic_file.h"
-#include "testbench/trace_writers.h"
+#include "testbench/config/atomic_file.h"
+#include "traces/trace_writers.h"
 #include "tlm/pipeline.h"
-#include "tlm/trace_tap.h"
-#include "tlm/trace_vcd.h"
+#include "traces/trace_tap.h"
+#include "traces/trace_vcd.h"
 
 #include <memory>
 #include <string>

@@ -1,5 +1,5 @@
 # The SystemC/TLM-2.0 modules around the core: memories, texel cache, the four units, the
-# top-level pipeline, its statistics.
+# top-level pipeline, its statistics. The trace tap they call is in traces/trace_tap.h.
 add_library(bumpsim_tlm STATIC
   statistics.cpp
   memory.cpp
@@ -13,8 +13,6 @@ add_library(bumpsim_tlm STATIC
   illumination_unit.cpp
   pipeline.cpp
   pipeline_stats.cpp
-  trace_tap.cpp     # tracing: the tap interface, recorder (docs/traces.md)
-  trace_vcd.cpp     # tracing: VCD waveforms through sc_trace
 )
 target_include_directories(bumpsim_tlm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_tlm PUBLIC bumpsim_render bumpsim_model PkgConfig::SYSTEMC)

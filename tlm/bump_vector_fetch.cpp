@@ -1,6 +1,6 @@
 #include "tlm/bump_vector_fetch.h"
 
-#include "model/shading.h"
+#include "model/render/shading.h"
 
 #include <algorithm>
 

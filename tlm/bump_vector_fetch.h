@@ -5,8 +5,8 @@
 // neither map pass through at no cost (N' = (0, 0): the unperturbed normal).
 #pragma once
 
-#include "model/scene_data.h"
-#include "model/texture.h"
+#include "model/render/scene_data.h"
+#include "model/render/texture.h"
 #include "tlm/pipeline_unit.h"
 #include "tlm/texel_stream.h"
 

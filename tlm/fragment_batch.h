@@ -3,8 +3,8 @@
 // from a pool with a memory manager (STYLE.md 8): none is allocated per batch.
 #pragma once
 
-#include "model/fragment.h"
-#include "model/raster.h"
+#include "model/render/fragment.h"
+#include "model/render/raster.h"
 
 #include <tlm>
 

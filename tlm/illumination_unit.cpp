@@ -1,7 +1,7 @@
 #include "tlm/illumination_unit.h"
 
-#include "model/reference_loop.h"
-#include "model/shading.h"
+#include "model/render/reference_loop.h"
+#include "model/render/shading.h"
 
 #include <algorithm>
 

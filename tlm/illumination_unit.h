@@ -4,8 +4,8 @@
 #pragma once
 
 #include "model/illumination.h"
-#include "model/shading.h"
-#include "tlm/fragment_tap.h"
+#include "model/render/shading.h"
+#include "traces/fragment_tap.h"
 #include "tlm/memory.h"
 #include "tlm/pipeline_unit.h"
 

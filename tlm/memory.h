@@ -5,7 +5,7 @@
 
 #include "tlm/statistics.h"
 #include "tlm/timing.h"
-#include "tlm/trace_tap.h"
+#include "traces/trace_tap.h"
 
 #include <systemc>
 #include <tlm>

@@ -1,6 +1,6 @@
 #include "tlm/pipeline.h"
 
-#include "model/reference_loop.h"
+#include "model/render/reference_loop.h"
 
 #include <tlm>
 

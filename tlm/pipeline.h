@@ -11,7 +11,7 @@
 // elaborate once per process. After simulation, `stats()` holds every figure of the report.
 #pragma once
 
-#include "model/scene_data.h"
+#include "model/render/scene_data.h"
 #include "tlm/bump_vector_fetch.h"
 #include "tlm/illumination_unit.h"
 #include "tlm/memory.h"

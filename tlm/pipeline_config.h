@@ -3,7 +3,7 @@
 // with its key, default, unit and description); the defaults here are the paper's architecture.
 #pragma once
 
-#include "model/reference_loop.h"
+#include "model/render/reference_loop.h"
 #include "tlm/memory.h"
 #include "tlm/texel_cache.h"
 #include "tlm/timing.h"

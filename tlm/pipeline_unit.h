@@ -13,7 +13,7 @@
 #include "tlm/fragment_batch.h"
 #include "tlm/statistics.h"
 #include "tlm/timing.h"
-#include "tlm/trace_tap.h"
+#include "traces/trace_tap.h"
 
 #include <systemc>
 #include <tlm>

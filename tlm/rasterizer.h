@@ -11,13 +11,13 @@
 // overlaps the tests (prefetch); the batch leaves when both are done, plus the latency.
 #pragma once
 
-#include "model/fragment_source.h"
-#include "model/raster.h"
+#include "model/render/fragment_source.h"
+#include "model/render/raster.h"
 #include "tlm/fragment_batch.h"
 #include "tlm/memory.h"
 #include "tlm/statistics.h"
 #include "tlm/timing.h"
-#include "tlm/trace_tap.h"
+#include "traces/trace_tap.h"
 
 #include <systemc>
 #include <tlm>

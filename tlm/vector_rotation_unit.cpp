@@ -1,6 +1,6 @@
 #include "tlm/vector_rotation_unit.h"
 
-#include "model/shading.h"
+#include "model/render/shading.h"
 
 namespace bumpsim {
 

@@ -1,6 +1,6 @@
 // `bumpsim compare` and `bumpsim run --preset` end to end, as a user runs them.
-#include "testbench/image_compare.h"
-#include "testbench/image_files.h"
+#include "testbench/scene/image_compare.h"
+#include "testbench/scene/image_files.h"
 #include "tests/support/child_process.h"
 #include "tests/support/scratch_files.h"
 

@@ -1,8 +1,8 @@
-// The preset table (testbench/presets.h): every preset applies to the declared parameters and
+// The preset table (testbench/config/presets.h): every preset applies to the declared parameters and
 // sets what its description says.
 #define CATCH_CONFIG_MAIN
 #include "testbench/pipeline_parameters.h"
-#include "testbench/presets.h"
+#include "testbench/config/presets.h"
 #include "testbench/user_error.h"
 
 #undef CHECK

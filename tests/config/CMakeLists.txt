@@ -1,4 +1,4 @@
-# tests/config: the parameter registry (testbench/parameters.h), no SystemC.
+# tests/config: the parameter registry (testbench/config/parameters.h), no SystemC.
 add_executable(test_config
   test_parameters.cpp
   test_config_file.cpp

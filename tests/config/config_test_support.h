@@ -2,7 +2,7 @@
 // temporary TOML files.
 #pragma once
 
-#include "testbench/parameters.h"
+#include "testbench/config/parameters.h"
 
 #include <string>
 

@@ -4,7 +4,7 @@
 // integer levels). The measured values are in the comments, in the bounds' units.
 #include "stability_bounds.h"
 
-#include "model/polar.h"
+#include "model/numeric/polar.h"
 
 #include <stdexcept>
 

@@ -1,6 +1,6 @@
 #include "table_specs.h"
 
-#include "model/polar.h"
+#include "model/numeric/polar.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Fixed-point formats: rounding, saturation, range selection, raw codes.
-#include "model/fixed_point.h"
+#include "model/numeric/fixed_point.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 // Polar vectors: conversions, wrapping, angles between directions, the storage encoding.
-#include "model/polar.h"
+#include "model/numeric/polar.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>

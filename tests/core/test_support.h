@@ -2,7 +2,7 @@
 // input sets, error statistics and small angle helpers.
 #pragma once
 
-#include "model/polar.h"
+#include "model/numeric/polar.h"
 
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 // Golden images of the built-in scenes: each rendered by the bumpsim executable at the reduced
 // size of golden.toml and compared with tests/golden/<scene>.png through OpenImageIO
-// (testbench/image_compare.h), within psnr_bound_db.
+// (testbench/scene/image_compare.h), within psnr_bound_db.
 //
 // Why 40 dB: PSNR = 20 log10(255 / rms). Runs are deterministic, so an unchanged model gives
 // identical images; the bound only says how much change is tolerated without regenerating.
@@ -8,9 +8,9 @@
 // address bits instead of 10 give 45-57 dB (pass); the exact rotation instead of the paper's
 // gives 18.5-19 dB (fail, checked below); one pixel in 10^4 entirely wrong is exactly 40 dB.
 #define CATCH_CONFIG_RUNNER
-#include "testbench/image_compare.h"
-#include "testbench/image_files.h"
-#include "testbench/scene_catalog.h"
+#include "testbench/scene/image_compare.h"
+#include "testbench/scene/image_files.h"
+#include "testbench/scene/scene_catalog.h"
 #include "tests/support/child_process.h"
 #include "tests/support/scratch_files.h"
 

@@ -26,7 +26,7 @@ target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_scene PRIVATE bumpsim_test_support bumpsim_scene PkgConfig::OIIO Catch2::Catch2)
 catch_discover_tests(test_scene TEST_PREFIX "scene/" PROPERTIES TIMEOUT 60)
 
-# test_scene_file: scene files and the built-in scenes (testbench/scene_file.h, scene_builder.h;
+# test_scene_file: scene files and the built-in scenes (testbench/scene/scene_file.h, scene_builder.h;
 # bumpsim_run, hence SystemC's sc_main stub).
 add_executable(test_scene_file
   main.cpp

@@ -1,7 +1,7 @@
 // Helpers for tests/scene: a scratch folder per test, small files, base64 for embedded glTF data.
 #pragma once
 
-#include "model/image.h"
+#include "model/surface/image.h"
 #include "tests/support/scratch_files.h"
 
 #include <cstdint>

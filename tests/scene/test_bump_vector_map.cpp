@@ -1,5 +1,5 @@
 // Height map -> tangent-space normals -> polar bump vector map, and RGB normal maps as they are.
-#include "model/bump_vector_map.h"
+#include "model/surface/bump_vector_map.h"
 #include "model/input_error.h"
 
 #include <catch2/catch.hpp>

@@ -1,7 +1,7 @@
 // glTF 2.0 through tinygltf: a .gltf with an embedded base64 buffer, the same as .glb, errors.
-#include "testbench/image_files.h"
-#include "testbench/model_file.h"
-#include "testbench/surface_maps.h"
+#include "testbench/scene/image_files.h"
+#include "testbench/scene/model_file.h"
+#include "testbench/scene/surface_maps.h"
 #include "testbench/user_error.h"
 #include "tests/scene/scene_test_support.h"
 

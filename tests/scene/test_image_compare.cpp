@@ -1,5 +1,5 @@
 // Image comparison through OpenImageIO on images with known differences.
-#include "testbench/image_compare.h"
+#include "testbench/scene/image_compare.h"
 #include "testbench/user_error.h"
 #include "tests/scene/scene_test_support.h"
 

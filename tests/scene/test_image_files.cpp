@@ -1,6 +1,6 @@
 // Image files through OpenImageIO: formats, bit depths, channel counts, errors.
-#include "testbench/image_files.h"
-#include "testbench/surface_maps.h"
+#include "testbench/scene/image_files.h"
+#include "testbench/scene/surface_maps.h"
 #include "testbench/user_error.h"
 #include "tests/scene/scene_test_support.h"
 

@@ -1,7 +1,7 @@
 // Mesh validation and the built-in objects.
-#include "model/mesh.h"
-#include "model/mesh_generators.h"
-#include "model/polar.h"
+#include "model/surface/mesh.h"
+#include "model/surface/mesh_generators.h"
+#include "model/numeric/polar.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Wavefront OBJ + MTL through tinyobjloader, on small files the tests write.
-#include "testbench/image_files.h"
-#include "testbench/model_file.h"
-#include "testbench/surface_maps.h"
+#include "testbench/scene/image_files.h"
+#include "testbench/scene/model_file.h"
+#include "testbench/scene/surface_maps.h"
 #include "testbench/user_error.h"
 #include "tests/scene/scene_test_support.h"
 

@@ -1,5 +1,5 @@
 // The paper's procedural textures and the world map.
-#include "model/procedural_textures.h"
+#include "model/surface/procedural_textures.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,13 +1,13 @@
-// Scene files (testbench/scene_file.h) and the scene builder (testbench/scene_builder.h): what a
+// Scene files (testbench/scene/scene_file.h) and the scene builder (testbench/scene/scene_builder.h): what a
 // small file gives, the frame-size and run-parameter rules, every kind of bad input, and every
 // built-in scene.
-#include "model/polar.h"
-#include "testbench/image_files.h"
+#include "model/numeric/polar.h"
+#include "testbench/scene/image_files.h"
 #include "testbench/pipeline_parameters.h"
-#include "testbench/scene.h"
-#include "testbench/scene_builder.h"
-#include "testbench/scene_catalog.h"
-#include "testbench/scene_file.h"
+#include "testbench/scene/scene.h"
+#include "testbench/scene/scene_builder.h"
+#include "testbench/scene/scene_catalog.h"
+#include "testbench/scene/scene_file.h"
 #include "testbench/user_error.h"
 #include "tests/scene/scene_test_support.h"
 
@@ -132,7 +132,7 @@ void check_vertices(const scene_data& s) {
             REQUIRE(glm::length(v.light[k]) == Approx(1.0));
             REQUIRE(glm::length(v.half[k]) == Approx(1.0));
         }
-        // NaN marks an unknown twist (model/scene_data.h); only a pole may have one
+        // NaN marks an unknown twist (model/render/scene_data.h); only a pole may have one
         const bool pole = std::hypot(v.normal.x, v.normal.y) < 1e-9;
         REQUIRE((std::isfinite(v.twist) || (pole && std::isnan(v.twist))));
         REQUIRE(std::abs(v.handedness) == 1.0);

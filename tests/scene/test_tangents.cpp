@@ -1,7 +1,7 @@
 // Tangent frames from uv, and the E7 twist between a surface tangent and N's spherical frame.
-#include "model/mesh_generators.h"
+#include "model/surface/mesh_generators.h"
 #include "model/rotation.h"
-#include "model/tangents.h"
+#include "model/surface/tangents.h"
 
 #include <catch2/catch.hpp>
 

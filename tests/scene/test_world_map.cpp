@@ -1,6 +1,6 @@
 // Fig. 15's world map: the xplanet Earth image, or the stand-in.
 #include "testbench/user_error.h"
-#include "testbench/world_map.h"
+#include "testbench/scene/world_map.h"
 
 #include <catch2/catch.hpp>
 

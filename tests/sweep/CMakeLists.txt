@@ -29,5 +29,5 @@ catch_discover_tests(test_sweep TEST_PREFIX "sweep/" PROPERTIES TIMEOUT 60)
 # The plot script on a fixed results.csv (Debian's python3-matplotlib and python3-numpy).
 add_test(NAME sweep/plot_script
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep.py
-          ${PROJECT_SOURCE_DIR}/traces/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plot_script)
+          ${PROJECT_SOURCE_DIR}/traces/analysis/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plot_script)
 set_tests_properties(sweep/plot_script PROPERTIES TIMEOUT 60)

@@ -1,6 +1,6 @@
 #include "sweep_test_support.h"
 
-#include "testbench/sweep_spec.h"
+#include "testbench/sweep/sweep_spec.h"
 
 namespace bumpsim::test {
 

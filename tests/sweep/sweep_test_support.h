@@ -4,7 +4,7 @@
 
 #include "sweep_test_files.h"
 
-#include "testbench/sweep_run.h"
+#include "testbench/sweep/sweep_run.h"
 
 #include <string>
 

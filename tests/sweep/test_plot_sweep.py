@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""traces/plot_sweep.py on a fixed results.csv: PNGs for each kind of plot, exit 2 for bad input.
+"""traces/analysis/plot_sweep.py on a fixed results.csv: PNGs for each kind of plot, exit 2 for bad input.
 
     test_plot_sweep.py PLOT_SCRIPT WORK_DIR
 Prints 'N passed, N failed' and exits non-zero on a failure.

@@ -1,8 +1,8 @@
 // `bumpsim sweep` and `bumpsim sweep-merge` end to end: exit statuses, messages, --plot.
 #include "sweep_test_support.h"
 
-#include "testbench/sweep_process.h"
-#include "testbench/sweep_results.h"
+#include "testbench/sweep/sweep_process.h"
+#include "testbench/sweep/sweep_results.h"
 
 #include <sys/wait.h>
 

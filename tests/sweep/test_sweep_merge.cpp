@@ -1,8 +1,8 @@
 // sweep-merge: shards joined equal the unsharded run (host figures aside); its mistakes.
 #include "sweep_test_support.h"
 
-#include "testbench/sweep_merge.h"
-#include "testbench/sweep_results.h"
+#include "testbench/sweep/sweep_merge.h"
+#include "testbench/sweep/sweep_results.h"
 
 #include <catch2/catch.hpp>
 

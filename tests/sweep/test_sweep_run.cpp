@@ -2,8 +2,8 @@
 // image error against a reference rendered once.
 #include "sweep_test_support.h"
 
-#include "testbench/sweep_results.h"
-#include "testbench/sweep_run.h"
+#include "testbench/sweep/sweep_results.h"
+#include "testbench/sweep/sweep_run.h"
 
 #include <catch2/catch.hpp>
 

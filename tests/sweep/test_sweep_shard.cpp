@@ -1,7 +1,7 @@
 // --shard i/N: parsing, and every point in exactly one shard.
 #include "sweep_test_files.h"
 
-#include "testbench/sweep_spec.h"
+#include "testbench/sweep/sweep_spec.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Sweep spec expansion: grid order and sizes, ranges, listed points, identity, spec errors.
 #include "sweep_test_files.h"
 
-#include "testbench/sweep_spec.h"
+#include "testbench/sweep/sweep_spec.h"
 
 #include <catch2/catch.hpp>
 

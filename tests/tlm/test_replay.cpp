@@ -1,12 +1,12 @@
 // Per-fragment CSV (the fragment tap), the fragment record and `bumpsim replay`: the CSV's
 // values against the numeric core computed here directly; a replay against a full run, in one
 // simulation and through the executable; files and keys a replay must refuse.
-#include "model/fragment_source.h"
-#include "model/reference_loop.h"
+#include "model/render/fragment_source.h"
+#include "model/render/reference_loop.h"
 #include "test_scenes.h"
-#include "testbench/fragment_csv.h"
-#include "testbench/fragment_record.h"
-#include "testbench/image_files.h"
+#include "traces/fragment_csv.h"
+#include "traces/fragment_record.h"
+#include "testbench/scene/image_files.h"
 #include "testbench/report.h"
 #include "tests/support/child_process.h"
 #include "tests/support/scratch_files.h"
@@ -63,7 +63,7 @@ csv_table read_csv(const std::string& path) {
 }
 
 // Every fragment of the frame from the raster core, shaded by the numeric core as the plain
-// loop does it (model/reference_loop.cpp), by pixel.
+// loop does it (model/render/reference_loop.cpp), by pixel.
 std::map<std::pair<int, int>, fragment> shaded_by_core(const scene_data& s, const pipeline_config& c) {
     raster_core_source raster(s, c.frame.raster);
     const frame_textures maps = encode_textures(s, c.frame.texture);

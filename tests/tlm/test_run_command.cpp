@@ -1,6 +1,6 @@
 // `bumpsim run` and `bumpsim config --dump` end to end, as a user runs them (child processes:
 // no SystemC in this one).
-#include "testbench/image_files.h"
+#include "testbench/scene/image_files.h"
 #include "testbench/pipeline_parameters.h"
 #include "tests/support/scratch_files.h"
 

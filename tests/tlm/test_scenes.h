@@ -1,7 +1,7 @@
 // Small scenes with closed-form answers for the SystemC tests.
 #pragma once
 
-#include "model/scene_data.h"
+#include "model/render/scene_data.h"
 #include "tlm/pipeline_config.h"
 
 namespace bumpsim::test {

@@ -6,7 +6,7 @@
 #include "tests/support/child_process.h"
 #include "tests/support/scratch_files.h"
 #include "tlm/pipeline.h"
-#include "tlm/trace_vcd.h"
+#include "traces/trace_vcd.h"
 
 #include <nlohmann/json.hpp>
 

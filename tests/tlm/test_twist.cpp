@@ -2,9 +2,9 @@
 // surface's tangent frame (T, B, N) is turned from it by the twist angle. With the correction
 // (bvf.twist_correction) a plane whose uv is rotated shades like the unrotated one when its
 // bump map describes the same surface; without it, it does not.
-#include "model/mesh_generators.h"
-#include "model/raster.h"
-#include "testbench/scene.h"
+#include "model/surface/mesh_generators.h"
+#include "model/render/raster.h"
+#include "testbench/scene/scene.h"
 #include "tlm/pipeline.h"
 
 #include <systemc>

@@ -1,0 +1,60 @@
+#include "model/numeric/polar.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bumpsim {
+
+double wrap_phi(double phi) {
+    double w = std::fmod(phi, two_pi);
+    if (w < 0.0) w += two_pi;
+    if (w >= two_pi) w = 0.0;  // fmod of a value just below a multiple can round up
+    return w;
+}
+
+glm::dvec3 to_cartesian(const polar& p) {
+    const double s = std::sin(p.theta);
+    return {s * std::cos(p.phi), s * std::sin(p.phi), std::cos(p.theta)};
+}
+
+polar to_polar(const glm::dvec3& v) {
+    const double rxy = std::hypot(v.x, v.y);
+    polar p;
+    p.theta = std::atan2(rxy, v.z);  // stable everywhere, unlike acos(z / |v|)
+    p.phi = rxy > 0.0 ? wrap_phi(std::atan2(v.y, v.x)) : 0.0;
+    return p;
+}
+
+double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+double angle_between(const polar& a, const polar& b) {
+    return angle_between(to_cartesian(a), to_cartesian(b));
+}
+
+polar_encoding::code polar_encoding::encode(const polar& p) const {
+    const double phi_codes = std::ldexp(1.0, phi_bits);
+    const double theta_max = std::ldexp(1.0, theta_bits) - 1.0;
+    code c;
+    const double k = std::floor(wrap_phi(p.phi) / two_pi * phi_codes + 0.5);
+    c.phi = static_cast<uint32_t>(std::fmod(k, phi_codes));
+    const double t = std::clamp(p.theta, 0.0, pi) / pi * theta_max;
+    c.theta = static_cast<uint32_t>(std::floor(t + 0.5));
+    return c;
+}
+
+polar polar_encoding::decode(const code& c) const {
+    return {c.phi * phi_step(), c.theta * theta_step()};
+}
+
+double polar_encoding::phi_step() const { return two_pi / std::ldexp(1.0, phi_bits); }
+double polar_encoding::theta_step() const { return pi / (std::ldexp(1.0, theta_bits) - 1.0); }
+
+polar tangent_to_spherical_frame(const polar& bump, double twist, double w) {
+    return {wrap_phi(w < 0.0 ? twist - bump.phi : twist + bump.phi), bump.theta};
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,9 @@
+# bumpsim_render: the rasterizer's arithmetic, texture maps and sampling, per-fragment shading,
+# and the whole frame as a plain loop (the SystemC pipeline's reference).
+add_library(bumpsim_render STATIC
+  raster.cpp
+  texture.cpp
+  shading.cpp
+  reference_loop.cpp
+)
+target_link_libraries(bumpsim_render PUBLIC bumpsim_model)

@@ -1,0 +1,56 @@
+// Where the rasterizer module's fragments come from: one interface, two implementations. The
+// raster core (model/raster.h) computes them from the scene; a recorded fragment stream
+// (testbench/fragment_record.h, `bumpsim replay`) plays back what a core computed before, so
+// that a what-if on the later stages need not rasterize again. The rasterizer module does the
+// same timing for both (depth words per block, stage occupancy by depth tests), so that a
+// replay reports what a full run reports.
+#pragma once
+
+#include "model/render/raster.h"
+
+#include <memory>
+#include <vector>
+
+namespace bumpsim {
+
+class fragment_source {
+public:
+    virtual ~fragment_source() = default;
+
+    // The next block that has triangles binned to it, in increasing block order; false after
+    // the frame's last one.
+    virtual bool next_block(int& index, raster_block& region) = 0;
+    // The block next_block returned last: depth-test against `depth` (its words, row-major,
+    // region.width per row; read and updated), append the visible fragments to `out` in
+    // row-major order.
+    virtual block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) = 0;
+    // The frame's raster counts; final once next_block has returned false. The reference
+    // stays valid for the source's lifetime (the statistics tree points at it).
+    virtual const raster_counts& counts() const = 0;
+};
+
+// The raster core as a fragment source: blocks without triangles are skipped.
+class raster_core_source : public fragment_source {
+public:
+    raster_core_source(const scene_data& scene, const raster_options& options) : core_(scene, options) {}
+
+    bool next_block(int& index, raster_block& region) override {
+        while (++next_ < core_.block_count())
+            if (core_.block_has_triangles(next_)) {
+                index = next_;
+                region = core_.block(next_);
+                return true;
+            }
+        return false;
+    }
+    block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) override {
+        return core_.process_block(index, depth, out);
+    }
+    const raster_counts& counts() const override { return core_.counts(); }
+
+private:
+    raster_core core_;
+    int next_ = -1;
+};
+
+}  // namespace bumpsim

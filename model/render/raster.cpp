@@ -1,0 +1,328 @@
+#include "model/render/raster.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace bumpsim {
+
+interpolation_mode parse_interpolation_mode(const std::string& name) {
+    if (name == "angular") return interpolation_mode::angular;
+    if (name == "cartesian") return interpolation_mode::cartesian;
+    throw std::invalid_argument("unknown interpolation mode '" + name +
+                                "' (one of: angular, cartesian)");
+}
+
+const char* interpolation_mode_name(interpolation_mode m) {
+    return m == interpolation_mode::angular ? "angular" : "cartesian";
+}
+
+namespace {
+
+constexpr double pole_epsilon = 1e-9;   // radians: theta this close to 0 or pi is a pole
+constexpr double max_screen = 1 << 19;  // pixels: vertices farther off-screen drop the triangle
+
+bool on_pole(const polar& p) { return p.theta < pole_epsilon || p.theta > pi - pole_epsilon; }
+
+double wrap_signed_radians(double x) { return x - two_pi * std::floor(x / two_pi + 0.5); }
+
+// The twist angles of a triangle's corners unwrapped along the shortest arcs. A corner whose N
+// is on a pole while another's is not takes the mean of the others, as its phi does: its twist
+// was measured against the phi = 0 frame, not the one interpolated across the triangle. (A
+// triangle wholly on the pole keeps its own: the rotation uses that same phi = 0 frame.)
+void set_twist(const double (&in)[3], const bool (&pole)[3], double (&out)[3]) {
+    const bool mixed = (pole[0] || pole[1] || pole[2]) && !(pole[0] && pole[1] && pole[2]);
+    auto defined_at = [&](int i) { return !std::isnan(in[i]) && !(mixed && pole[i]); };
+    int ref = -1;
+    for (int i = 0; i < 3 && ref < 0; ++i)
+        if (defined_at(i)) ref = i;
+    double sum = 0.0;
+    int defined = 0;
+    for (int i = 0; i < 3; ++i)
+        if (ref >= 0 && defined_at(i)) {
+            out[i] = in[ref] + wrap_signed_radians(in[i] - in[ref]);
+            sum += out[i];
+            ++defined;
+        }
+    for (int i = 0; i < 3; ++i)
+        if (ref < 0 || !defined_at(i)) out[i] = defined ? sum / defined : 0.0;
+}
+
+}  // namespace
+
+// A vector attribute of one triangle, ready to interpolate in the chosen mode.
+struct vector_attribute {
+    double phi[3] = {}, theta[3] = {};  // angular: phi unwrapped along the shortest arcs
+    glm::dvec3 cart[3];                 // cartesian
+
+    void set(const glm::dvec3 (&v)[3], interpolation_mode mode) {
+        if (mode == interpolation_mode::cartesian) {
+            for (int i = 0; i < 3; ++i) cart[i] = v[i];
+            return;
+        }
+        polar p[3];
+        for (int i = 0; i < 3; ++i) p[i] = to_polar(v[i]);
+        int ref = -1;
+        for (int i = 0; i < 3 && ref < 0; ++i)
+            if (!on_pole(p[i])) ref = i;
+        double sum = 0.0;
+        int defined = 0;
+        for (int i = 0; i < 3; ++i) {
+            theta[i] = p[i].theta;
+            if (ref >= 0 && !on_pole(p[i])) {
+                phi[i] = p[ref].phi + wrap_signed_radians(p[i].phi - p[ref].phi);
+                sum += phi[i];
+                ++defined;
+            }
+        }
+        const double pole_phi = defined ? sum / defined : 0.0;
+        for (int i = 0; i < 3; ++i)
+            if (ref < 0 || on_pole(p[i])) phi[i] = pole_phi;
+    }
+
+    polar at(const double (&w)[3], interpolation_mode mode) const {
+        if (mode == interpolation_mode::cartesian)
+            return to_polar(w[0] * cart[0] + w[1] * cart[1] + w[2] * cart[2]);
+        return {wrap_phi(w[0] * phi[0] + w[1] * phi[1] + w[2] * phi[2]),
+                std::clamp(w[0] * theta[0] + w[1] * theta[1] + w[2] * theta[2], 0.0, pi)};
+    }
+};
+
+struct raster_core::triangle_setup {
+    int64_t a[3], b[3], c[3];  // edge i (opposite vertex i): E_i = a X + b Y + c, sub-pixels
+    bool owns[3];              // top-left rule: samples exactly on edge i belong to it
+    double inv_area2 = 0.0;    // 1 / (twice the signed area), sub-pixel units
+    double inv_w[3], depth[3];
+    glm::dvec2 uv[3];
+    vector_attribute n;
+    vector_attribute l[max_lights], h[max_lights];
+    double twist[3] = {};  // unwrapped along the shortest arcs
+    int8_t handedness = 1;
+    int light_count = 1;
+    bool specular = false;
+    int x0, y0, x1, y1;  // pixel bounding box, inclusive, clipped to the screen
+    int object = 0;
+
+    // Barycentric weights (screen-space) of a sample whose edge values are e.
+    void screen_weights(const int64_t (&e)[3], double (&w)[3]) const {
+        for (int i = 0; i < 3; ++i) w[i] = static_cast<double>(e[i]) * inv_area2;
+    }
+};
+
+namespace {
+
+using setup = raster_core::triangle_setup;
+
+// Set up one triangle; false when it is culled or dropped (counted).
+bool set_up(const scene_data& scene, const scene_triangle& tri, const raster_options& o,
+            setup& s, raster_counts& counts) {
+    const int width = scene.width, height = scene.height;
+    const double scale = std::ldexp(1.0, o.subpixel_bits);
+    int64_t sx[3], sy[3];
+    int order[3] = {0, 1, 2};
+    for (int i = 0; i < 3; ++i) {
+        const glm::dvec4& c = scene.vertices[tri.v[i]].clip;
+        if (!(c.w > 1e-12)) { ++counts.triangles_dropped; return false; }
+        const double xs = (c.x / c.w + 1.0) * 0.5 * width;
+        const double ys = (1.0 - c.y / c.w) * 0.5 * height;
+        if (!(std::abs(xs) < max_screen && std::abs(ys) < max_screen)) {
+            ++counts.triangles_dropped;
+            return false;
+        }
+        sx[i] = std::llround(xs * scale);
+        sy[i] = std::llround(ys * scale);
+    }
+    // Screen y points down: counter-clockwise in NDC is a negative area here.
+    const int64_t area2 = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
+    if (area2 == 0) { ++counts.triangles_dropped; return false; }
+    if (area2 > 0 && o.cull_backfaces) { ++counts.triangles_culled; return false; }
+    if (area2 < 0) std::swap(order[1], order[2]);  // make the area positive
+
+    int64_t X[3], Y[3];
+    for (int i = 0; i < 3; ++i) { X[i] = sx[order[i]]; Y[i] = sy[order[i]]; }
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, k = (i + 2) % 3;  // edge j -> k, opposite vertex i
+        const int64_t dx = X[k] - X[j], dy = Y[k] - Y[j];
+        s.a[i] = -dy;
+        s.b[i] = dx;
+        s.c[i] = dy * X[j] - dx * Y[j];
+        s.owns[i] = dy < 0 || (dy == 0 && dx > 0);
+    }
+    s.inv_area2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
+
+    glm::dvec3 nv[3];
+    double twist[3];
+    bool pole[3];
+    for (int i = 0; i < 3; ++i) {
+        const scene_vertex& v = scene.vertices[tri.v[order[i]]];
+        s.inv_w[i] = 1.0 / v.clip.w;
+        s.depth[i] = (v.clip.z / v.clip.w + 1.0) * 0.5;
+        s.uv[i] = v.uv;
+        nv[i] = v.normal;
+        twist[i] = v.twist;
+        pole[i] = on_pole(to_polar(v.normal));
+    }
+    s.n.set(nv, o.interpolation);
+    s.object = tri.object;
+    s.light_count = scene.light_count;
+    s.specular = specular_enabled(scene.objects[tri.object].phong);
+    for (int k = 0; k < s.light_count; ++k) {
+        glm::dvec3 lv[3], hv[3];
+        for (int i = 0; i < 3; ++i) {
+            const scene_vertex& v = scene.vertices[tri.v[order[i]]];
+            lv[i] = v.light[k];
+            hv[i] = v.half[k];
+        }
+        s.l[k].set(lv, o.interpolation);
+        if (s.specular) s.h[k].set(hv, o.interpolation);
+    }
+    set_twist(twist, pole, s.twist);
+    s.handedness = scene.vertices[tri.v[0]].handedness < 0.0 ? -1 : 1;
+
+    auto lo = [&](const int64_t* p) { return std::min({p[0], p[1], p[2]}) >> o.subpixel_bits; };
+    auto hi = [&](const int64_t* p) { return std::max({p[0], p[1], p[2]}) >> o.subpixel_bits; };
+    s.x0 = static_cast<int>(std::max<int64_t>(0, lo(X)));
+    s.y0 = static_cast<int>(std::max<int64_t>(0, lo(Y)));
+    s.x1 = static_cast<int>(std::min<int64_t>(width - 1, hi(X)));
+    s.y1 = static_cast<int>(std::min<int64_t>(height - 1, hi(Y)));
+    return s.x0 <= s.x1 && s.y0 <= s.y1;
+}
+
+uint32_t quantize_depth(double d) {
+    return static_cast<uint32_t>(std::floor(d * 4294967295.0 + 0.5));
+}
+
+}  // namespace
+
+raster_core::raster_core(const scene_data& scene, const raster_options& options)
+    : options_(options), width_(scene.width), height_(scene.height) {
+    if (scene.light_count < 1 || scene.light_count > max_lights)
+        throw std::invalid_argument("raster_core: light_count out of [1, max_lights]");
+    if (width_ < 1 || height_ < 1 || options.block_width < 1 ||
+        options.block_height < 1 || options.subpixel_bits < 1 || options.subpixel_bits > 8)
+        throw std::invalid_argument("raster_core: bad options");
+    blocks_x_ = (width_ + options.block_width - 1) / options.block_width;
+    blocks_y_ = (height_ + options.block_height - 1) / options.block_height;
+
+    counts_.triangles = scene.triangles.size();
+    setups_.reserve(scene.triangles.size());
+    for (const scene_triangle& t : scene.triangles) {
+        setup s;
+        if (set_up(scene, t, options, s, counts_)) setups_.push_back(s);
+    }
+    // Bin the triangles to the blocks their bounding boxes touch (two passes: count, fill).
+    bin_start_.assign(block_count() + 1, 0);
+    auto for_each_block = [&](const setup& s, auto&& f) {
+        for (int by = s.y0 / options.block_height; by <= s.y1 / options.block_height; ++by)
+            for (int bx = s.x0 / options.block_width; bx <= s.x1 / options.block_width; ++bx)
+                f(by * blocks_x_ + bx);
+    };
+    for (const setup& s : setups_) for_each_block(s, [&](int b) { ++bin_start_[b + 1]; });
+    for (int b = 0; b < block_count(); ++b) bin_start_[b + 1] += bin_start_[b];
+    bins_.resize(bin_start_.back());
+    std::vector<uint32_t> fill(bin_start_.begin(), bin_start_.end() - 1);
+    for (uint32_t t = 0; t < setups_.size(); ++t)
+        for_each_block(setups_[t], [&](int b) { bins_[fill[b]++] = t; });
+    winner_.resize(static_cast<size_t>(options.block_width) * options.block_height);
+}
+
+raster_core::~raster_core() = default;
+
+raster_block raster_core::block(int index) const {
+    raster_block b;
+    b.x0 = (index % blocks_x_) * options_.block_width;
+    b.y0 = (index / blocks_x_) * options_.block_height;
+    b.width = std::min(options_.block_width, width_ - b.x0);
+    b.height = std::min(options_.block_height, height_ - b.y0);
+    return b;
+}
+
+block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out) {
+    const raster_block blk = block(index);
+    const int sp = options_.subpixel_bits;
+    const int64_t half = int64_t{1} << (sp - 1);
+    std::fill(winner_.begin(), winner_.begin() + blk.width * blk.height, -1);
+    block_result r;
+
+    auto edges = [&](const setup& s, int x, int y, int64_t (&e)[3]) {
+        const int64_t X = (int64_t{x} << sp) + half, Y = (int64_t{y} << sp) + half;
+        bool inside = true;
+        for (int i = 0; i < 3; ++i) {
+            e[i] = s.a[i] * X + s.b[i] * Y + s.c[i];
+            inside = inside && (e[i] > 0 || (e[i] == 0 && s.owns[i]));
+        }
+        return inside;
+    };
+
+    // Pass 1: depth test every binned triangle over the block.
+    for (uint32_t k = bin_start_[index]; k < bin_start_[index + 1]; ++k) {
+        const setup& s = setups_[bins_[k]];
+        const int xa = std::max(s.x0, blk.x0), xb = std::min(s.x1, blk.x0 + blk.width - 1);
+        const int ya = std::max(s.y0, blk.y0), yb = std::min(s.y1, blk.y0 + blk.height - 1);
+        for (int y = ya; y <= yb; ++y)
+            for (int x = xa; x <= xb; ++x) {
+                int64_t e[3];
+                if (!edges(s, x, y, e)) continue;
+                double w[3];
+                s.screen_weights(e, w);
+                const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
+                if (!(d >= 0.0 && d <= 1.0)) { ++counts_.depth_clipped; continue; }
+                ++r.depth_tests;
+                const uint32_t q = quantize_depth(d);
+                const int i = (y - blk.y0) * blk.width + (x - blk.x0);
+                if (q < depth[i]) {
+                    depth[i] = q;
+                    winner_[i] = static_cast<int32_t>(bins_[k]);
+                    ++r.depth_updates;
+                }
+            }
+    }
+
+    // Pass 2: the visible fragments, perspective-correct.
+    const interpolation_mode mode = options_.interpolation;
+    for (int y = blk.y0; y < blk.y0 + blk.height; ++y)
+        for (int x = blk.x0; x < blk.x0 + blk.width; ++x) {
+            const int i = (y - blk.y0) * blk.width + (x - blk.x0);
+            if (winner_[i] < 0) continue;
+            const setup& s = setups_[winner_[i]];
+            int64_t e[3];
+            edges(s, x, y, e);
+            double w[3];
+            s.screen_weights(e, w);
+            double p[3];
+            for (int j = 0; j < 3; ++j) p[j] = w[j] * s.inv_w[j];
+            const double norm = 1.0 / (p[0] + p[1] + p[2]);
+            for (double& pj : p) pj *= norm;
+
+            fragment f;
+            f.x = static_cast<uint16_t>(x);
+            f.y = static_cast<uint16_t>(y);
+            f.depth = depth[i];
+            f.object = s.object;
+            const glm::dvec2 uv = p[0] * s.uv[0] + p[1] * s.uv[1] + p[2] * s.uv[2];
+            f.u = uv.x;
+            f.v = uv.y;
+            f.n = s.n.at(p, mode);
+            f.light_count = static_cast<uint8_t>(s.light_count);
+            f.specular = s.specular;
+            for (int k = 0; k < s.light_count; ++k) {
+                f.l[k] = s.l[k].at(p, mode);
+                if (s.specular) f.h[k] = s.h[k].at(p, mode);
+            }
+            counts_.l_interpolations += s.light_count;
+            if (s.specular) counts_.h_interpolations += s.light_count;
+            f.twist = wrap_phi(p[0] * s.twist[0] + p[1] * s.twist[1] + p[2] * s.twist[2]);
+            f.handedness = s.handedness;
+            out.push_back(f);
+            ++r.shaded;
+        }
+    counts_.depth_tests += r.depth_tests;
+    counts_.depth_updates += r.depth_updates;
+    counts_.fragments_shaded += r.shaded;
+    return r;
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,96 @@
+// The rasterizer's arithmetic, without SystemC: triangle set-up in fixed-point sub-pixel
+// coordinates, edge functions with a top-left fill rule, a depth test before shading and
+// perspective-correct interpolation of the texture coordinates, of N, of every light's L and H
+// (H only for objects whose material has a specular term) and of the E7 twist angle.
+//
+// The screen is cut into blocks (the fragment batches: 2x2 quads, spans or square tiles). A
+// block is processed whole: every triangle binned to it is depth-tested over it first, and only
+// then are the visible fragments emitted, so that hidden fragments are never shaded (a
+// tile-based deferred rasterizer). The depth words come from the caller, so that they can live
+// in a memory model.
+#pragma once
+
+#include "model/render/fragment.h"
+#include "model/render/scene_data.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+enum class interpolation_mode {
+    angular,    // phi and theta, phi along the shortest arc; a vertex on a pole takes its phi
+                // from the other vertices (phi is undefined there)
+    cartesian,  // unit vectors component-wise, then converted to angles (renormalises)
+};
+interpolation_mode parse_interpolation_mode(const std::string& name);  // throws invalid_argument
+const char* interpolation_mode_name(interpolation_mode m);
+
+struct raster_options {
+    int block_width = 2, block_height = 2;  // batch shape in pixels
+    interpolation_mode interpolation = interpolation_mode::angular;
+    int subpixel_bits = 8;      // vertex snapping, 1..8
+    bool cull_backfaces = true;
+};
+
+struct raster_counts {
+    uint64_t triangles = 0;          // triangles in the scene
+    uint64_t triangles_culled = 0;   // back faces
+    uint64_t triangles_dropped = 0;  // degenerate, or a vertex behind the eye or far off-screen
+    uint64_t depth_clipped = 0;      // covered samples outside the depth range [0, 1]
+    uint64_t depth_tests = 0;        // covered samples tested (= fragments generated)
+    uint64_t depth_updates = 0;      // tests passed (the depth word rewritten)
+    uint64_t fragments_shaded = 0;   // visible fragments emitted
+    uint64_t l_interpolations = 0;   // light vectors interpolated (lights x fragments)
+    uint64_t h_interpolations = 0;   // half vectors interpolated (0 for objects with ks = 0)
+};
+
+struct raster_block {
+    int x0 = 0, y0 = 0, width = 0, height = 0;  // clipped to the screen
+};
+
+struct block_result {
+    uint32_t depth_tests = 0;
+    uint32_t depth_updates = 0;
+    uint32_t shaded = 0;
+};
+
+constexpr uint32_t depth_clear = 0xffffffffu;
+
+class raster_core {
+public:
+    raster_core(const scene_data& scene, const raster_options& options);
+    ~raster_core();
+    raster_core(const raster_core&) = delete;
+    raster_core& operator=(const raster_core&) = delete;
+
+    const raster_options& options() const { return options_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+    int block_count() const { return blocks_x_ * blocks_y_; }
+    raster_block block(int index) const;
+    // Whether any triangle's bounding box touches the block (blocks without cost nothing).
+    bool block_has_triangles(int index) const { return bin_start_[index] != bin_start_[index + 1]; }
+
+    // Depth-test every triangle of the block against `depth` (the block's words, row-major,
+    // block.width per row; read and updated), then append its visible fragments to `out` in
+    // row-major order.
+    block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out);
+
+    const raster_counts& counts() const { return counts_; }
+
+    struct triangle_setup;  // defined in raster.cpp
+
+private:
+    raster_options options_;
+    int width_ = 0, height_ = 0;  // the scene's frame size
+    int blocks_x_ = 0, blocks_y_ = 0;
+    std::vector<triangle_setup> setups_;
+    std::vector<uint32_t> bin_start_;  // CSR: triangles of block b at bins_[bin_start_[b] ..)
+    std::vector<uint32_t> bins_;
+    std::vector<int32_t> winner_;  // per block pixel: the visible triangle, scratch
+    raster_counts counts_;
+};
+
+}  // namespace bumpsim

@@ -1,0 +1,65 @@
+#include "model/render/shading.h"
+
+namespace bumpsim {
+
+namespace {
+
+bool same_material(const phong_params& a, const phong_params& b) {
+    return a.ambient_intensity == b.ambient_intensity && a.light_intensity == b.light_intensity &&
+           a.ka == b.ka && a.kd == b.kd && a.ks == b.ks && a.shininess == b.shininess;
+}
+
+}  // namespace
+
+void rotate_fragment(rotation_algorithm& rotation, fragment& f) {
+    for (int k = 0; k < f.light_count; ++k) {
+        f.l_ref[k] = rotation.rotate(f.l[k], f.n);
+        if (f.specular) f.h_ref[k] = rotation.rotate(f.h[k], f.n);
+    }
+}
+
+void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
+    double intensity = 0.0;
+    for (int k = 0; k < f.light_count; ++k) {
+        const shade_result r =
+            illumination.shade(f.l_ref[k], f.specular ? &f.h_ref[k] : nullptr, f.n_perturbed);
+        intensity = k == 0 ? r.intensity : illumination.accumulate_light(intensity, r.intensity);
+    }
+    f.intensity = intensity;
+    f.pixel = modulate(f.base_color, intensity);
+}
+
+uint64_t rotations_of(const fragment& f) { return static_cast<uint64_t>(f.light_count) * (f.specular ? 2 : 1); }
+
+illumination_bank::illumination_bank(const scene_data& scene, const shading_options& options) {
+    std::vector<phong_params> distinct;
+    for (const scene_object& o : scene.objects) {
+        size_t i = 0;
+        while (i < distinct.size() && !same_material(distinct[i], o.phong)) ++i;
+        if (i == distinct.size()) {
+            distinct.push_back(o.phong);
+            algorithms_.push_back(make_illumination(options.illumination, options.numeric, o.phong,
+                                                    options.illumination_extras));
+        }
+        of_object_.push_back(i);
+    }
+}
+
+op_counts illumination_bank::counts() const {
+    op_counts sum;
+    for (const auto& a : algorithms_) sum += a->counts();
+    return sum;
+}
+
+polar bump_vector_in_reference_frame(const polar& texel, const fragment& f, bool twist_correction) {
+    return twist_correction ? tangent_to_spherical_frame(texel, f.twist, f.handedness) : texel;
+}
+
+rgba8 modulate(const rgba8& color, double intensity) {
+    rgba8 out = color;
+    for (int c = 0; c < 3; ++c)
+        out[c] = static_cast<uint8_t>(to_8bit(intensity * (color[c] / 255.0)));
+    return out;
+}
+
+}  // namespace bumpsim

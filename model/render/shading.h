@@ -1,0 +1,54 @@
+// What the vector rotation unit and the illumination unit do to one fragment, shared by the
+// SystemC units (tlm/) and the plain loop (model/reference_loop.h), so that both compute the
+// same pixels bit for bit.
+#pragma once
+
+#include "model/render/fragment.h"
+#include "model/illumination.h"
+#include "model/rotation.h"
+#include "model/render/scene_data.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+struct shading_options {
+    std::string rotation = "paper";      // make_rotation name
+    std::string illumination = "paper";  // make_illumination name
+    numeric_config numeric;
+    illumination_options illumination_extras;
+};
+
+// Every light's L (and, when f.specular, H) into the reference space of the interpolated normal.
+void rotate_fragment(rotation_algorithm& rotation, fragment& f);
+// The vector rotations a fragment needs: lights x (1 + specular).
+uint64_t rotations_of(const fragment& f);
+// Phong through the light tables for every light (ambient once), times the base color:
+// f.intensity and f.pixel.
+void illuminate_fragment(illumination_algorithm& illumination, fragment& f);
+// The illumination unit's algorithm for every object: one instance (with its light tables) per
+// distinct material, since the diffuse and specular tables hold ka, kd, ks and n.
+class illumination_bank {
+public:
+    illumination_bank(const scene_data& scene, const shading_options& options);
+    illumination_algorithm& for_object(int object) { return *algorithms_[of_object_[object]]; }
+    // Every instance's counts, summed.
+    op_counts counts() const;
+    size_t materials() const { return algorithms_.size(); }
+
+private:
+    std::vector<std::unique_ptr<illumination_algorithm>> algorithms_;
+    std::vector<size_t> of_object_;
+};
+
+// The bump vector of a fragment in N's spherical frame: the texel as sampled (tangent frame),
+// turned by the fragment's twist when `twist_correction` (E7), taken as it is otherwise.
+polar bump_vector_in_reference_frame(const polar& texel, const fragment& f, bool twist_correction);
+
+// round(clamp(I * c / 255) * 255) per color channel; alpha kept.
+rgba8 modulate(const rgba8& color, double intensity);
+
+}  // namespace bumpsim

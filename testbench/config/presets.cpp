@@ -1,0 +1,55 @@
+#include "testbench/config/presets.h"
+
+#include "testbench/user_error.h"
+
+namespace bumpsim {
+
+const std::vector<preset>& presets() {
+    // Keys and choices are validated by parameters::set when a preset is applied; the tests
+    // apply every preset, so a renamed key fails there and not in a user's hands.
+    static const std::vector<preset> table{
+        {"paper",
+         "the paper's architecture: angular rotation (eqs. 6-22, E1 corrected) and illumination "
+         "(eqs. 28/29, E8 corrected), 10-bit ROMs, 8 + 8-bit polar texels (the defaults)",
+         {"vru.algorithm=paper", "iu.algorithm=paper"}},
+        {"exact-angular",
+         "the paper's pipeline with an exact rotation in angles (same building blocks, 15 table reads "
+         "per vector)",
+         {"vru.algorithm=exact-angular", "iu.algorithm=paper"}},
+        {"cartesian",
+         "SGI / Peercy: L and H rotated by the 3x3 tangent matrix and normalised, Cartesian dot "
+         "products, x, y, z 8-bit texels, vectors interpolated component-wise",
+         {"vru.algorithm=cartesian", "iu.algorithm=cartesian", "bvf.format=cartesian",
+          "raster.interpolation=cartesian"}},
+        {"kim",
+         "Kim, Lee, Park 2001: angular illumination (eqs. 3-4, 6 multipliers) with light tables; its "
+         "exact environment setup modelled by the exact angular rotation",
+         {"vru.algorithm=exact-angular", "iu.algorithm=kim"}},
+        {"reference",
+         "double precision: reference rotation and illumination, exact functions, unquantised "
+         "arithmetic, 16 + 16-bit polar texels",
+         {"vru.algorithm=reference", "iu.algorithm=reference", "numeric.float_mode=true",
+          "bvf.phi_bits=16", "bvf.theta_bits=16"}},
+    };
+    return table;
+}
+
+const preset* find_preset(const std::string& name) {
+    for (const preset& p : presets())
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+std::string preset_names_text() {
+    std::string names;
+    for (const preset& p : presets()) names += (names.empty() ? "" : ", ") + p.name;
+    return names;
+}
+
+void apply_preset(parameters& params, const std::string& name, const std::string& option) {
+    const preset* p = find_preset(name);
+    if (!p) throw user_error(option + " " + name + ": unknown preset (one of: " + preset_names_text() + ")");
+    for (const std::string& o : p->overrides) params.set(o);
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,22 @@
+# bumpsim_scene: scenes around the surface core (docs/scenes.md): the built-in scenes and
+# scene files (TOML) with the builder they share, OBJ + MTL, glTF, image files, bump and colour
+# maps from them, the world map, image comparison.
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+add_library(bumpsim_scene STATIC
+  scene.cpp              # the built-in scenes
+  scene_catalog.cpp      # a scene by name or file
+  scene_file.cpp         # scene files (TOML)
+  scene_builder.cpp      # shared by scene files and the built-in scenes
+  image_files.cpp        # OpenImageIO in and out; atomic writes
+  model_file.cpp         # load_model_file: by extension; shared finishing
+  obj_loader.cpp         # Wavefront OBJ + MTL (tinyobjloader)
+  gltf_loader.cpp        # glTF 2.0 .gltf / .glb (tinygltf)
+  surface_maps.cpp       # a material's bump map (polar) and colour texture
+  world_map.cpp          # Fig. 15's Earth image or its stand-in
+  image_compare.cpp      # PSNR, errors, false-colour difference, montage
+)
+target_include_directories(bumpsim_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bumpsim_scene
+  PUBLIC bumpsim_surface bumpsim_render bumpsim_config nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::OIIO tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tomlplusplus::tomlplusplus)

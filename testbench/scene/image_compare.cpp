@@ -1,0 +1,140 @@
+#include "testbench/scene/image_compare.h"
+
+#include "testbench/user_error.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace bumpsim {
+namespace {
+
+std::string shape(const image8& i) {
+    return std::to_string(i.width) + "x" + std::to_string(i.height) + "x" + std::to_string(i.channels);
+}
+
+void check_pair(const image8& a, const image8& b, const std::string& name_a, const std::string& name_b) {
+    for (const auto* p : {&a, &b}) {
+        const std::string& n = p == &a ? name_a : name_b;
+        if (p->empty()) throw user_error(n + ": image has zero size");
+        if (p->channels != 3 && p->channels != 4)
+            throw user_error(n + ": " + std::to_string(p->channels) + " channels; comparing needs RGB or RGBA");
+        if (p->values.size() != size_t(p->width) * p->height * p->channels)
+            throw user_error(n + ": malformed image buffer");
+    }
+    if (a.width != b.width || a.height != b.height)
+        throw user_error("cannot compare " + name_a + " (" + shape(a) + ") with " + name_b + " (" + shape(b) +
+                         "): sizes differ");
+}
+
+// An ImageBuf wrapping the image's bytes (no copy; the image must outlive it).
+OIIO::ImageBuf wrap(const image8& i) {
+    OIIO::ImageSpec spec(i.width, i.height, i.channels, OIIO::TypeDesc::UINT8);
+    return OIIO::ImageBuf(spec, const_cast<uint8_t*>(i.values.data()));
+}
+
+image8 to_rgb(const image8& i) {
+    image8 out(i.width, i.height, 3);
+    for (int y = 0; y < i.height; ++y)
+        for (int x = 0; x < i.width; ++x)
+            for (int c = 0; c < 3; ++c) out.at(x, y, c) = i.at(x, y, i.channels >= 3 ? c : 0);
+    return out;
+}
+
+}  // namespace
+
+image_comparison compare_rgb8(const image8& a, const image8& b, const std::string& name_a,
+                              const std::string& name_b) {
+    check_pair(a, b, name_a, name_b);
+    const OIIO::ImageBuf ba = wrap(a), bb = wrap(b);
+    OIIO::ROI rgb = ba.roi();
+    rgb.chbegin = 0;
+    rgb.chend = 3;
+    // OIIO 2.4 sets `error` whenever a pixel exceeds failthresh, so failthresh is out of reach
+    // (2 > any 8-bit difference) and warnthresh, half a level, counts the differing pixels.
+    const auto r = OIIO::ImageBufAlgo::compare(ba, bb, 2.0f, 0.5f / 255.0f, rgb, /*nthreads=*/1);
+    if (r.error) throw user_error("cannot compare " + name_a + " with " + name_b + ": " + OIIO::geterror());
+    image_comparison c;
+    c.width = a.width;
+    c.height = a.height;
+    c.rms_error = r.rms_error * 255.0;
+    c.mean_error = r.meanerror * 255.0;
+    c.max_error = std::round(r.maxerror * 255.0);  // a whole number of levels, without float dust
+    c.max_x = r.maxx;
+    c.max_y = r.maxy;
+    c.max_channel = r.maxc;
+    c.pixels_differing = r.nwarn;
+    if (c.max_error == 0.0) {
+        c.rms_error = c.mean_error = 0.0;
+        c.max_x = c.max_y = c.max_channel = 0;
+    } else {
+        c.psnr_db = 20.0 * std::log10(255.0 / c.rms_error);
+    }
+    return c;
+}
+
+nlohmann::json to_json(const image_comparison& c) {
+    nlohmann::json j;
+    j["width"] = c.width;
+    j["height"] = c.height;
+    j["psnr_db"] = c.psnr_db ? nlohmann::json(*c.psnr_db) : nlohmann::json(nullptr);
+    j["rms_error"] = c.rms_error;
+    j["mean_error"] = c.mean_error;
+    j["max_error"] = c.max_error;
+    j["max_at"] = {{"x", c.max_x}, {"y", c.max_y}, {"channel", c.max_channel}};
+    j["pixels_differing"] = c.pixels_differing;
+    return j;
+}
+
+std::string summary(const image_comparison& c) {
+    if (c.identical()) return "identical";
+    char text[160];
+    std::snprintf(text, sizeof text, "PSNR %.2f dB, rms %.3f, mean %.3f, max %.0f levels at (%d, %d)", *c.psnr_db,
+                  c.rms_error, c.mean_error, c.max_error, c.max_x, c.max_y);
+    return text;
+}
+
+image8 difference_image(const image8& a, const image8& b, double full_scale_levels) {
+    check_pair(a, b, "image a", "image b");
+    if (!(full_scale_levels > 0.0)) throw user_error("difference image: full scale must be > 0 levels");
+    struct stop {
+        double r, g, b;
+    };
+    const stop ramp[4] = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {1, 1, 0}};  // black, blue, red, yellow
+    image8 out(a.width, a.height, 3);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            int d = 0;
+            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.at(x, y, c)) - int(b.at(x, y, c))));
+            const double t = std::min(1.0, d / full_scale_levels) * 3.0;
+            const int k = std::min(2, int(t));
+            const double f = t - k;
+            out.at(x, y, 0) = to_unorm8(ramp[k].r + (ramp[k + 1].r - ramp[k].r) * f);
+            out.at(x, y, 1) = to_unorm8(ramp[k].g + (ramp[k + 1].g - ramp[k].g) * f);
+            out.at(x, y, 2) = to_unorm8(ramp[k].b + (ramp[k + 1].b - ramp[k].b) * f);
+        }
+    return out;
+}
+
+image8 montage(const image8& a, const image8& b, const image8& diff, int gap) {
+    for (const auto* p : {&a, &b, &diff})
+        if (p->empty() || p->channels > 4) throw user_error("montage: an image is empty or malformed");
+    if (a.height != b.height || a.height != diff.height)
+        throw user_error("montage: heights differ (" + shape(a) + ", " + shape(b) + ", " + shape(diff) + ")");
+    gap = std::max(gap, 0);
+    const image8 parts[3] = {to_rgb(a), to_rgb(b), to_rgb(diff)};
+    image8 out(a.width + b.width + diff.width + 2 * gap, a.height, 3, 128);
+    OIIO::ImageBuf dst = wrap(out);
+    int x = 0;
+    for (const image8& p : parts) {
+        if (!OIIO::ImageBufAlgo::paste(dst, x, 0, 0, 0, wrap(p), OIIO::ROI::All(), /*nthreads=*/1))
+            throw user_error("montage: " + dst.geterror());
+        x += p.width + gap;
+    }
+    return out;
+}
+
+}  // namespace bumpsim

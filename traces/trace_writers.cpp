@@ -1,0 +1,182 @@
+#include "traces/trace_writers.h"
+
+#include <algorithm>
+#include <ostream>
+
+namespace bumpsim {
+
+namespace {
+
+using json = nlohmann::json;
+
+void flatten(const json& j, const std::string& prefix, std::vector<std::string>& out) {
+    if (!j.is_object()) {
+        out.push_back(prefix + " = " + j.dump());
+        return;
+    }
+    for (const auto& item : j.items()) flatten(item.value(), prefix.empty() ? item.key() : prefix + "." + item.key(), out);
+}
+
+std::string clock_text(double mhz) { return json(mhz).dump(); }
+
+// Per window [k W, min((k + 1) W, end)) of W = perfetto_window_cycles: each level signal's
+// mean and each count signal's sum, both divided by the window's length.
+std::vector<std::vector<double>> per_window(std::vector<signal_change> changes, const std::vector<bool>& level,
+                                            cycle_count end) {
+    std::stable_sort(changes.begin(), changes.end(),
+                     [](const signal_change& a, const signal_change& b) { return a.cycle < b.cycle; });
+    const size_t n = level.size();
+    std::vector<int64_t> current(n, 0), acc(n, 0);  // acc: integral (level) or sum (count)
+    cycle_count t = 0;
+    auto advance = [&](cycle_count to) {
+        for (size_t s = 0; s < n; ++s)
+            if (level[s]) acc[s] += current[s] * static_cast<int64_t>(to - t);
+        t = to;
+    };
+    std::vector<std::vector<double>> out;
+    size_t i = 0;
+    for (cycle_count w0 = 0; w0 < end; w0 += perfetto_window_cycles) {
+        const cycle_count w1 = std::min(w0 + perfetto_window_cycles, end);
+        for (; i < changes.size() && changes[i].cycle < w1; ++i) {
+            advance(changes[i].cycle);
+            (level[changes[i].signal] ? current : acc)[changes[i].signal] += changes[i].delta;
+        }
+        advance(w1);
+        std::vector<double> v(n);
+        for (size_t s = 0; s < n; ++s) {
+            v[s] = static_cast<double>(acc[s]) / static_cast<double>(w1 - w0);
+            acc[s] = 0;
+        }
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
+class event_writer {
+public:
+    explicit event_writer(std::ostream& out) : out_(out) {}
+    // The stream, ready for the next event.
+    std::ostream& next() {
+        out_ << (first_ ? "" : ",\n");
+        first_ = false;
+        return out_;
+    }
+    void operator()(const json& e) { next() << e.dump(); }
+
+private:
+    std::ostream& out_;
+    bool first_ = true;
+};
+
+json counter(const std::string& name, cycle_count ts, json args) {
+    return {{"name", name}, {"ph", "C"}, {"ts", ts}, {"pid", 1}, {"args", std::move(args)}};
+}
+
+}  // namespace
+
+std::vector<std::string> configuration_lines(const nlohmann::json& configuration) {
+    std::vector<std::string> out;
+    flatten(configuration, "", out);
+    return out;
+}
+
+void write_perfetto_json(std::ostream& out, const trace_recorder& rec, const trace_header& h) {
+    const std::string scale = "1 us in this trace = 1 cycle of the " + clock_text(h.clock_mhz) + " MHz clock";
+    json other = {{"generator", "bumpsim run (docs/traces.md)"},
+                  {"scene", h.scene},
+                  {"clock_mhz", h.clock_mhz},
+                  {"time_scale", scale},
+                  {"counter_window_cycles", perfetto_window_cycles},
+                  {"configuration", h.configuration}};
+    out << "{\"otherData\":" << other.dump() << ",\n\"traceEvents\":[\n";
+    event_writer emit(out);
+    emit({{"name", "process_name"}, {"ph", "M"}, {"pid", 1},
+          {"args", {{"name", "bumpsim " + h.scene + " (" + scale + ")"}, {"configuration", h.configuration}}}});
+
+    cycle_count end = 0;
+    std::vector<signal_change> unit_changes[trace_unit_count], memory_changes[trace_memory_count];
+    for (const batch_record& b : rec.batches()) {
+        const signal_changes c = changes_of(b);
+        for (int i = 0; i < c.count; ++i) {
+            unit_changes[static_cast<int>(b.unit)].push_back(c.list[i]);
+            end = std::max(end, c.list[i].cycle + 1);
+        }
+    }
+    for (const memory_record& r : rec.requests()) {
+        const signal_changes c = changes_of(r);
+        for (int i = 0; i < c.count; ++i) {
+            memory_changes[static_cast<int>(r.memory)].push_back(c.list[i]);
+            end = std::max(end, c.list[i].cycle + 1);
+        }
+    }
+
+    // One thread per unit, a slice per batch.
+    for (int u = 0; u < trace_unit_count; ++u) {
+        const int tid = u + 1;
+        emit({{"name", "thread_name"}, {"ph", "M"}, {"pid", 1}, {"tid", tid},
+              {"args", {{"name", trace_unit_name(static_cast<trace_unit>(u))}}}});
+        emit({{"name", "thread_sort_index"}, {"ph", "M"}, {"pid", 1}, {"tid", tid}, {"args", {{"sort_index", tid}}}});
+    }
+    // Written directly: a frame has one per batch and unit, and only integers in them.
+    for (const batch_record& b : rec.batches())
+        emit.next() << "{\"name\":\"block " << b.block << "\",\"cat\":\"batch\",\"ph\":\"X\",\"ts\":" << b.start
+                    << ",\"dur\":" << b.end - b.start << ",\"pid\":1,\"tid\":" << static_cast<int>(b.unit) + 1
+                    << ",\"args\":{\"fragments\":" << b.fragments << ",\"items\":" << b.items
+                    << ",\"arrival\":" << b.arrival << ",\"finish\":" << b.finish << ",\"ready\":" << b.ready
+                    << ",\"leave\":" << b.leave << "}}";
+
+    // Counters per window, then zeros at the end (every interval has closed by then).
+    const std::vector<bool> unit_level = {true, true, true, true, false, false};
+    for (int u = 0; u < trace_unit_count; ++u) {
+        const std::string name = std::string("units.") + trace_unit_name(static_cast<trace_unit>(u));
+        const bool has_queue = u != static_cast<int>(trace_unit::rasterizer);  // the source: no queue
+        const auto windows = per_window(std::move(unit_changes[u]), unit_level, end);
+        auto args = [&](const std::vector<double>& v) {
+            json a = {{"utilization", v[0]}, {"mem_wait", v[1]}, {"in_flight", v[3]}, {"fragments_per_cycle", v[5]}};
+            if (has_queue) a["queue"] = v[2];
+            return a;
+        };
+        for (size_t k = 0; k < windows.size(); ++k) emit(counter(name, k * perfetto_window_cycles, args(windows[k])));
+        emit(counter(name, end, args(std::vector<double>(unit_signal_count, 0.0))));
+    }
+    const std::vector<bool> memory_level = {true, false, false};
+    for (int m = 0; m < trace_memory_count; ++m) {
+        const std::string name = std::string("memory.") + trace_memory_name(static_cast<trace_memory>(m));
+        const auto windows = per_window(std::move(memory_changes[m]), memory_level, end);
+        auto args = [](const std::vector<double>& v) {
+            return json{{"outstanding", v[0]}, {"read_bytes_per_cycle", v[1]}, {"write_bytes_per_cycle", v[2]}};
+        };
+        for (size_t k = 0; k < windows.size(); ++k) emit(counter(name, k * perfetto_window_cycles, args(windows[k])));
+        emit(counter(name, end, args(std::vector<double>(memory_signal_count, 0.0))));
+    }
+    out << "\n]}\n";
+}
+
+void write_stl(std::ostream& out, const trace_recorder& rec, trace_memory m, const trace_header& h) {
+    std::vector<const memory_record*> rs;
+    uint64_t reads = 0, writes = 0, bytes_read = 0, bytes_written = 0;
+    for (const memory_record& r : rec.requests()) {
+        if (r.memory != m) continue;
+        rs.push_back(&r);
+        (r.write ? writes : reads) += 1;
+        (r.write ? bytes_written : bytes_read) += r.length;
+    }
+    // DRAMSys plays an absolute trace in time order; a unit may issue a posted write after a
+    // later read (e.g. the rasterizer's depth write-back with several lanes).
+    std::stable_sort(rs.begin(), rs.end(),
+                     [](const memory_record* a, const memory_record* b) { return a->issued < b->issued; });
+    const char* name = trace_memory_name(m);
+    out << "# bumpsim memory trace of memory." << name << ", scene " << h.scene << " (docs/traces.md)\n"
+        << "# DRAMSys .stl: cycle: (length) read|write 0xaddress\n"
+        << "# cycles of the " << clock_text(h.clock_mhz) << " MHz pipeline clock (the trace player's clkMhz),"
+        << " in issue order; length in bytes; address = byte offset in this memory\n"
+        << "# requests: " << reads << " reads, " << writes << " writes; bytes_read " << bytes_read
+        << ", bytes_written " << bytes_written << "\n"
+        << "# configuration:\n";
+    for (const std::string& line : configuration_lines(h.configuration)) out << "#   " << line << "\n";
+    for (const memory_record* r : rs)
+        out << r->issued << ": (" << r->length << ") " << (r->write ? "write" : "read") << " 0x" << std::hex
+            << r->address << std::dec << "\n";
+}
+
+}  // namespace bumpsim
