@@ -5,7 +5,7 @@
 // Reference frame: unless a tangent is given, the frame the paper's two turns imply:
 // x' = e_theta(N), y' = e_phi(N), z' = N (rotate about z by -phi_N, then about y by -theta_N).
 // With a tangent T, x' = T made orthogonal to N and y' = N x T (Cartesian and reference only;
-// the angular algorithms always use N's spherical frame, see NOTES.md erratum E7).
+// the angular algorithms always use N's spherical frame, see docs/errata.md, E7).
 #pragma once
 
 #include "model/datapath.h"
@@ -43,7 +43,7 @@ protected:
     op_counts counts_;
 };
 
-// Options for study: reproduce an erratum of the paper as printed (NOTES.md).
+// Options for study: reproduce an erratum of the paper as printed (docs/errata.md).
 struct rotation_options {
     bool printed_e1_halves = false;  // paper: X = (thA + dphi) / 2, Y = (thA - dphi) / 2 (eq. 6)
 };

@@ -1,5 +1,5 @@
 // bumpsim_bench: the SystemC pipeline against the bare loop of the numeric core
-// (model/reference_loop.h) on the same frame, in one process: both rates in fragments per
+// (model/render/reference_loop.h) on the same frame, in one process: both rates in fragments per
 // second and their ratio. Run on demand (not a test: timings are not deterministic).
 //
 //   bumpsim_bench [--scene NAME|FILE.toml] [--config FILE] [--set key=value ...] [--loops N]

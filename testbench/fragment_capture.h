@@ -1,6 +1,6 @@
 // The per-fragment outputs of a rendering command (run, replay): `--fragments-csv FILE`
-// (with `--fragments-rect X0,Y0,X1,Y1`, testbench/fragment_csv.h) and `--record-fragments FILE`
-// (testbench/fragment_record.h). Everything is checked and the files' temporary copies opened
+// (with `--fragments-rect X0,Y0,X1,Y1`, traces/fragment_csv.h) and `--record-fragments FILE`
+// (traces/fragment_record.h). Everything is checked and the files' temporary copies opened
 // when the capture is made, before the first SystemC object; the files appear on commit(),
 // after a complete frame (atomic_file.h), and not at all otherwise. docs/replay.md.
 #pragma once

@@ -27,7 +27,7 @@ namespace {
 struct run_options {
     std::string scene = "plane";
     std::string out;
-    std::string preset;  // "" or a preset name (testbench/presets.h), applied before --config
+    std::string preset;  // "" or a preset name (testbench/config/presets.h), applied before --config
     config_cli config;
     fragment_capture_options capture;  // --fragments-csv, --fragments-rect, --record-fragments
     trace_options traces;              // --vcd, --perfetto, --stl (docs/traces.md)

@@ -6,7 +6,7 @@
 //   simulate();
 //   traces.write();                        // after a successful frame: every file at once
 //
-// Each file is written beside its final name and renamed on write() (testbench/atomic_file.h);
+// Each file is written beside its final name and renamed on write() (testbench/config/atomic_file.h);
 // when the frame fails, nothing is left behind.
 #pragma once
 

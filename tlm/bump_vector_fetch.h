@@ -1,6 +1,6 @@
 // Bump vector fetch (BVF): for each fragment of an object with a bump map, reads the texels
 // of the perturbed normal N' from the BVF memory (through the texel cache when one is
-// configured) and filters them (model/texture.h); the color texture, where the object has one,
+// configured) and filters them (model/render/texture.h); the color texture, where the object has one,
 // is read the same way from the texture memory as its own stream. Fragments of objects with
 // neither map pass through at no cost (N' = (0, 0): the unperturbed normal).
 #pragma once

@@ -21,7 +21,7 @@ uint64_t illumination_unit::work_items(const fragment_batch& batch) const {
 
 cycle_count illumination_unit::process(fragment_batch& batch, const stage_slot&) {
     for (fragment& f : batch.fragments) illuminate_fragment(illumination_.for_object(f.object), f);
-    if (tap) tap->shaded(batch);  // fragment tap (tlm/fragment_tap.h)
+    if (tap) tap->shaded(batch);  // fragment tap (traces/fragment_tap.h)
     return 0;
 }
 

@@ -29,7 +29,7 @@ public:
     cycle_count last_write() const { return last_write_; }
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
 
-    // Fragment tap (bumpsim run --fragments-csv, tlm/fragment_tap.h): sees every shaded batch;
+    // Fragment tap (bumpsim run --fragments-csv, traces/fragment_tap.h): sees every shaded batch;
     // null = off.
     fragment_tap* tap = nullptr;
 

@@ -29,7 +29,7 @@ namespace bumpsim {
 
 class pipeline : public sc_core::sc_module {
 public:
-    // `source`: where the rasterizer's fragments come from (model/fragment_source.h); null =
+    // `source`: where the rasterizer's fragments come from (model/render/fragment_source.h); null =
     // rasterize `scene`. A recorded stream (`bumpsim replay`) must match the scene and the
     // configuration's frame size and block shape; `scene` still supplies the maps and materials.
     pipeline(sc_core::sc_module_name name, const scene_data& scene, const pipeline_config& config,
@@ -49,7 +49,7 @@ public:
     std::array<uint64_t, table_count> table_accesses() const;
     op_counts ops() const;
     // Report every batch and memory request to `tap` (nullptr: none); before simulate()
-    // (tlm/trace_tap.h, docs/traces.md).
+    // (traces/trace_tap.h, docs/traces.md).
     void attach(trace_tap* tap);
 
 private:

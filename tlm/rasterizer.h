@@ -1,8 +1,8 @@
 // Rasterizer: the initiator of the pipeline. Walks the screen block by block (the batch shape),
 // reads the block's depth words from the depth buffer memory, runs the rasterizer core (depth
-// test of every binned triangle, then the visible fragments, model/raster.h), writes the depth
+// test of every binned triangle, then the visible fragments, model/render/raster.h), writes the depth
 // words back and sends the visible fragments down `out` as one batch. The fragments come from a
-// fragment_source (model/fragment_source.h): the raster core by default, or a recorded stream
+// fragment_source (model/render/fragment_source.h): the raster core by default, or a recorded stream
 // (`bumpsim replay`), with the same timing either way.
 //
 // Loosely timed with temporal decoupling: local time advances with the stage's own next-free

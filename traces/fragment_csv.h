@@ -1,6 +1,6 @@
 // Per-fragment records of a screen rectangle (`bumpsim run --fragments-csv FILE
 // --fragments-rect X0,Y0,X1,Y1`): a fragment tap at the illumination unit's output
-// (tlm/fragment_tap.h) that writes, for every visible fragment in the rectangle, what the
+// (traces/fragment_tap.h) that writes, for every visible fragment in the rectangle, what the
 // rasterizer interpolated, what the pipeline computed from it, and what the reference pipeline
 // (rotation and illumination "reference", the map's unquantised texels) computes from the same
 // inputs, with the errors between the two. Columns in docs/replay.md; angles in degrees (every

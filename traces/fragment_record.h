@@ -7,7 +7,7 @@
 //            counts, the frame's block count, the full effective configuration (TOML)
 //   blocks   every block with triangles, in order: index, depth tests, depth updates,
 //            fragment count, then the fragments' rasterizer fields
-//   trailer  an end mark, the raster counts (model/raster.h), blocks and fragments written,
+//   trailer  an end mark, the raster counts (model/render/raster.h), blocks and fragments written,
 //            and an FNV-1a 64 checksum of every byte before it
 //
 // Values are in the writer's byte order (the marker rejects a file from the other one); reals

@@ -1,6 +1,6 @@
 // A tap on the fragments leaving the illumination unit: every batch, once shaded (N', L', H',
 // intensity and pixel filled in), before its pixels are written. `bumpsim run --fragments-csv`
-// uses it (testbench/fragment_csv.h). Off, the unit holds a null pointer: one check per batch.
+// uses it (traces/fragment_csv.h). Off, the unit holds a null pointer: one check per batch.
 // A tap only reads; it must not change the batch or count anything the report holds.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The trace files written from a frame's records (tlm/trace_tap.h trace_recorder), after the
+// The trace files written from a frame's records (traces/trace_tap.h trace_recorder), after the
 // frame: Chrome/Perfetto trace-event JSON and DRAMSys .stl memory traces (docs/traces.md).
 // Both carry the effective configuration. Deterministic: the same run gives the same bytes.
 #pragma once

@@ -1,6 +1,6 @@
 // Where the rasterizer module's fragments come from: one interface, two implementations. The
-// raster core (model/raster.h) computes them from the scene; a recorded fragment stream
-// (testbench/fragment_record.h, `bumpsim replay`) plays back what a core computed before, so
+// raster core (model/render/raster.h) computes them from the scene; a recorded fragment stream
+// (traces/fragment_record.h, `bumpsim replay`) plays back what a core computed before, so
 // that a what-if on the later stages need not rasterize again. The rasterizer module does the
 // same timing for both (depth words per block, stage occupancy by depth tests), so that a
 // replay reports what a full run reports.

@@ -1,6 +1,6 @@
 // What a frame is made of, as the pipeline sees it: triangles in clip space with per-vertex
 // object-space vectors, objects with their maps, and the maps' contents. Built by the testbench
-// (testbench/scene.h); plain data, no camera or file format here.
+// (testbench/scene/scene.h); plain data, no camera or file format here.
 #pragma once
 
 #include "model/render/fragment.h"
@@ -25,8 +25,8 @@ struct scene_vertex {
     // unit half vector normalize(L + V), object space.
     std::array<glm::dvec3, max_lights> light{unit_z, unit_z, unit_z, unit_z};
     std::array<glm::dvec3, max_lights> half{unit_z, unit_z, unit_z, unit_z};
-    // E7 (NOTES.md): the angle about N from e_theta(N) to the tangent T (twist_angle() of
-    // model/tangents.h; on a pole against the phi = 0 frame), radians; NaN = unknown (taken
+    // E7 (docs/errata.md): the angle about N from e_theta(N) to the tangent T (twist_angle() of
+    // model/surface/tangents.h; on a pole against the phi = 0 frame), radians; NaN = unknown (taken
     // from the triangle's other vertices, as a pole vertex's is when the others are off the
     // pole). handedness: +1 when B = N x T, -1 for mirrored uv (per triangle: its first vertex).
     double twist = 0.0;

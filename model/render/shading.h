@@ -1,5 +1,5 @@
 // What the vector rotation unit and the illumination unit do to one fragment, shared by the
-// SystemC units (tlm/) and the plain loop (model/reference_loop.h), so that both compute the
+// SystemC units (tlm/) and the plain loop (model/render/reference_loop.h), so that both compute the
 // same pixels bit for bit.
 #pragma once
 

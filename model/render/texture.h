@@ -13,7 +13,7 @@
 namespace bumpsim {
 
 enum class texel_format {
-    polar,      // phi and theta codes (model/polar.h polar_encoding), packed little-endian
+    polar,      // phi and theta codes (model/numeric/polar.h polar_encoding), packed little-endian
     cartesian,  // x, y, z as signed 8-bit (code = round(127 c)), 3 bytes
     rgba8,      // color textures
 };

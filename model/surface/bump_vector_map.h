@@ -3,7 +3,7 @@
 // the polar format the BVF memory holds.
 //
 // Frame: a map's vector (t, b, n) is t T + b B + n N with T along dP/du, B along dP/dv (v grows
-// down the image) and N the surface normal (model/mesh.h). Its polar form measures phi from T
+// down the image) and N the surface normal (model/surface/mesh.h). Its polar form measures phi from T
 // toward B and theta from N.
 #pragma once
 

@@ -11,7 +11,7 @@
 
 namespace bumpsim {
 
-using rgba8 = std::array<uint8_t, 4>;  // same alias as model/fragment.h
+using rgba8 = std::array<uint8_t, 4>;  // same alias as model/render/fragment.h
 
 // Any channel count; 8- and 16-bit files are normalised to [0, 1], float files as stored.
 struct float_image {

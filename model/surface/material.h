@@ -1,6 +1,6 @@
 // A material as a model file describes it: Phong coefficients, a colour texture, a bump map
 // (heights or a tangent-space normal map) and its scale. Textures are references (a file or
-// embedded bytes), decoded later by the testbench (testbench/surface_maps.h).
+// embedded bytes), decoded later by the testbench (testbench/scene/surface_maps.h).
 #pragma once
 
 #include <glm/vec3.hpp>

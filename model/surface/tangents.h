@@ -1,6 +1,6 @@
 // Tangent frames from texture coordinates, and how a tangent-space bump vector meets the
 // paper's rotation, which works in the spherical frame of N (x' = e_theta, y' = e_phi, z' = N;
-// NOTES.md E7).
+// docs/errata.md, E7).
 #pragma once
 
 #include "model/surface/mesh.h"
@@ -25,6 +25,6 @@ double corner_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& 
 // positive toward e_phi, in [0, 2 pi). On a pole e_theta is the phi = 0 one of frame_of().
 double twist_angle(const glm::dvec3& n, const glm::dvec3& t);
 
-// tangent_to_spherical_frame(): model/polar.h (the bump vector fetch applies it per fragment).
+// tangent_to_spherical_frame(): model/numeric/polar.h (the bump vector fetch applies it per fragment).
 
 }  // namespace bumpsim

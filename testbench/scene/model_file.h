@@ -1,5 +1,5 @@
 // Meshes from files: Wavefront OBJ + MTL (libtinyobjloader) and glTF 2.0, .gltf or .glb
-// (libtinygltf). Both give one mesh in the conventions of model/mesh.h (v down the image,
+// (libtinygltf). Both give one mesh in the conventions of model/surface/mesh.h (v down the image,
 // tangent w so that B = w N x T follows dP/dv) and the materials it uses; docs/scenes.md maps
 // each file field. Errors are user_errors naming the file and what is wrong (exit 2).
 #pragma once

@@ -38,7 +38,7 @@ void add_mesh(scene_data& scene, const mesh& m, const camera& cam, const std::ve
             v.half[k] = glm::normalize(v.light[k] + to_eye);
         }
         if (m.has_tangents()) {
-            v.twist = twist_angle(v.normal, glm::dvec3(m.tangents[i]));  // poles: model/raster.cpp
+            v.twist = twist_angle(v.normal, glm::dvec3(m.tangents[i]));  // poles: model/render/raster.cpp
             v.handedness = m.tangents[i].w < 0.0 ? -1.0 : 1.0;
         }
         scene.vertices.push_back(v);
@@ -61,7 +61,7 @@ normal_map tangent_space_map(const std::string& name, int width, int height,
 
 namespace {
 
-// The paper's section 6 (NOTES.md), in the scene file format. Sizes: the maps the paper names
+// The paper's section 6 (docs/errata.md, docs/scenes.md), in the scene file format. Sizes: the maps the paper names
 // (256 or 512; the world map 512 x 256), frames of 512 x 512. Grid maps of 512 have bump scale
 // 2: the same pattern at twice the resolution has half the slope per texel (docs/scenes.md),
 // so that a and b differ in resolution only.

@@ -2,9 +2,9 @@
 // (grid bump maps on a perspective plane), fig12a, fig12b (on a sphere), fig13 (wooden fence on
 // a plane), fig14 (bricks on a cube), fig15 (the world map on a sphere), and the aliases plane
 // (= fig11a) and sphere (= fig12a). Each is a scene description written in the scene file
-// format (embedded TOML, testbench/scene_file.h) and built by the same code as a scene file
-// (testbench/scene_builder.h). Also the camera-and-light step every scene goes through on its
-// way to the pipeline (scene_data, model/scene_data.h).
+// format (embedded TOML, testbench/scene/scene_file.h) and built by the same code as a scene file
+// (testbench/scene/scene_builder.h). Also the camera-and-light step every scene goes through on its
+// way to the pipeline (scene_data, model/render/scene_data.h).
 #pragma once
 
 #include "model/surface/mesh.h"
@@ -19,7 +19,7 @@
 namespace bumpsim {
 
 // The defaults of the scene.* and material.* run parameters (pipeline_parameters.cpp).
-// resolve_scene (testbench/scene_catalog.h) reads the parameters themselves, so that only those
+// resolve_scene (testbench/scene/scene_catalog.h) reads the parameters themselves, so that only those
 // the user set replace the scene's own values.
 struct scene_settings {
     int width = 512, height = 512;

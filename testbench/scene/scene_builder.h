@@ -1,5 +1,5 @@
-// From a scene_description (a scene file or a built-in scene, testbench/scene_file.h) to the
-// scene_data the pipeline renders: meshes generated or loaded (testbench/model_file.h),
+// From a scene_description (a scene file or a built-in scene, testbench/scene/scene_file.h) to the
+// scene_data the pipeline renders: meshes generated or loaded (testbench/scene/model_file.h),
 // transformed to world space, put through the camera and the lights (add_mesh); each material's
 // colour texture and bump map made (files through OpenImageIO, or the paper's procedural
 // patterns) and stored in tangent space. Errors are user_errors naming the scene file and line

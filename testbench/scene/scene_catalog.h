@@ -1,4 +1,4 @@
-// Where `--scene S` finds its scene: S names a built-in scene (testbench/scene.h) or is the path
+// Where `--scene S` finds its scene: S names a built-in scene (testbench/scene/scene.h) or is the path
 // of a scene file (a .toml file, docs/scenes.md). One function, used by every command that
 // renders (run, compare, replay, sweeps through run).
 #pragma once

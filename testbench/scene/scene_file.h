@@ -1,6 +1,6 @@
 // Scene files (docs/scenes.md): a camera, 1 .. max_lights lights, materials and objects in TOML,
 // parsed into a scene_description. The built-in scenes are the same descriptions, written as
-// embedded TOML (testbench/scene.cpp), so that one code path (testbench/scene_builder.h) turns
+// embedded TOML (testbench/scene/scene.cpp), so that one code path (testbench/scene/scene_builder.h) turns
 // either into scene_data.
 //
 // The parser checks everything it can without opening other files: unknown keys, wrong types,
@@ -21,7 +21,7 @@
 namespace bumpsim {
 
 // A texture or map: an image file (or bytes embedded in a model file), or one of the paper's
-// procedural patterns (model/procedural_textures.h).
+// procedural patterns (model/surface/procedural_textures.h).
 struct map_source {
     texture_ref file;        // path resolved against the scene's (or model's) folder
     std::string procedural;  // "" (a file), "grid", "fence", "brick", "world"

@@ -8,7 +8,7 @@
 #include <iostream>
 
 #ifndef BUMPSIM_PLOT_SCRIPT
-#define BUMPSIM_PLOT_SCRIPT "traces/plot_sweep.py"
+#define BUMPSIM_PLOT_SCRIPT "traces/analysis/plot_sweep.py"
 #endif
 
 namespace bumpsim {

@@ -1,4 +1,4 @@
-// The plots a sweep spec asks for ([[plot]] tables), drawn by traces/plot_sweep.py from
+// The plots a sweep spec asks for ([[plot]] tables), drawn by traces/analysis/plot_sweep.py from
 // DIR/results.csv into DIR/<file>. The script is found through $BUMPSIM_PLOT_SCRIPT, else in
 // the source tree this binary was built from; the interpreter is $BUMPSIM_PYTHON, else
 // /usr/bin/python3 (Debian's, with python3-matplotlib and python3-numpy).

@@ -13,7 +13,7 @@
 //   "vru.algorithm" = "cartesian"
 //   [reference]                          # optional: image error against this override
 //   set = { "vru.algorithm" = "reference" }
-//   [[plot]]                             # optional: what `--plot` draws (traces/plot_sweep.py)
+//   [[plot]]                             # optional: what `--plot` draws (traces/analysis/plot_sweep.py)
 //   x = "numeric.index_bits"
 //   y = "psnr_db"                        # y2 = "host.seconds", group = "vru.latency", file, ...
 //

@@ -33,7 +33,7 @@ expect_user_error() {  # expect_user_error OUTPUT_NAME PATTERN... -- ARGS...
   no_output_left "$out"
 }
 
-# A = (45, 45) deg, N = (0, 0); A = (60, 50), N = (10, 30) (NOTES.md, E3 and E4); one extra
+# A = (45, 45) deg, N = (0, 0); A = (60, 50), N = (10, 30) (docs/errata.md, E3 and E4); one extra
 # column that must be ignored.
 worked_csv() {
   { echo "id,phi_a,theta_a,phi_n,theta_n"
@@ -55,7 +55,7 @@ rotate_worked_cases)
   near "$(deg "$(field paper.csv 1 phi_r)")" 45 0.005 "paper phi"
   near "$(deg "$(field paper.csv 1 theta_r)")" 53.51 0.005 "paper theta (E3)"
   near "$(deg "$(field paper.csv 2 phi_r)")" 90.85 0.005 "paper phi (E4)"
-  # NOTES.md rounds this one to 36.24; the model's value is 36.2347 (|Z| resolution of E5)
+  # docs/errata.md (E4) rounds this one to 36.24; the model's value is 36.2347 (|Z| resolution of E5)
   near "$(deg "$(field paper.csv 2 theta_r)")" 36.2347 0.0005 "paper theta (E4)"
   for alg in exact-angular cartesian; do
     near "$(deg "$(field $alg.csv 1 theta_r)")" 45 1e-9 "$alg theta"
@@ -63,7 +63,7 @@ rotate_worked_cases)
     near "$(field $alg.csv 2 theta_r)" "$(field reference.csv 2 theta_r)" 1e-12 "$alg theta vs reference"
   done
   near "$(deg "$(field reference.csv 2 phi_r)")" 79.85 0.005 "reference phi"
-  # acos(cos 50 cos 30 + sin 50 sin 30 cos 50) = 36.5947 deg (NOTES.md rounds it to 36.60)
+  # acos(cos 50 cos 30 + sin 50 sin 30 cos 50) = 36.5947 deg (docs/errata.md, E4, rounds it to 36.60)
   near "$(deg "$(field reference.csv 2 theta_r)")" 36.5947 0.0005 "reference theta"
   grep -q "multiplies 3, adds 8, divides 0, square roots 0; table accesses 9" paper.txt ||
     fail "paper op counts (section 5.1): $(cat paper.txt)"

@@ -1,4 +1,4 @@
-// Rotation algorithms: identities, the worked cases of NOTES.md, agreement of the exact ones
+// Rotation algorithms: identities, the worked cases of docs/errata.md, agreement of the exact ones
 // with the reference, the tangent frame.
 #include "model/rotation.h"
 #include "rotation_support.h"
@@ -104,7 +104,7 @@ TEST_CASE("theta_N = 0, phi_N != 0 is a pure turn about z (exact algorithms, flo
     }
 }
 
-TEST_CASE("worked cases of NOTES.md (E3, E4)", "[rotation]") {
+TEST_CASE("worked cases of docs/errata.md (E3, E4)", "[rotation]") {
     const double tol = radians(0.01);
     struct worked {
         polar a, n;

@@ -19,7 +19,7 @@ using namespace bumpsim::testing;
 
 namespace {
 
-// 10^6 random inputs at every width and in float mode, as the issue asks (measured on 2 cores:
+// 10^6 random inputs at every width and in float mode, as asked (measured on 2 cores:
 // ~75 s wall for the whole stability set, ~2.4 min of CPU). The edge cases run in full at every
 // width. BUMPSIM_STABILITY_QUICK=1 in the environment runs 2.5 x 10^5 (a prefix of the same
 // sequence) at the widths other than 10, for a quicker local loop.

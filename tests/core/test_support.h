@@ -38,7 +38,7 @@ struct rotation_input {
     polar a, n;
 };
 std::vector<rotation_input> random_rotation_inputs(std::size_t count, uint64_t seed);
-// Inputs that hit every domain edge of the angular algorithms (NOTES.md E5): theta = 0 and
+// Inputs that hit every domain edge of the angular algorithms (docs/errata.md, E5): theta = 0 and
 // pi, phi at 0 and just below 2 pi, theta_N = 90 deg, Z = 0, cos Z = 0, y_k at +-1 (and just
 // beyond), dphi = +-90 and +-180 deg, A = N and A = -N.
 std::vector<rotation_input> adversarial_rotation_inputs();

@@ -134,7 +134,7 @@ TEST_CASE("vru: delay = items x interval / lanes + latency + hop: counts rotatio
         CHECK(r->vru.light_rotations() == 10);
         CHECK(r->vru.half_rotations() == (specular ? 10u : 0u));
         CHECK(r->vru.stage().busy_cycles() == Approx(items * 3 / 2.0));
-        // the paper's rotation reads 9 table entries per vector (NOTES.md, section 5.1)
+        // the paper's rotation reads 9 table entries per vector (docs/numeric_core.md; the paper's section 5.1)
         CHECK(r->vru.algorithm().counts().table_accesses() == items * 9);
         CHECK(r->vru.algorithm().counts().multiplies == items * 3);
         // what it computed is what the algorithm computes
@@ -171,7 +171,7 @@ TEST_CASE("iu: delay = fragments x interval / lanes + latency + the framebuffer 
     CHECK(fb.bytes_written() == 6 * 4);
     CHECK(fb.writes() == 1);
     CHECK(iu.fragments() == 6);
-    // 6 cos + diffuse + specular per shade with H (NOTES.md, section 5.2)
+    // 6 cos + diffuse + specular per shade with H (docs/numeric_core.md; the paper's section 5.2)
     CHECK(iu.algorithms().counts().table_accesses() == 6 * 8);
     const uint8_t* px = &fb.contents()[(3 * 64 + 2) * 4];
     auto reference = make_illumination("paper", numeric_config{}, phong);
