@@ -23,8 +23,9 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(model)      # functional core: polar vectors, fixed point, rotation, illumination
 add_subdirectory(tables)     # ROM tables and their generators
 add_subdirectory(tlm)        # SystemC/TLM-2.0 modules around the core
-add_subdirectory(traces)     # trace writers
+add_subdirectory(traces)     # the trace tap and trace writers, fragment records, analysis scripts
 add_subdirectory(testbench)  # CLI, configuration, scenes, reports: the bumpsim executable
+include(cmake/install.cmake)  # cmake --install: headers, libraries, find_package(bumpsim)
 
 include(CTest)
 if(BUILD_TESTING)

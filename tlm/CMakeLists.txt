@@ -14,5 +14,5 @@ add_library(bumpsim_tlm STATIC
   pipeline.cpp
   pipeline_stats.cpp
 )
-target_include_directories(bumpsim_tlm PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(bumpsim_tlm PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(bumpsim_tlm PUBLIC bumpsim_render bumpsim_model PkgConfig::SYSTEMC)
