@@ -3,8 +3,19 @@
 # maps from them, the world map, image comparison.
 find_package(tinyobjloader REQUIRED)
 find_package(TinyGLTF REQUIRED)
+# The built-in scenes are the files scenes/builtin/*.toml, embedded as raw strings in a
+# generated builtin_scenes.cpp (regenerated when a file changes or one is added).
+file(GLOB builtin_scene_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/builtin/*.toml)
+list(SORT builtin_scene_files)
+set(builtin_scenes_cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
+add_custom_command(OUTPUT ${builtin_scenes_cpp}
+  COMMAND ${CMAKE_COMMAND} "-DSCENES=${builtin_scene_files}" -DOUTPUT=${builtin_scenes_cpp}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenes.cmake
+  DEPENDS ${builtin_scene_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenes.cmake
+  COMMENT "Embedding scenes/builtin/*.toml" VERBATIM)
 add_library(bumpsim_scene STATIC
-  scene.cpp              # the built-in scenes
+  scene.cpp              # the built-in scenes by name
+  ${builtin_scenes_cpp}  # their text, from scenes/builtin/*.toml
   scene_catalog.cpp      # a scene by name or file
   scene_file.cpp         # scene files (TOML)
   scene_builder.cpp      # shared by scene files and the built-in scenes

@@ -1,6 +1,7 @@
 #include "testbench/scene/scene.h"
 
 #include "model/surface/tangents.h"
+#include "testbench/scene/builtin_scenes.h"
 #include "testbench/model_bug.h"
 #include "testbench/scene/scene_builder.h"
 #include "testbench/scene/scene_file.h"
@@ -61,246 +62,19 @@ normal_map tangent_space_map(const std::string& name, int width, int height,
 
 namespace {
 
-// The paper's section 6 (docs/errata.md, docs/scenes.md), in the scene file format. Sizes: the maps the paper names
-// (256 or 512; the world map 512 x 256), frames of 512 x 512. Grid maps of 512 have bump scale
-// 2: the same pattern at twice the resolution has half the slope per texel (docs/scenes.md),
-// so that a and b differ in resolution only.
-
-// Fig. 11a (also "plane"): a floor (y up) seen obliquely, the grid repeated three times across it.
-constexpr const char* fig11a_text = R"(name = "fig11a"
-[camera]
-position = [0.0, 1.6, 3.4]
-target = [0.0, 0.0, -2.5]
-up = [0.0, 1.0, 0.0]
-fov_y = 50.0
-width = 512
-height = 512
-
-[[light]]
-type = "directional"
-direction = [0.25, 0.55, -0.8]
-
-[[material]]
-name = "grid"
-ka = 0.1
-kd = 0.6
-ks = 0.3
-shininess = 16.0
-bump_map = { procedural = "grid", size = 256, cells = 8 }
-bump_scale = 1.0
-
-[[object]]
-type = "plane"
-name = "plane"
-material = "grid"
-size = [6.0, 12.0]
-segments = [6, 12]
-uv_repeat = 3.0
-rotate_deg = -90.0
-axis = [1.0, 0.0, 0.0]
-translate = [0.0, 0.0, -4.0]
-)";
-
-// Fig. 11b: the 512 x 512 grid on a longer floor seen from lower down (more oblique).
-constexpr const char* fig11b_text = R"(name = "fig11b"
-[camera]
-position = [0.0, 0.9, 3.4]
-target = [0.0, 0.0, -4.0]
-up = [0.0, 1.0, 0.0]
-fov_y = 50.0
-width = 512
-height = 512
-
-[[light]]
-type = "directional"
-direction = [0.25, 0.55, -0.8]
-
-[[material]]
-name = "grid"
-ka = 0.1
-kd = 0.6
-ks = 0.3
-shininess = 16.0
-bump_map = { procedural = "grid", size = 512, cells = 8 }
-bump_scale = 2.0
-
-[[object]]
-type = "plane"
-name = "plane"
-material = "grid"
-size = [8.0, 24.0]
-segments = [8, 24]
-uv_repeat = 4.0
-rotate_deg = -90.0
-axis = [1.0, 0.0, 0.0]
-translate = [0.0, 0.0, -8.0]
-)";
-
-// Fig. 12a (also "sphere"): a sphere, z up (the paper's polar axis), u = phi / 2 pi,
-// v = theta / pi; the north pole is in view.
-constexpr const char* fig12a_text = R"(name = "fig12a"
-[camera]
-position = [0.6, -3.4, 0.9]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 0.0, 1.0]
-fov_y = 40.0
-width = 512
-height = 512
-
-[[light]]
-type = "directional"
-direction = [-0.5, -0.7, 0.6]
-
-[[material]]
-name = "grid"
-ka = 0.1
-kd = 0.6
-ks = 0.3
-shininess = 16.0
-bump_map = { procedural = "grid", size = 256, cells = 8 }
-bump_scale = 1.0
-
-[[object]]
-type = "sphere"
-name = "sphere"
-material = "grid"
-segments = 96
-rings = 48
-)";
-
-// Fig. 12b: the same sphere with the 512 x 512 grid.
-constexpr const char* fig12b_text = R"(name = "fig12b"
-[camera]
-position = [0.6, -3.4, 0.9]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 0.0, 1.0]
-fov_y = 40.0
-width = 512
-height = 512
-
-[[light]]
-type = "directional"
-direction = [-0.5, -0.7, 0.6]
-
-[[material]]
-name = "grid"
-ka = 0.1
-kd = 0.6
-ks = 0.3
-shininess = 16.0
-bump_map = { procedural = "grid", size = 512, cells = 8 }
-bump_scale = 2.0
-
-[[object]]
-type = "sphere"
-name = "sphere"
-material = "grid"
-segments = 96
-rings = 48
-)";
-
-// Fig. 13: the wooden fence (colour texture and bump map from the same heights) on an upright
-// plane, turned 25 degrees about the vertical, light from the upper left.
-constexpr const char* fig13_text = R"(name = "fig13"
-[camera]
-position = [0.0, 0.3, 4.2]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov_y = 45.0
-width = 512
-height = 512
-
-[[light]]
-type = "directional"
-direction = [-0.5, 0.5, 0.7]
-
-[[material]]
-name = "fence"
-ka = 0.15
-kd = 0.75
-ks = 0.1
-shininess = 8.0
-color_texture = "procedural:fence"
-bump_map = "procedural:fence"
-bump_scale = 4.0
-
-[[object]]
-type = "plane"
-name = "fence"
-material = "fence"
-size = [2.8, 2.8]
-segments = [4, 4]
-rotate_deg = 25.0
-axis = [0.0, 1.0, 0.0]
-)";
-
-// Fig. 14: brick texture and bump map on a cube, three faces in view.
-constexpr const char* fig14_text = R"(name = "fig14"
-[camera]
-position = [3.0, 2.4, 3.6]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-fov_y = 45.0
-width = 512
-height = 512
-
-[[light]]
-type = "directional"
-direction = [0.4, 0.8, 0.6]
-
-[[material]]
-name = "brick"
-ka = 0.15
-kd = 0.7
-ks = 0.15
-shininess = 12.0
-color_texture = "procedural:brick"
-bump_map = "procedural:brick"
-bump_scale = 4.0
-
-[[object]]
-type = "cube"
-name = "cube"
-material = "brick"
-size = 2.0
-)";
-
-// Fig. 15: the world map (colour and heights from the Earth image, 512 x 256) on a sphere.
-constexpr const char* fig15_text = R"(name = "fig15"
-[camera]
-position = [0.0, -3.3, 1.0]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 0.0, 1.0]
-fov_y = 40.0
-width = 512
-height = 512
-
-[[light]]
-type = "directional"
-direction = [-0.6, -0.8, 0.5]
-
-[[material]]
-name = "world"
-ka = 0.1
-kd = 0.8
-ks = 0.2
-shininess = 24.0
-color_texture = { procedural = "world", size = 512 }
-bump_map = { procedural = "world", size = 512 }
-bump_scale = 3.0
-
-[[object]]
-type = "sphere"
-name = "earth"
-material = "world"
-segments = 128
-rings = 64
-)";
-
+// The paper's section 6 (docs/errata.md, docs/scenes.md) as scene files, scenes/builtin/*.toml,
+// embedded at build time (builtin_scenes.cpp, generated by testbench/scene/CMakeLists.txt) and
+// read by the same parse_scene as a user's scene file. Sizes: the maps the paper names (256 or
+// 512; the world map 512 x 256), frames of 512 x 512. Grid maps of 512 have bump scale 2: the
+// same pattern at twice the resolution has half the slope per texel (docs/scenes.md), so that a
+// and b differ in resolution only.
 const std::map<std::string, std::string>& builtin_texts() {
-    static const std::map<std::string, std::string> texts{
-        {"fig11a", fig11a_text}, {"fig11b", fig11b_text}, {"fig12a", fig12a_text}, {"fig12b", fig12b_text},
-        {"fig13", fig13_text},   {"fig14", fig14_text},   {"fig15", fig15_text}};
+    static const std::map<std::string, std::string> texts = [] {
+        std::map<std::string, std::string> t;
+        for (size_t i = 0; i < builtin_scene_file_count; ++i)
+            t.emplace(builtin_scene_files[i].name, builtin_scene_files[i].text);
+        return t;
+    }();
     return texts;
 }
 
@@ -313,8 +87,11 @@ const std::map<std::string, std::string>& aliases() {
 }  // namespace
 
 const std::vector<std::string>& builtin_scene_names() {
-    static const std::vector<std::string> names{"fig11a", "fig11b", "fig12a", "fig12b", "fig13",
-                                                "fig14",  "fig15"};
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (size_t i = 0; i < builtin_scene_file_count; ++i) n.push_back(builtin_scene_files[i].name);
+        return n;
+    }();
     return names;
 }
 
