@@ -1,4 +1,5 @@
 #include "tables/hex_export.h"
+#include "model/errors.h"
 
 #include <cinttypes>
 #include <cstdio>
@@ -58,13 +59,13 @@ void write_readmemh(std::ostream& out, const lookup_table& table) {
     for (const auto& line : readmemh_header(table)) out << line << "\n";
     const auto& entries = table.entries();
     if (entries.size() != idx.size())
-        throw std::logic_error("write_readmemh: " + table.name() + " has a wrong entry count");
+        throw model_bug("write_readmemh: " + table.name() + " has a wrong entry count");
     const int64_t lo = to_raw(f.min_value(), f), hi = to_raw(f.max_value(), f);
     char buf[24];
     for (double e : entries) {
         const int64_t raw = to_raw(e, f);
         if (raw < lo || raw > hi || quantize(e, f) != e)
-            throw std::logic_error("write_readmemh: " + table.name() + " entry " + g17(e) +
+            throw model_bug("write_readmemh: " + table.name() + " entry " + g17(e) +
                                    " is not a value of " + f.describe());
         std::snprintf(buf, sizeof buf, "%0*" PRIx64 "\n", digits, to_bits(raw, f));
         out << buf;

@@ -6,7 +6,7 @@
 #include "model/render/reference_loop.h"
 #include "testbench/pipeline_parameters.h"
 #include "testbench/scene/scene_catalog.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "tlm/pipeline.h"
 
 #include <CLI/CLI.hpp>

@@ -3,6 +3,7 @@
 // (false colour), DIR/montage.png (a | b | diff), DIR/a_report.json, DIR/b_report.json and,
 // written last, DIR/compare.json (docs/compare.md).
 #include "testbench/config/atomic_file.h"
+#include "model/errors.h"
 #include "testbench/commands.h"
 #include "testbench/frame_run.h"
 #include "testbench/scene/image_compare.h"
@@ -10,7 +11,6 @@
 #include "testbench/pipeline_parameters.h"
 #include "testbench/config/presets.h"
 #include "testbench/scene/scene_catalog.h"
-#include "testbench/user_error.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -236,7 +236,7 @@ int run_compare(const compare_options& o) {
     simulate();
     const auto t3 = clock::now();
     if (!pa->finished() || !pb->finished())
-        throw std::logic_error("a pipeline stopped before the end of its frame");
+        throw model_bug("a pipeline stopped before the end of its frame");
     const double simulation = std::chrono::duration<double>(t3 - t2).count();  // one sc_start for both
     add_host_stats(*pa, std::chrono::duration<double>(t1 - t0).count(), simulation);
     add_host_stats(*pb, std::chrono::duration<double>(t2 - t1).count(), simulation);

@@ -1,9 +1,9 @@
 #include "testbench/frame_run.h"
+#include "model/errors.h"
 
 #include "testbench/config/atomic_file.h"
 #include "testbench/scene/image_files.h"
 #include "testbench/report.h"
-#include "testbench/user_error.h"
 
 #include <chrono>
 #include <cstdlib>
@@ -60,7 +60,7 @@ std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pip
     const auto t1 = clock::now();
     simulate();
     const auto t2 = clock::now();
-    if (!p->finished()) throw std::logic_error("the pipeline stopped before the end of the frame");
+    if (!p->finished()) throw model_bug("the pipeline stopped before the end of the frame");
     add_host_stats(*p, std::chrono::duration<double>(t1 - t0).count(),
                    std::chrono::duration<double>(t2 - t1).count());
     return p;

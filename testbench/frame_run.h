@@ -31,7 +31,7 @@ void add_host_stats(pipeline& p, double elaboration_seconds, double simulation_s
 
 // One frame: `build` makes the pipeline (elaboration), `before_start` may attach taps to it,
 // then the simulation runs to the end of the frame and the host figures are added. Throws
-// std::logic_error when the pipeline stops before the end of its frame (a model bug).
+// model_bug when the pipeline stops before the end of its frame (a model bug).
 std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,
                                          const std::function<void(pipeline&)>& before_start = nullptr);
 

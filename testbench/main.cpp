@@ -1,7 +1,6 @@
 // bumpsim: a SystemC/TLM-2.0 architecture model of the angular bump-mapping pipeline.
 #include "testbench/commands.h"
-#include "testbench/model_bug.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <iostream>
 

@@ -2,7 +2,7 @@
 
 #include "model/illumination.h"
 #include "model/rotation.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <limits>
 #include <string>

@@ -11,7 +11,7 @@
 #include "testbench/report.h"
 #include "testbench/scene/scene_catalog.h"
 #include "testbench/trace_outputs.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>

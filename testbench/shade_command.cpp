@@ -2,7 +2,7 @@
 #include "model/illumination.h"
 #include "testbench/config/atomic_file.h"
 #include "testbench/commands.h"
-#include "testbench/model_bug.h"
+#include "model/errors.h"
 #include "testbench/unit/op_report.h"
 #include "testbench/unit/polar_csv.h"
 #include "testbench/unit/unit_options.h"

@@ -4,7 +4,7 @@
 #include "testbench/config/atomic_file.h"
 #include "testbench/commands.h"
 #include "testbench/unit/unit_options.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include "testbench/trace_outputs.h"
 
 #include "testbench/frame_run.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,5 @@
 #include "tlm/bump_vector_fetch.h"
+#include "model/errors.h"
 
 #include "model/render/shading.h"
 
@@ -26,7 +27,7 @@ bump_vector_fetch::bump_vector_fetch(sc_core::sc_module_name name, const clock_d
       color_(tex_mem, clock, cache) {
     for (const auto* maps : {&bump_maps_, &color_maps_})
         for (const mapped_texture& m : *maps)
-            if (m.format.texel_bytes > 8) SC_REPORT_FATAL("bumpsim/bvf", "texel wider than 8 bytes");
+            if (m.format.texel_bytes > 8) throw model_bug("bump vector fetch: texel wider than 8 bytes");
 }
 
 uint64_t bump_vector_fetch::work_items(const fragment_batch& batch) const {

@@ -1,4 +1,5 @@
 #include "tlm/fragment_batch.h"
+#include "model/errors.h"
 
 #include <systemc>
 
@@ -7,7 +8,7 @@ namespace bumpsim {
 fragment_batch& batch_of(tlm::tlm_generic_payload& payload) {
     batch_extension* e = nullptr;
     payload.get_extension(e);
-    if (!e || !e->batch) SC_REPORT_FATAL("bumpsim/batch", "payload without a fragment batch");
+    if (!e || !e->batch) throw model_bug("payload without a fragment batch");
     return *e->batch;
 }
 
@@ -52,7 +53,7 @@ void batch_pool::free(tlm::tlm_generic_payload* payload) {
             free_.push_back(s.get());
             return;
         }
-    SC_REPORT_FATAL("bumpsim/batch", "payload returned to the wrong pool");
+    throw model_bug("payload returned to the wrong pool");
 }
 
 }  // namespace bumpsim

@@ -33,7 +33,7 @@ public:
     }
 };
 
-// The batch a payload carries; a payload without one is a model bug (SC_REPORT_FATAL).
+// The batch a payload carries; a payload without one is a model_bug.
 fragment_batch& batch_of(tlm::tlm_generic_payload& payload);
 
 class batch_pool : public tlm::tlm_mm_interface {

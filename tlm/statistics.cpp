@@ -1,4 +1,5 @@
 #include "tlm/statistics.h"
+#include "model/errors.h"
 
 #include <stdexcept>
 
@@ -20,7 +21,7 @@ const stat_group* stat_group::find_group(const std::string& name) const {
 void stat_group::add(const std::string& name, const std::string& unit,
                      const std::string& description, std::function<stat_value()> value) {
     for (auto& e : entries_)
-        if (e.name == name) throw std::logic_error("statistic '" + name + "' registered twice");
+        if (e.name == name) throw model_bug("statistic '" + name + "' registered twice");
     entries_.push_back({name, unit, description, std::move(value)});
 }
 

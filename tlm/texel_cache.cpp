@@ -1,4 +1,5 @@
 #include "tlm/texel_cache.h"
+#include "model/errors.h"
 
 #include <stdexcept>
 
@@ -15,7 +16,7 @@ std::string cache_config::check() const {
 }
 
 texel_cache::texel_cache(const cache_config& config) : config_(config), sets_(config.sets()) {
-    if (!config.check().empty()) throw std::invalid_argument("cache: " + config.check());
+    if (!config.check().empty()) throw model_bug("cache: " + config.check());
     line_shift_ = 0;
     while ((1u << line_shift_) < config.line_bytes) ++line_shift_;
     ways_.resize(static_cast<size_t>(sets_) * config.ways);

@@ -1,6 +1,6 @@
 #include "traces/fragment_csv.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <glm/geometric.hpp>
 

@@ -1,6 +1,6 @@
 #include "traces/fragment_record.h"
+#include "model/errors.h"
 
-#include "testbench/user_error.h"
 
 #include <cmath>
 #include <cstring>
@@ -419,7 +419,7 @@ bool recorded_source::next_block(int& index, raster_block& region) {
 }
 
 block_result recorded_source::process_block(int index, uint32_t* depth, std::vector<fragment>& out) {
-    if (index != pending_) throw std::logic_error("recorded_source: process_block out of turn");
+    if (index != pending_) throw model_bug("recorded_source: process_block out of turn");
     const size_t first = out.size();
     reader_->read_fragments(header_, index, pending_result_.shaded, out);
     const raster_block region = block_region(header_, index);

@@ -1,4 +1,5 @@
 #include "model/render/raster.h"
+#include "model/errors.h"
 
 #include <glm/geometric.hpp>
 
@@ -12,8 +13,8 @@ namespace bumpsim {
 interpolation_mode parse_interpolation_mode(const std::string& name) {
     if (name == "angular") return interpolation_mode::angular;
     if (name == "cartesian") return interpolation_mode::cartesian;
-    throw std::invalid_argument("unknown interpolation mode '" + name +
-                                "' (one of: angular, cartesian)");
+    throw user_error("unknown interpolation mode '" + name +
+                     "' (one of: angular, cartesian)");
 }
 
 const char* interpolation_mode_name(interpolation_mode m) {
@@ -200,10 +201,10 @@ uint32_t quantize_depth(double d) {
 raster_core::raster_core(const scene_data& scene, const raster_options& options)
     : options_(options), width_(scene.width), height_(scene.height) {
     if (scene.light_count < 1 || scene.light_count > max_lights)
-        throw std::invalid_argument("raster_core: light_count out of [1, max_lights]");
+        throw model_bug("raster_core: light_count out of [1, max_lights]");
     if (width_ < 1 || height_ < 1 || options.block_width < 1 ||
         options.block_height < 1 || options.subpixel_bits < 1 || options.subpixel_bits > 8)
-        throw std::invalid_argument("raster_core: bad options");
+        throw model_bug("raster_core: bad options");
     blocks_x_ = (width_ + options.block_width - 1) / options.block_width;
     blocks_y_ = (height_ + options.block_height - 1) / options.block_height;
 

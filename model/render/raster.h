@@ -24,7 +24,7 @@ enum class interpolation_mode {
                 // from the other vertices (phi is undefined there)
     cartesian,  // unit vectors component-wise, then converted to angles (renormalises)
 };
-interpolation_mode parse_interpolation_mode(const std::string& name);  // throws invalid_argument
+interpolation_mode parse_interpolation_mode(const std::string& name);  // throws user_error
 const char* interpolation_mode_name(interpolation_mode m);
 
 struct raster_options {

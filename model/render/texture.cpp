@@ -1,4 +1,5 @@
 #include "model/render/texture.h"
+#include "model/errors.h"
 
 #include <glm/geometric.hpp>
 
@@ -11,20 +12,20 @@ namespace bumpsim {
 texel_format parse_normal_format(const std::string& name) {
     if (name == "polar") return texel_format::polar;
     if (name == "cartesian") return texel_format::cartesian;
-    throw std::invalid_argument("unknown bump vector format '" + name + "' (one of: polar, cartesian)");
+    throw user_error("unknown bump vector format '" + name + "' (one of: polar, cartesian)");
 }
 
 texel_layout parse_texel_layout(const std::string& name) {
     if (name == "linear") return texel_layout::linear;
     if (name == "tiled") return texel_layout::tiled;
     if (name == "morton") return texel_layout::morton;
-    throw std::invalid_argument("unknown texel layout '" + name + "' (one of: linear, tiled, morton)");
+    throw user_error("unknown texel layout '" + name + "' (one of: linear, tiled, morton)");
 }
 
 sampling_mode parse_sampling_mode(const std::string& name) {
     if (name == "nearest") return sampling_mode::nearest;
     if (name == "bilinear") return sampling_mode::bilinear;
-    throw std::invalid_argument("unknown sampling mode '" + name + "' (one of: nearest, bilinear)");
+    throw user_error("unknown sampling mode '" + name + "' (one of: nearest, bilinear)");
 }
 
 const char* texel_format_name(texel_format f) {
@@ -159,7 +160,7 @@ int8_t snorm8(double c) {
 
 encoded_texture encode_normal_map(const normal_map& map, const texture_options& o) {
     if (o.normal_format == texel_format::rgba8)
-        throw std::invalid_argument("a bump vector map is polar or cartesian");
+        throw model_bug("a bump vector map is polar or cartesian");
     encoded_texture t = empty_texture(map.name, map.width, map.height, o.normal_format, o);
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x) {

@@ -1,6 +1,6 @@
 #include "model/surface/bump_vector_map.h"
 
-#include "model/input_error.h"
+#include "model/errors.h"
 
 #include <glm/geometric.hpp>
 
@@ -23,11 +23,11 @@ double derivative(int i, int n, border_mode border, Read h) {
 }  // namespace
 
 tangent_normal_map tangent_normals_from_heights(const float_image& heights, const height_to_normal_options& o) {
-    if (heights.empty()) throw input_error("height map has zero size");
-    if (!std::isfinite(o.bump_scale)) throw input_error("bump scale is not a finite number");
+    if (heights.empty()) throw user_error("height map has zero size");
+    if (!std::isfinite(o.bump_scale)) throw user_error("bump scale is not a finite number");
     for (size_t i = 0; i < heights.values.size(); ++i)
         if (!std::isfinite(heights.values[i]))
-            throw input_error("height map texel " + std::to_string(i / heights.channels % heights.width) + ", " +
+            throw user_error("height map texel " + std::to_string(i / heights.channels % heights.width) + ", " +
                               std::to_string(i / heights.channels / heights.width) + " is not a finite number");
     tangent_normal_map out;
     out.width = heights.width;
@@ -43,10 +43,10 @@ tangent_normal_map tangent_normals_from_heights(const float_image& heights, cons
 }
 
 tangent_normal_map tangent_normals_from_rgb(const float_image& rgb, const normal_map_options& o, size_t* zero_texels) {
-    if (rgb.empty()) throw input_error("normal map has zero size");
-    if (!std::isfinite(o.xy_scale)) throw input_error("normal map scale is not a finite number");
+    if (rgb.empty()) throw user_error("normal map has zero size");
+    if (!std::isfinite(o.xy_scale)) throw user_error("normal map scale is not a finite number");
     if (rgb.channels < 3)
-        throw input_error("normal map has " + std::to_string(rgb.channels) + " channel(s); it needs RGB");
+        throw user_error("normal map has " + std::to_string(rgb.channels) + " channel(s); it needs RGB");
     tangent_normal_map out;
     out.width = rgb.width;
     out.height = rgb.height;
@@ -80,7 +80,7 @@ std::vector<polar> polar_bump_map::decoded() const {
 polar_bump_map encode_bump_map(const tangent_normal_map& normals, const polar_encoding& encoding) {
     auto check = [](int bits, const char* what) {
         if (bits < 1 || bits > 16)
-            throw input_error(std::string(what) + " bits must be in 1..16, not " + std::to_string(bits));
+            throw user_error(std::string(what) + " bits must be in 1..16, not " + std::to_string(bits));
     };
     check(encoding.phi_bits, "phi");
     check(encoding.theta_bits, "theta");

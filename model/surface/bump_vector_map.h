@@ -37,7 +37,7 @@ struct tangent_normal_map {
 };
 
 // From heights (channel 0 of `heights`; use height_channel() for an image first).
-// Throws input_error for an empty image or a non-finite height or scale.
+// Throws user_error for an empty image or a non-finite height or scale.
 tangent_normal_map tangent_normals_from_heights(const float_image& heights,
                                                 const height_to_normal_options& options);
 
@@ -64,7 +64,7 @@ struct polar_bump_map {
     int bits_per_texel() const { return encoding.phi_bits + encoding.theta_bits; }
 };
 
-// Encodes each normal's polar form; throws input_error for phi or theta bits outside 1..16.
+// Encodes each normal's polar form; throws user_error for phi or theta bits outside 1..16.
 polar_bump_map encode_bump_map(const tangent_normal_map& normals, const polar_encoding& encoding = {});
 
 }  // namespace bumpsim

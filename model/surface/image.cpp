@@ -1,6 +1,6 @@
 #include "model/surface/image.h"
 
-#include "model/input_error.h"
+#include "model/errors.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +22,7 @@ uint8_t to_unorm8(double v) {
 }
 
 float_image height_channel(const float_image& image) {
-    if (image.empty()) throw input_error("image has zero size");
+    if (image.empty()) throw user_error("image has zero size");
     float_image h(image.width, image.height, 1);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
@@ -33,7 +33,7 @@ float_image height_channel(const float_image& image) {
 }
 
 image8 to_rgba8(const float_image& image) {
-    if (image.empty()) throw input_error("image has zero size");
+    if (image.empty()) throw user_error("image has zero size");
     image8 out(image.width, image.height, 4);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {

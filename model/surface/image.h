@@ -41,7 +41,7 @@ struct image8 {
 double luminance(double r, double g, double b);
 
 // The height of each texel: the first channel of a 1- or 2-channel image (grey, grey + alpha),
-// the luminance of the first three channels otherwise. One channel out. Throws input_error for
+// the luminance of the first three channels otherwise. One channel out. Throws user_error for
 // an empty image.
 float_image height_channel(const float_image& image);
 

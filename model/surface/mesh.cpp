@@ -21,13 +21,13 @@ template <typename V>
 void check_finite(const std::vector<V>& values, const char* what) {
     for (size_t i = 0; i < values.size(); ++i)
         if (!finite(values[i]))
-            throw input_error(std::string("vertex ") + std::to_string(i) + ": " + what +
+            throw user_error(std::string("vertex ") + std::to_string(i) + ": " + what +
                               " is not a finite number (NaN or infinite)");
 }
 
 void check_size(size_t size, size_t expected, const char* what) {
     if (size != 0 && size != expected)
-        throw input_error(std::string(what) + ": " + std::to_string(size) + " entries for " +
+        throw user_error(std::string(what) + ": " + std::to_string(size) + " entries for " +
                           std::to_string(expected) + " vertices");
 }
 
@@ -44,7 +44,7 @@ bool degenerate(const mesh& m, size_t t, double tolerance) {
 void normalise_frames(mesh& m) {
     for (size_t i = 0; i < m.normals.size(); ++i) {
         const double len = glm::length(m.normals[i]);
-        if (!(len > 0.0)) throw input_error("vertex " + std::to_string(i) + ": normal has zero length");
+        if (!(len > 0.0)) throw user_error("vertex " + std::to_string(i) + ": normal has zero length");
         m.normals[i] /= len;
     }
     for (size_t i = 0; i < m.tangents.size(); ++i) {
@@ -52,11 +52,11 @@ void normalise_frames(mesh& m) {
         if (!m.normals.empty()) t -= glm::dot(t, m.normals[i]) * m.normals[i];
         const double len = glm::length(t);
         if (!(len > 1e-12))
-            throw input_error("vertex " + std::to_string(i) +
+            throw user_error("vertex " + std::to_string(i) +
                               ": tangent has zero length or is parallel to the normal");
         const double w = m.tangents[i].w;
         if (std::abs(std::abs(w) - 1.0) > 1e-3)
-            throw input_error("vertex " + std::to_string(i) + ": tangent w is " + std::to_string(w) +
+            throw user_error("vertex " + std::to_string(i) + ": tangent w is " + std::to_string(w) +
                               ", not +1 or -1");
         m.tangents[i] = glm::dvec4(t / len, w > 0.0 ? 1.0 : -1.0);
     }
@@ -84,17 +84,17 @@ mesh_validation_report validate_mesh(mesh& m, const std::vector<bool>& material_
     mesh_validation_report report;
     const size_t nv = m.vertex_count();
     if (m.indices.size() % 3 != 0)
-        throw input_error(std::to_string(m.indices.size()) + " indices is not a whole number of triangles");
+        throw user_error(std::to_string(m.indices.size()) + " indices is not a whole number of triangles");
     const size_t nt = m.triangle_count();
-    if (nt == 0) throw input_error("the mesh has no triangles");
+    if (nt == 0) throw user_error("the mesh has no triangles");
     check_size(m.normals.size(), nv, "normals");
     check_size(m.uv.size(), nv, "texture coordinates");
     check_size(m.tangents.size(), nv, "tangents");
     if (m.material.size() != nt)
-        throw input_error(std::to_string(m.material.size()) + " material ids for " + std::to_string(nt) +
+        throw user_error(std::to_string(m.material.size()) + " material ids for " + std::to_string(nt) +
                           " triangles");
     if (!triangle_uv_missing.empty() && triangle_uv_missing.size() != nt)
-        throw input_error("uv-missing flags do not match the triangles");
+        throw user_error("uv-missing flags do not match the triangles");
     check_finite(m.positions, "position");
     check_finite(m.normals, "normal");
     check_finite(m.uv, "texture coordinate");
@@ -102,11 +102,11 @@ mesh_validation_report validate_mesh(mesh& m, const std::vector<bool>& material_
     for (size_t t = 0; t < nt; ++t) {
         for (int k = 0; k < 3; ++k)
             if (m.indices[3 * t + k] >= nv)
-                throw input_error("triangle " + std::to_string(t) + ": vertex index " +
+                throw user_error("triangle " + std::to_string(t) + ": vertex index " +
                                   std::to_string(m.indices[3 * t + k]) + " out of range (" +
                                   std::to_string(nv) + " vertices)");
         if (m.material[t] < 0 || size_t(m.material[t]) >= material_needs_uv.size())
-            throw input_error("triangle " + std::to_string(t) + ": material " + std::to_string(m.material[t]) +
+            throw user_error("triangle " + std::to_string(t) + ": material " + std::to_string(m.material[t]) +
                               " out of range (" + std::to_string(material_needs_uv.size()) + " materials)");
     }
     normalise_frames(m);
@@ -116,11 +116,11 @@ mesh_validation_report validate_mesh(mesh& m, const std::vector<bool>& material_
     for (size_t t = 0; t < nt; ++t) {
         if (!degenerate(m, t, options.degenerate_tolerance)) continue;
         if (options.degenerate == degenerate_policy::error)
-            throw input_error("triangle " + std::to_string(t) + " is degenerate (zero area)");
+            throw user_error("triangle " + std::to_string(t) + " is degenerate (zero area)");
         if (report.degenerate_dropped++ == 0) report.first_degenerate = t;
         drop[t] = 1;
     }
-    if (report.degenerate_dropped == nt) throw input_error("every triangle of the mesh is degenerate");
+    if (report.degenerate_dropped == nt) throw user_error("every triangle of the mesh is degenerate");
 
     std::vector<bool> listed(material_needs_uv.size(), false);
     for (size_t t = 0; t < nt; ++t) {  // messages name the triangle as given
@@ -129,7 +129,7 @@ mesh_validation_report validate_mesh(mesh& m, const std::vector<bool>& material_
         const int mat = m.material[t];
         if (!missing || !material_needs_uv[mat] || listed[mat]) continue;
         if (options.missing_uv == missing_uv_policy::error)
-            throw input_error("triangle " + std::to_string(t) + " has no texture coordinates, but its material " +
+            throw user_error("triangle " + std::to_string(t) + " has no texture coordinates, but its material " +
                               std::to_string(mat) + " has a texture or bump map");
         listed[mat] = true;
         report.materials_without_uv.push_back(mat);
@@ -180,7 +180,7 @@ void append_mesh(mesh& a, const mesh& b) {
         return;
     }
     auto agree = [](bool ha, bool hb, const char* what) {
-        if (ha != hb) throw input_error(std::string("cannot merge a mesh with ") + what + " and one without");
+        if (ha != hb) throw user_error(std::string("cannot merge a mesh with ") + what + " and one without");
     };
     agree(!a.normals.empty(), !b.normals.empty(), "normals");
     agree(a.has_uv(), b.has_uv(), "texture coordinates");

@@ -8,7 +8,7 @@
 // t * T + b * B + n * N.
 #pragma once
 
-#include "model/input_error.h"
+#include "model/errors.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -37,11 +37,11 @@ struct mesh {
 
 enum class degenerate_policy {
     drop,   // degenerate triangles are removed and counted (default)
-    error,  // the first one is an input_error
+    error,  // the first one is an user_error
 };
 
 enum class missing_uv_policy {
-    error,      // a triangle without uv whose material has a map is an input_error (default)
+    error,      // a triangle without uv whose material has a map is an user_error (default)
     drop_maps,  // such materials are listed in the report; the caller renders them unmapped
 };
 
@@ -61,7 +61,7 @@ struct mesh_validation_report {
     bool tangents_generated = false;
 };
 
-// Checks and normalises `m` in place; throws input_error naming the vertex or triangle:
+// Checks and normalises `m` in place; throws user_error naming the vertex or triangle:
 //  - a NaN or infinite position, normal, uv or tangent;
 //  - array sizes that disagree (normals, uv, tangents vs positions; material vs triangles);
 //  - an index out of range, a material id outside [0, material_needs_uv.size());
@@ -86,7 +86,7 @@ mesh_validation_report prepare_mesh(mesh& m, const std::vector<bool>& material_n
 void compute_vertex_normals(mesh& m);
 
 // Appends `b` to `a` (indices offset; material ids kept). Both must agree on which optional
-// arrays they have (or one of them must be empty); throws input_error otherwise.
+// arrays they have (or one of them must be empty); throws user_error otherwise.
 void append_mesh(mesh& a, const mesh& b);
 
 // Applies an affine transform (the 4x4's last row is taken as 0 0 0 1): positions by M,

@@ -10,7 +10,7 @@ namespace bumpsim {
 
 mesh make_plane(const plane_options& o) {
     if (o.nx < 1 || o.ny < 1 || !(o.width > 0.0) || !(o.height > 0.0))
-        throw input_error("plane: size and subdivisions must be positive");
+        throw user_error("plane: size and subdivisions must be positive");
     mesh m;
     const double c = std::cos(o.uv_rotation), s = std::sin(o.uv_rotation);
     const double centre = 0.5 * o.uv_repeat;
@@ -36,7 +36,7 @@ mesh make_plane(const plane_options& o) {
 
 mesh make_sphere(const sphere_options& o) {
     if (o.segments < 3 || o.rings < 2 || !(o.radius > 0.0))
-        throw input_error("sphere: needs radius > 0, segments >= 3, rings >= 2");
+        throw user_error("sphere: needs radius > 0, segments >= 3, rings >= 2");
     mesh m;
     for (int i = 0; i <= o.rings; ++i) {
         const bool pole = i == 0 || i == o.rings;
@@ -74,7 +74,7 @@ mesh make_sphere(const sphere_options& o) {
 }
 
 mesh make_cube(double size) {
-    if (!(size > 0.0)) throw input_error("cube: size must be positive");
+    if (!(size > 0.0)) throw user_error("cube: size must be positive");
     struct face {
         glm::dvec3 normal, right, up;  // right x up = normal
     };

@@ -1,6 +1,6 @@
 #include "model/surface/procedural_textures.h"
 
-#include "model/input_error.h"
+#include "model/errors.h"
 #include "model/numeric/polar.h"
 
 #include <algorithm>
@@ -52,7 +52,7 @@ void put(image8& img, int x, int y, double r, double g, double b) {
 
 void check_size(int w, int h, const char* what) {
     if (w < 8 || h < 8 || w > 16384 || h > 16384)
-        throw input_error(std::string(what) + ": size must be 8..16384 texels");
+        throw user_error(std::string(what) + ": size must be 8..16384 texels");
 }
 
 // Distance from x to the nearest multiple of `pitch`.
@@ -74,7 +74,7 @@ double lattice_hash(int64_t x, int64_t y, uint64_t seed) {
 float_image grid_height_map(int size, int cells, double line_fraction) {
     check_size(size, size, "grid bump map");
     if (cells < 1 || !(line_fraction > 0.0 && line_fraction < 1.0))
-        throw input_error("grid bump map: needs cells >= 1 and 0 < line_fraction < 1");
+        throw user_error("grid bump map: needs cells >= 1 and 0 < line_fraction < 1");
     const double pitch = double(size) / cells, half_width = 0.5 * line_fraction * pitch;
     auto ridge = [&](double c) {
         const double d = distance_to_line(c, pitch);
@@ -173,8 +173,8 @@ procedural_surface world_stand_in(int width, int height) {
 }
 
 float_image height_from_earth_colour(const image8& earth) {
-    if (earth.empty()) throw input_error("Earth image has zero size");
-    if (earth.channels < 3) throw input_error("Earth image needs RGB channels");
+    if (earth.empty()) throw user_error("Earth image has zero size");
+    if (earth.channels < 3) throw user_error("Earth image needs RGB channels");
     const int w = earth.width, h = earth.height;
     float_image raw(w, h, 1);
     for (int y = 0; y < h; ++y)

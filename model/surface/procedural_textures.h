@@ -37,7 +37,7 @@ procedural_surface world_stand_in(int width = 512, int height = 256);
 // The world map's height derived from an Earth colour image (RGB(A)8, lat-long): a texel is sea
 // when blue dominates (b > r + 0.04 and b > g, in [0, 1] units) and gets height 0; land gets
 // 0.2 + 0.8 * its Rec. 709 luminance; then a 3 x 3 box filter (wrapping in x, clamped in y)
-// softens JPEG noise. Throws input_error for an image with fewer than 3 channels.
+// softens JPEG noise. Throws user_error for an image with fewer than 3 channels.
 float_image height_from_earth_colour(const image8& earth);
 
 // Deterministic hash of a lattice point to [0, 1) (splitmix64 of the packed coordinates).

@@ -24,7 +24,7 @@ double corner_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& 
 
 void generate_tangents(mesh& m) {
     if (m.normals.size() != m.vertex_count() || m.uv.size() != m.vertex_count())
-        throw input_error("tangent generation needs a normal and a texture coordinate per vertex");
+        throw user_error("tangent generation needs a normal and a texture coordinate per vertex");
     std::vector<glm::dvec3> t_sum(m.vertex_count(), glm::dvec3(0.0));
     std::vector<glm::dvec3> b_sum(m.vertex_count(), glm::dvec3(0.0));
     for (size_t t = 0; t < m.triangle_count(); ++t) {

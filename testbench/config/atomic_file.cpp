@@ -1,6 +1,6 @@
 #include "testbench/config/atomic_file.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <fcntl.h>
 #include <unistd.h>

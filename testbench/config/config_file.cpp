@@ -2,7 +2,7 @@
 // the effective configuration as a dump and as a TOML file.
 #include "testbench/config/parameters.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <toml++/toml.h>
 

@@ -2,8 +2,7 @@
 // the CLI11 options. The TOML side (load_file, print_dump, to_toml) is in config_file.cpp.
 #include "testbench/config/parameters.h"
 
-#include "testbench/model_bug.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

@@ -23,7 +23,7 @@
 //
 // Declaring a parameter wrongly (a duplicate key, a default out of its own range) and asking
 // for a value with the wrong type or an undeclared key are bugs in the model, not user
-// mistakes: they throw model_bug (testbench/model_bug.h, a std::logic_error).
+// mistakes: they throw model_bug (model/errors.h).
 //
 // This header includes only <nlohmann/json_fwd.hpp>: include <nlohmann/json.hpp> where the
 // result of effective_json() is used.

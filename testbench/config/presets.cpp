@@ -1,6 +1,6 @@
 #include "testbench/config/presets.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 namespace bumpsim {
 

@@ -2,7 +2,7 @@
 #include "testbench/scene/model_file.h"
 
 #include "model/surface/tangents.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <tiny_gltf.h>
 
@@ -195,7 +195,7 @@ struct primitive_loader {
         mesh_validation_report r;
         try {
             r = prepare_mesh(piece, needs_uv, options.validation);
-        } catch (const input_error& e) {
+        } catch (const user_error& e) {
             c.fail(where + ": " + e.what());
         }
         if (!piece.has_uv()) {  // merged meshes carry uv and tangents everywhere

@@ -1,6 +1,6 @@
 #include "testbench/scene/image_compare.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -1,6 +1,6 @@
 #include "testbench/scene/image_files.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>

@@ -1,6 +1,6 @@
 #include "testbench/scene/model_file.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <sys/stat.h>
 

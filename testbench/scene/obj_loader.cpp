@@ -1,7 +1,7 @@
 // Wavefront OBJ + MTL through libtinyobjloader (model_file.h).
 #include "testbench/scene/model_file.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <tiny_obj_loader.h>
 
@@ -180,7 +180,7 @@ loaded_model load_obj(const std::string& path, const model_load_options& options
     for (const material& mt : model.materials) needs_uv.push_back(mt.needs_uv());
     try {
         model.validation = prepare_mesh(m, needs_uv, options.validation, uv_missing);
-    } catch (const input_error& e) {
+    } catch (const user_error& e) {
         throw user_error(path + ": " + e.what());
     }
     if (model.validation.degenerate_dropped)

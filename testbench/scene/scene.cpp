@@ -2,10 +2,9 @@
 
 #include "model/surface/tangents.h"
 #include "testbench/scene/builtin_scenes.h"
-#include "testbench/model_bug.h"
+#include "model/errors.h"
 #include "testbench/scene/scene_builder.h"
 #include "testbench/scene/scene_file.h"
-#include "testbench/user_error.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,14 +1,13 @@
 #include "testbench/scene/scene_builder.h"
 
 #include "model/surface/bump_vector_map.h"
-#include "model/input_error.h"
+#include "model/errors.h"
 #include "model/surface/mesh_generators.h"
 #include "model/surface/procedural_textures.h"
 #include "model/surface/tangents.h"
 #include "testbench/scene/image_files.h"
 #include "testbench/scene/model_file.h"
 #include "testbench/scene/surface_maps.h"
-#include "testbench/user_error.h"
 #include "testbench/scene/world_map.h"
 
 #include <glm/geometric.hpp>
@@ -143,7 +142,7 @@ mesh builtin_mesh(const object_description& o) {
             }
             case shape::mesh: break;
         }
-    } catch (const input_error& e) {
+    } catch (const user_error& e) {
         throw user_error(o.where + ": " + e.what());
     }
     throw user_error(o.where + ": not a built-in object");
@@ -293,18 +292,13 @@ private:
                 s = brick_wall(src.size ? src.size : 512);
             } else {
                 const int w = src.size ? src.size : 512;
-                world_map world;
-                try {
-                    world = load_world_map(w, w / 2, src.world_image);
-                } catch (const user_error& e) {
-                    throw user_error(src.where + ": " + e.what());
-                }
+                world_map world = load_world_map(w, w / 2, src.world_image);  // prefixed below
                 if (world.source != xplanet_earth_image && src.world_image.empty())
                     warn(src.where + ": " + xplanet_earth_image + " not installed (Debian xplanet-images): " +
                          world.source);
                 s = std::move(world.surface);
             }
-        } catch (const input_error& e) {
+        } catch (const user_error& e) {
             throw user_error(src.where + ": " + e.what());
         }
         return procedural_.emplace(key, std::move(s)).first->second;
@@ -349,11 +343,12 @@ private:
     tangent_normal_map bump_normals(const material_description& m) {
         const map_source& src = m.bump_map;
         if (!src.procedural.empty()) {
+            const procedural_surface& surface = procedural(src);  // its errors name src.where already
             try {
                 height_to_normal_options h;
                 h.bump_scale = m.bump_scale;
-                return tangent_normals_from_heights(procedural(src).height, h);
-            } catch (const input_error& e) {
+                return tangent_normals_from_heights(surface.height, h);
+            } catch (const user_error& e) {
                 throw user_error(src.where + ": " + e.what());
             }
         }
@@ -377,7 +372,7 @@ private:
             if (zero)
                 warn(src.where + ": " + what + ": " + std::to_string(zero) + " texel(s) of zero length, taken as (0, 0, 1)");
             return t;
-        } catch (const input_error& e) {
+        } catch (const user_error& e) {
             throw user_error(src.where + ": " + what + ": " + e.what());
         }
     }

@@ -2,7 +2,7 @@
 
 #include "testbench/scene/scene.h"
 #include "testbench/scene/scene_file.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <sys/stat.h>
 

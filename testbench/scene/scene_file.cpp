@@ -3,7 +3,7 @@
 #include "testbench/scene/scene_file.h"
 
 #include "testbench/scene/model_file.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <toml++/toml.h>
 

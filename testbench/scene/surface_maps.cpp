@@ -1,8 +1,7 @@
 #include "testbench/scene/surface_maps.h"
 
-#include "model/input_error.h"
+#include "model/errors.h"
 #include "testbench/scene/image_files.h"
-#include "testbench/user_error.h"
 
 namespace bumpsim {
 
@@ -13,7 +12,7 @@ polar_bump_map bump_map_from_heights(const float_image& heights, double bump_sca
         h.bump_scale = bump_scale;
         h.border = options.border;
         return encode_bump_map(tangent_normals_from_heights(height_channel(heights), h), options.encoding);
-    } catch (const input_error& e) {
+    } catch (const user_error& e) {
         throw user_error(what + ": " + e.what());
     }
 }
@@ -29,7 +28,7 @@ polar_bump_map load_bump_map(const material& m, const bump_map_options& options)
         n.green_up = options.green_up;
         n.xy_scale = m.bump_scale;
         return encode_bump_map(tangent_normals_from_rgb(image, n), options.encoding);
-    } catch (const input_error& e) {
+    } catch (const user_error& e) {
         throw user_error(what + ": " + e.what());
     }
 }

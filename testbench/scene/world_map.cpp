@@ -1,8 +1,7 @@
 #include "testbench/scene/world_map.h"
 
-#include "model/input_error.h"
+#include "model/errors.h"
 #include "testbench/scene/image_files.h"
-#include "testbench/user_error.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -42,7 +41,7 @@ world_map load_world_map(int width, int height, const std::string& image_path) {
     w.surface.color = to_rgba8(resized(earth, width, height));
     try {
         w.surface.height = height_from_earth_colour(w.surface.color);
-    } catch (const input_error& e) {
+    } catch (const user_error& e) {
         throw user_error(path + ": " + e.what());
     }
     w.source = path;

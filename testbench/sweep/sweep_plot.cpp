@@ -1,7 +1,7 @@
 #include "testbench/sweep/sweep_plot.h"
 
 #include "testbench/sweep/sweep_process.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <cstdio>
 #include <cstdlib>

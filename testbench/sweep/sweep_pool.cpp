@@ -2,7 +2,7 @@
 
 #include "testbench/sweep/sweep_process.h"
 #include "testbench/sweep/sweep_results.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <unistd.h>
 

@@ -1,6 +1,6 @@
 #include "testbench/sweep/sweep_process.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -1,7 +1,7 @@
 #include "testbench/sweep/sweep_results.h"
 
 #include "testbench/config/atomic_file.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <fstream>
 #include <sstream>

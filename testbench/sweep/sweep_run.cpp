@@ -4,7 +4,7 @@
 #include "testbench/scene/image_files.h"
 #include "testbench/sweep/sweep_pool.h"
 #include "testbench/sweep/sweep_process.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <unistd.h>
 

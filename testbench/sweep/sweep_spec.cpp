@@ -2,7 +2,7 @@
 // key fastest, then the listed points.
 #include "testbench/sweep/sweep_spec.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <toml++/toml.h>
 

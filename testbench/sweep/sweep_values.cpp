@@ -2,7 +2,7 @@
 // settings), ranges with decimal rounding, --shard.
 #include "testbench/sweep/sweep_spec.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <algorithm>
 #include <charconv>

@@ -1,6 +1,6 @@
 #include "testbench/unit/csv_reader.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <charconv>
 #include <cmath>

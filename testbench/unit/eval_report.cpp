@@ -1,7 +1,7 @@
 #include "testbench/unit/eval_report.h"
 
 #include "tables/hex_export.h"
-#include "testbench/model_bug.h"
+#include "model/errors.h"
 #include "testbench/unit/op_report.h"
 
 #include <cmath>

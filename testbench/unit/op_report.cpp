@@ -1,6 +1,6 @@
 #include "testbench/unit/op_report.h"
 
-#include "testbench/model_bug.h"
+#include "model/errors.h"
 
 #include <cstdio>
 

@@ -1,6 +1,6 @@
 #include "testbench/unit/polar_csv.h"
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 
 #include "model/illumination.h"
 #include "model/rotation.h"
-#include "testbench/model_bug.h"
+#include "model/errors.h"
 #include "testbench/unit/op_report.h"
 #include "testbench/unit/sampling.h"
 

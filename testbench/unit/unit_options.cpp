@@ -1,7 +1,7 @@
 #include "testbench/unit/unit_options.h"
 
 #include "testbench/unit/csv_reader.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #include <tuple>
 

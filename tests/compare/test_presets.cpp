@@ -3,7 +3,7 @@
 #define CATCH_CONFIG_MAIN
 #include "testbench/pipeline_parameters.h"
 #include "testbench/config/presets.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 #undef CHECK
 #include <catch2/catch.hpp>

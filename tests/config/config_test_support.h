@@ -32,7 +32,7 @@ std::string error_of(F&& action);
 
 }  // namespace bumpsim::test
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 
 template <typename F>
 std::string bumpsim::test::error_of(F&& action) {

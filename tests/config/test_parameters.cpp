@@ -1,7 +1,7 @@
 // The parameter registry without files: declarations, --set, typed access, JSON, CLI options.
 #include <catch2/catch.hpp>
 
-#include "testbench/model_bug.h"
+#include "model/errors.h"
 #include "tests/config/config_test_support.h"
 
 #include <CLI/CLI.hpp>

@@ -1,6 +1,6 @@
 // Height map -> tangent-space normals -> polar bump vector map, and RGB normal maps as they are.
 #include "model/surface/bump_vector_map.h"
-#include "model/input_error.h"
+#include "model/errors.h"
 
 #include <catch2/catch.hpp>
 
@@ -101,14 +101,14 @@ TEST_CASE("a zero-length normal-map texel falls back to (0, 0, 1) and is counted
 }
 
 TEST_CASE("bad maps are input errors") {
-    CHECK_THROWS_AS(tangent_normals_from_heights(float_image(), {}), input_error);
+    CHECK_THROWS_AS(tangent_normals_from_heights(float_image(), {}), user_error);
     float_image nan_height(4, 4, 1, 0.0f);
     nan_height.at(2, 3) = std::numeric_limits<float>::quiet_NaN();
     CHECK_THROWS_WITH(tangent_normals_from_heights(nan_height, {}), Catch::Contains("2, 3"));
     CHECK_THROWS_WITH(tangent_normals_from_rgb(float_image(4, 4, 2), {}), Catch::Contains("needs RGB"));
     const tangent_normal_map n = tangent_normals_from_heights(float_image(2, 2, 1), {});
-    CHECK_THROWS_AS(encode_bump_map(n, {0, 8}), input_error);
-    CHECK_THROWS_AS(encode_bump_map(n, {8, 17}), input_error);
+    CHECK_THROWS_AS(encode_bump_map(n, {0, 8}), user_error);
+    CHECK_THROWS_AS(encode_bump_map(n, {8, 17}), user_error);
 }
 
 TEST_CASE("height_channel: first channel of grey images, luminance of colour ones") {

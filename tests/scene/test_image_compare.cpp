@@ -1,6 +1,6 @@
 // Image comparison through OpenImageIO on images with known differences.
 #include "testbench/scene/image_compare.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "tests/scene/scene_test_support.h"
 
 #include <catch2/catch.hpp>

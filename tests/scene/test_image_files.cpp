@@ -1,7 +1,7 @@
 // Image files through OpenImageIO: formats, bit depths, channel counts, errors.
 #include "testbench/scene/image_files.h"
 #include "testbench/scene/surface_maps.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "tests/scene/scene_test_support.h"
 
 #include <catch2/catch.hpp>

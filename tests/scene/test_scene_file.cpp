@@ -8,7 +8,7 @@
 #include "testbench/scene/scene_builder.h"
 #include "testbench/scene/scene_catalog.h"
 #include "testbench/scene/scene_file.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "tests/scene/scene_test_support.h"
 
 #undef CHECK

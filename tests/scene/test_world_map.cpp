@@ -1,5 +1,5 @@
 // Fig. 15's world map: the xplanet Earth image, or the stand-in.
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "testbench/scene/world_map.h"
 
 #include <catch2/catch.hpp>

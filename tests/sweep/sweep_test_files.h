@@ -1,7 +1,7 @@
 // Scratch directories and files for the sweep tests (no processes, no images).
 #pragma once
 
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "tests/support/scratch_files.h"
 
 #include <string>

@@ -1,4 +1,0 @@
-// The user-error failure kind lives with the other one in model/errors.h.
-#pragma once
-
-#include "model/errors.h"
