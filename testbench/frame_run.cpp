@@ -2,12 +2,15 @@
 #include "model/errors.h"
 
 #include "testbench/config/atomic_file.h"
-#include "testbench/scene/image_files.h"
+#include "testbench/fragment_capture.h"
 #include "testbench/report.h"
+#include "testbench/scene/image_files.h"
+#include "testbench/trace_outputs.h"
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -75,6 +78,15 @@ run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const s
     report.stream() << report_json(p.stats(), scene_label, configuration).dump(2) << "\n";
     report.commit();
     return o;
+}
+
+void finish_frame(const std::string& dir, const pipeline& p, fragment_capture& capture, frame_traces& traces,
+                  const std::string& scene_label, const nlohmann::json& configuration, const std::string& title) {
+    capture.commit(p, std::cout);
+    traces.write();
+    const run_outputs written = write_run_outputs(dir, p, scene_label, configuration);
+    print_summary(std::cout, p.stats(), title);
+    std::cout << "\nwrote " << written.png << " and " << written.json << "\n";
 }
 
 }  // namespace bumpsim

@@ -44,4 +44,11 @@ run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const s
                               const nlohmann::json& configuration, const std::string& png_name = "frame.png",
                               const std::string& json_name = "report.json");
 
+class fragment_capture;
+class frame_traces;
+// The end of a one-pipeline command (run, replay): the per-fragment files and the trace files,
+// then write_run_outputs, and on stdout the summary under `title` and the files written.
+void finish_frame(const std::string& dir, const pipeline& p, fragment_capture& capture, frame_traces& traces,
+                  const std::string& scene_label, const nlohmann::json& configuration, const std::string& title);
+
 }  // namespace bumpsim

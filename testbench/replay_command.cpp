@@ -123,12 +123,7 @@ int replay_frame(const replay_options& o) {
 
     const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config, std::move(source)); },
                                   [&](pipeline& built) { traces.attach(built); });
-    capture.commit(*p, std::cout);
-    traces.write();
-    const run_outputs written = write_run_outputs(o.out, *p, h.scene, params.effective_json());
-
-    print_summary(std::cout, p->stats(), title);
-    std::cout << "\nwrote " << written.png << " and " << written.json << "\n";
+    finish_frame(o.out, *p, capture, traces, h.scene, params.effective_json(), title);
     return 0;
 }
 

@@ -59,12 +59,7 @@ int run_frame(const run_options& o) {
 
     const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config); },
                                   [&](pipeline& built) { traces.attach(built); });
-    capture.commit(*p, std::cout);
-    traces.write();
-    const run_outputs written = write_run_outputs(o.out, *p, o.scene, params.effective_json());
-
-    print_summary(std::cout, p->stats(), title_of(o, config, scene));
-    std::cout << "\nwrote " << written.png << " and " << written.json << "\n";
+    finish_frame(o.out, *p, capture, traces, o.scene, params.effective_json(), title_of(o, config, scene));
     return 0;
 }
 
