@@ -1,12 +1,12 @@
 // bumpsim_bench: the SystemC pipeline against the bare loop of the numeric core
-// (model/reference_loop.h) on the same frame, in one process: both rates in fragments per
+// (model/render/reference_loop.h) on the same frame, in one process: both rates in fragments per
 // second and their ratio. Run on demand (not a test: timings are not deterministic).
 //
 //   bumpsim_bench [--scene NAME|FILE.toml] [--config FILE] [--set key=value ...] [--loops N]
-#include "model/reference_loop.h"
+#include "model/render/reference_loop.h"
 #include "testbench/pipeline_parameters.h"
-#include "testbench/scene_catalog.h"
-#include "testbench/user_error.h"
+#include "testbench/scene/scene_catalog.h"
+#include "model/errors.h"
 #include "tlm/pipeline.h"
 
 #include <CLI/CLI.hpp>

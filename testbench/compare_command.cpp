@@ -2,15 +2,15 @@
 // simulation, and the two frames compared through OpenImageIO: DIR/a.png, DIR/b.png, DIR/diff.png
 // (false colour), DIR/montage.png (a | b | diff), DIR/a_report.json, DIR/b_report.json and,
 // written last, DIR/compare.json (docs/compare.md).
-#include "testbench/atomic_file.h"
+#include "testbench/config/atomic_file.h"
+#include "model/errors.h"
 #include "testbench/commands.h"
 #include "testbench/frame_run.h"
-#include "testbench/image_compare.h"
-#include "testbench/image_files.h"
+#include "testbench/scene/image_compare.h"
+#include "testbench/scene/image_files.h"
 #include "testbench/pipeline_parameters.h"
-#include "testbench/presets.h"
-#include "testbench/scene_catalog.h"
-#include "testbench/user_error.h"
+#include "testbench/config/presets.h"
+#include "testbench/scene/scene_catalog.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -236,7 +236,7 @@ int run_compare(const compare_options& o) {
     simulate();
     const auto t3 = clock::now();
     if (!pa->finished() || !pb->finished())
-        throw std::logic_error("a pipeline stopped before the end of its frame");
+        throw model_bug("a pipeline stopped before the end of its frame");
     const double simulation = std::chrono::duration<double>(t3 - t2).count();  // one sc_start for both
     add_host_stats(*pa, std::chrono::duration<double>(t1 - t0).count(), simulation);
     add_host_stats(*pb, std::chrono::duration<double>(t2 - t1).count(), simulation);

@@ -1,15 +1,15 @@
 // The per-fragment outputs of a rendering command (run, replay): `--fragments-csv FILE`
-// (with `--fragments-rect X0,Y0,X1,Y1`, testbench/fragment_csv.h) and `--record-fragments FILE`
-// (testbench/fragment_record.h). Everything is checked and the files' temporary copies opened
+// (with `--fragments-rect X0,Y0,X1,Y1`, traces/fragment_csv.h) and `--record-fragments FILE`
+// (traces/fragment_record.h). Everything is checked and the files' temporary copies opened
 // when the capture is made, before the first SystemC object; the files appear on commit(),
 // after a complete frame (atomic_file.h), and not at all otherwise. docs/replay.md.
 #pragma once
 
-#include "model/fragment_source.h"
-#include "testbench/atomic_file.h"
-#include "testbench/fragment_csv.h"
-#include "testbench/fragment_record.h"
-#include "testbench/parameters.h"
+#include "model/render/fragment_source.h"
+#include "traces/fragment_csv.h"
+#include "traces/fragment_record.h"
+#include "testbench/config/parameters.h"
+#include "testbench/config/atomic_file.h"
 #include "tlm/pipeline.h"
 
 #include <CLI/CLI.hpp>
@@ -25,7 +25,7 @@ struct fragment_capture_options {
     std::string csv;     // --fragments-csv FILE ("" = none)
     std::string rect;    // --fragments-rect X0,Y0,X1,Y1 ("" = central_rect)
     std::string record;  // --record-fragments FILE ("" = none)
-    // The outputs asked for, for require_distinct_outputs (testbench/atomic_file.h).
+    // The outputs asked for, for require_distinct_outputs (testbench/config/atomic_file.h).
     std::vector<named_output> outputs() const {
         return {{"--fragments-csv", csv, ""}, {"--record-fragments", record, ""}};
     }

@@ -1,13 +1,16 @@
 #include "testbench/frame_run.h"
+#include "model/errors.h"
 
-#include "testbench/atomic_file.h"
-#include "testbench/image_files.h"
+#include "testbench/config/atomic_file.h"
+#include "testbench/fragment_capture.h"
 #include "testbench/report.h"
-#include "testbench/user_error.h"
+#include "testbench/scene/image_files.h"
+#include "testbench/trace_outputs.h"
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -64,7 +67,7 @@ std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pip
     const auto t1 = clock::now();
     simulate();
     const auto t2 = clock::now();
-    if (!p->finished()) throw std::logic_error("the pipeline stopped before the end of the frame");
+    if (!p->finished()) throw model_bug("the pipeline stopped before the end of the frame");
     add_host_stats(*p, std::chrono::duration<double>(t1 - t0).count(),
                    std::chrono::duration<double>(t2 - t1).count());
     return p;
@@ -85,6 +88,15 @@ run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const s
     report.stream() << report_json(p.stats(), scene_label, configuration).dump(2) << "\n";
     report.commit();
     return o;
+}
+
+void finish_frame(const std::string& dir, const pipeline& p, fragment_capture& capture, frame_traces& traces,
+                  const std::string& scene_label, const nlohmann::json& configuration, const std::string& title) {
+    capture.commit(p, std::cout);
+    traces.write();
+    const run_outputs written = write_run_outputs(dir, p, scene_label, configuration);
+    print_summary(std::cout, p.stats(), title);
+    std::cout << "\nwrote " << written.png << " and " << written.json << "\n";
 }
 
 }  // namespace bumpsim

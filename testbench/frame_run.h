@@ -4,8 +4,8 @@
 // elaborates once per process).
 #pragma once
 
-#include "model/image.h"
-#include "testbench/atomic_file.h"
+#include "model/surface/image.h"
+#include "testbench/config/atomic_file.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -33,7 +33,7 @@ void add_host_stats(pipeline& p, double elaboration_seconds, double simulation_s
 
 // One frame: `build` makes the pipeline (elaboration), `before_start` may attach taps to it,
 // then the simulation runs to the end of the frame and the host figures are added. Throws
-// std::logic_error when the pipeline stops before the end of its frame (a model bug).
+// model_bug when the pipeline stops before the end of its frame (a model bug).
 std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,
                                          const std::function<void(pipeline&)>& before_start = nullptr);
 
@@ -49,5 +49,12 @@ struct run_outputs {
 run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const std::string& scene_label,
                               const nlohmann::json& configuration, const std::string& png_name = "frame.png",
                               const std::string& json_name = "report.json");
+
+class fragment_capture;
+class frame_traces;
+// The end of a one-pipeline command (run, replay): the per-fragment files and the trace files,
+// then write_run_outputs, and on stdout the summary under `title` and the files written.
+void finish_frame(const std::string& dir, const pipeline& p, fragment_capture& capture, frame_traces& traces,
+                  const std::string& scene_label, const nlohmann::json& configuration, const std::string& title);
 
 }  // namespace bumpsim

@@ -5,14 +5,14 @@
 // recorded (docs/replay.md).
 #include "testbench/commands.h"
 #include "testbench/fragment_capture.h"
-#include "testbench/fragment_record.h"
+#include "traces/fragment_record.h"
 #include "testbench/frame_run.h"
 #include "testbench/pipeline_parameters.h"
 #include "testbench/report.h"
-#include "testbench/scene.h"
-#include "testbench/scene_catalog.h"
+#include "testbench/scene/scene_catalog.h"
+#include "testbench/scene/scene.h"
 #include "testbench/trace_outputs.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -130,12 +130,7 @@ int replay_frame(const replay_options& o) {
 
     const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config, std::move(source)); },
                                   [&](pipeline& built) { traces.attach(built); });
-    capture.commit(*p, std::cout);
-    traces.write();
-    const run_outputs written = write_run_outputs(o.out, *p, h.scene, params.effective_json());
-
-    print_summary(std::cout, p->stats(), title);
-    std::cout << "\nwrote " << written.png << " and " << written.json << "\n";
+    finish_frame(o.out, *p, capture, traces, h.scene, params.effective_json(), title);
     return 0;
 }
 

@@ -5,11 +5,11 @@
 #include "testbench/fragment_capture.h"
 #include "testbench/frame_run.h"
 #include "testbench/pipeline_parameters.h"
-#include "testbench/presets.h"
+#include "testbench/config/presets.h"
 #include "testbench/report.h"
-#include "testbench/scene_catalog.h"
+#include "testbench/scene/scene_catalog.h"
 #include "testbench/trace_outputs.h"
-#include "testbench/user_error.h"
+#include "model/errors.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -27,7 +27,7 @@ namespace {
 struct run_options {
     std::string scene = "plane";
     std::string out;
-    std::string preset;  // "" or a preset name (testbench/presets.h), applied before --config
+    std::string preset;  // "" or a preset name (testbench/config/presets.h), applied before --config
     config_cli config;
     fragment_capture_options capture;  // --fragments-csv, --fragments-rect, --record-fragments
     trace_options traces;              // --vcd, --perfetto, --stl (docs/traces.md)
@@ -60,12 +60,7 @@ int run_frame(const run_options& o) {
 
     const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config); },
                                   [&](pipeline& built) { traces.attach(built); });
-    capture.commit(*p, std::cout);
-    traces.write();
-    const run_outputs written = write_run_outputs(o.out, *p, o.scene, params.effective_json());
-
-    print_summary(std::cout, p->stats(), title_of(o, config, scene));
-    std::cout << "\nwrote " << written.png << " and " << written.json << "\n";
+    finish_frame(o.out, *p, capture, traces, o.scene, params.effective_json(), title_of(o, config, scene));
     return 0;
 }
 

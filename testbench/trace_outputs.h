@@ -6,15 +6,15 @@
 //   simulate();
 //   traces.write();                        // after a successful frame: every file at once
 //
-// Each file is written beside its final name and renamed on write() (testbench/atomic_file.h);
+// Each file is written beside its final name and renamed on write() (testbench/config/atomic_file.h);
 // when the frame fails, nothing is left behind.
 #pragma once
 
-#include "testbench/atomic_file.h"
-#include "testbench/trace_writers.h"
+#include "testbench/config/atomic_file.h"
+#include "traces/trace_writers.h"
 #include "tlm/pipeline.h"
-#include "tlm/trace_tap.h"
-#include "tlm/trace_vcd.h"
+#include "traces/trace_tap.h"
+#include "traces/trace_vcd.h"
 
 #include <memory>
 #include <string>
@@ -31,7 +31,7 @@ struct trace_options {
     std::string perfetto;  // FILE.json: trace events (ui.perfetto.dev)
     std::string stl;       // DIR: <memory>.stl per memory (DRAMSys trace player)
     bool any() const { return !vcd.empty() || !perfetto.empty() || !stl.empty(); }
-    // The outputs asked for, for require_distinct_outputs (testbench/atomic_file.h).
+    // The outputs asked for, for require_distinct_outputs (testbench/config/atomic_file.h).
     std::vector<named_output> outputs() const {
         return {{"--vcd", vcd, ""}, {"--perfetto", perfetto, ""}, {"--stl", stl, ".stl"}};
     }

@@ -1,12 +1,12 @@
 // Bump vector fetch (BVF): for each fragment of an object with a bump map, reads the texels
 // of the perturbed normal N' from the BVF memory (through the texel cache when one is
-// configured) and filters them (model/texture.h); the color texture, where the object has one,
+// configured) and filters them (model/render/texture.h); the color texture, where the object has one,
 // is read the same way from the texture memory as its own stream. Fragments of objects with
 // neither map pass through at no cost (N' = (0, 0): the unperturbed normal).
 #pragma once
 
-#include "model/scene_data.h"
-#include "model/texture.h"
+#include "model/render/scene_data.h"
+#include "model/render/texture.h"
 #include "tlm/pipeline_unit.h"
 #include "tlm/texel_stream.h"
 

@@ -3,8 +3,8 @@
 // from a pool with a memory manager (STYLE.md 8): none is allocated per batch.
 #pragma once
 
-#include "model/fragment.h"
-#include "model/raster.h"
+#include "model/render/fragment.h"
+#include "model/render/raster.h"
 
 #include <tlm>
 
@@ -33,7 +33,7 @@ public:
     }
 };
 
-// The batch a payload carries; a payload without one is a model bug (SC_REPORT_FATAL).
+// The batch a payload carries; a payload without one is a model_bug.
 fragment_batch& batch_of(tlm::tlm_generic_payload& payload);
 
 class batch_pool : public tlm::tlm_mm_interface {

@@ -1,8 +1,8 @@
 // Rasterizer: the initiator of the pipeline. Walks the screen block by block (the batch shape),
 // reads the block's depth words from the depth buffer memory, runs the rasterizer core (depth
-// test of every binned triangle, then the visible fragments, model/raster.h), writes the depth
+// test of every binned triangle, then the visible fragments, model/render/raster.h), writes the depth
 // words back and sends the visible fragments down `out` as one batch. The fragments come from a
-// fragment_source (model/fragment_source.h): the raster core by default, or a recorded stream
+// fragment_source (model/render/fragment_source.h): the raster core by default, or a recorded stream
 // (`bumpsim replay`), with the same timing either way.
 //
 // Loosely timed with temporal decoupling: local time advances with the stage's own next-free
@@ -11,13 +11,13 @@
 // overlaps the tests (prefetch); the batch leaves when both are done, plus the latency.
 #pragma once
 
-#include "model/fragment_source.h"
-#include "model/raster.h"
+#include "model/render/fragment_source.h"
+#include "model/render/raster.h"
 #include "tlm/fragment_batch.h"
 #include "tlm/memory.h"
 #include "tlm/statistics.h"
 #include "tlm/timing.h"
-#include "tlm/trace_tap.h"
+#include "traces/trace_tap.h"
 
 #include <systemc>
 #include <tlm>
