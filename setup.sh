@@ -12,6 +12,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib python3-numpy
   libtinyobjloader-dev libtinygltf-dev xplanet-images
+  slurm-wlm munge hyperfine  # the Slurm job-array test (tests/sweep); start-up timings (README)
 )
 
 missing=()

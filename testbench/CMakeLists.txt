@@ -65,18 +65,31 @@ add_library(bumpsim_scene STATIC
   surface_maps.cpp       # a material's bump map (polar) and colour texture
   world_map.cpp          # Fig. 15's Earth image or its stand-in
   image_compare.cpp      # PSNR, errors, false-colour difference, montage
+  image_codec.cpp        # loads libbumpsim_oiio.so on first use (dlopen)
 )
 target_include_directories(bumpsim_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_scene
   PUBLIC bumpsim_surface nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OIIO tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
+  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+# OpenImageIO only in this module, loaded on first image use: a process that touches no image
+# file never loads OIIO's ~266 shared libraries (testbench/image_codec.h). Built beside bumpsim.
+add_library(bumpsim_oiio MODULE image_codec_oiio.cpp)
+set_target_properties(bumpsim_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(bumpsim_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bumpsim_oiio PRIVATE PkgConfig::OIIO)
+add_dependencies(bumpsim_scene bumpsim_oiio)
+target_compile_definitions(bumpsim_scene PRIVATE
+  "BUMPSIM_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:bumpsim_oiio>\"")
 
 # bumpsim_run (issue 3): `bumpsim run` and `config --dump` around the SystemC pipeline: the
 # run parameters, the built-in scenes, the report. sc_main_stub.cpp: libsystemc wants an
 # sc_main; the executables have their own main().
 add_library(bumpsim_run STATIC pipeline_parameters.cpp scene.cpp scene_catalog.cpp report.cpp frame_run.cpp
-  presets.cpp)  # presets: named configurations (run --preset, compare)
+  presets.cpp  # presets: named configurations (run --preset, compare)
+  frame_progress.cpp)  # progress line of run, compare, replay on a terminal
 target_include_directories(bumpsim_run PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)  # frame_progress: a host thread
+target_link_libraries(bumpsim_run PRIVATE Threads::Threads)
 target_link_libraries(bumpsim_run PUBLIC bumpsim_tlm bumpsim_config bumpsim_files bumpsim_scene nlohmann_json::nlohmann_json)
 # Scene files (TOML) and the builder shared by them and the built-in scenes (docs/scenes.md).
 target_sources(bumpsim_run PRIVATE scene_file.cpp scene_builder.cpp)

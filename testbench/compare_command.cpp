@@ -4,6 +4,7 @@
 // written last, DIR/compare.json (docs/compare.md).
 #include "testbench/atomic_file.h"
 #include "testbench/commands.h"
+#include "testbench/frame_progress.h"
 #include "testbench/frame_run.h"
 #include "testbench/image_compare.h"
 #include "testbench/image_files.h"
@@ -233,7 +234,10 @@ int run_compare(const compare_options& o) {
     const auto t1 = clock::now();
     auto pb = std::make_unique<pipeline>("b", b.scene, b.config);
     const auto t2 = clock::now();
-    simulate();
+    {
+        const frame_progress progress("compare", {pa.get(), pb.get()});  // on a terminal only
+        simulate();
+    }
     const auto t3 = clock::now();
     if (!pa->finished() || !pb->finished())
         throw std::logic_error("a pipeline stopped before the end of its frame");

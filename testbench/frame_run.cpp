@@ -1,6 +1,7 @@
 #include "testbench/frame_run.h"
 
 #include "testbench/atomic_file.h"
+#include "testbench/frame_progress.h"
 #include "testbench/image_files.h"
 #include "testbench/report.h"
 #include "testbench/user_error.h"
@@ -51,14 +52,18 @@ void add_host_stats(pipeline& p, double elaboration, double seconds) {
 }
 
 std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,
-                                         const std::function<void(pipeline&)>& before_start) {
+                                         const std::function<void(pipeline&)>& before_start,
+                                         const std::string& progress_label) {
     using clock = std::chrono::steady_clock;
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
     const auto t0 = clock::now();
     std::unique_ptr<pipeline> p = build();
     if (before_start) before_start(*p);
     const auto t1 = clock::now();
-    simulate();
+    {
+        const frame_progress progress(progress_label, {p.get()});
+        simulate();
+    }
     const auto t2 = clock::now();
     if (!p->finished()) throw std::logic_error("the pipeline stopped before the end of the frame");
     add_host_stats(*p, std::chrono::duration<double>(t1 - t0).count(),

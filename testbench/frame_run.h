@@ -31,9 +31,12 @@ void add_host_stats(pipeline& p, double elaboration_seconds, double simulation_s
 
 // One frame: `build` makes the pipeline (elaboration), `before_start` may attach taps to it,
 // then the simulation runs to the end of the frame and the host figures are added. Throws
-// std::logic_error when the pipeline stops before the end of its frame (a model bug).
+// std::logic_error when the pipeline stops before the end of its frame (a model bug). On a
+// terminal, a frame that takes over a second shows its progress labelled `progress_label`
+// (testbench/frame_progress.h).
 std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,
-                                         const std::function<void(pipeline&)>& before_start = nullptr);
+                                         const std::function<void(pipeline&)>& before_start = nullptr,
+                                         const std::string& progress_label = "run");
 
 // DIR/frame.png (or `png_name`) and DIR/report.json, the report written last (atomic): its
 // presence means a complete run.

@@ -1,9 +1,8 @@
 #include "testbench/image_compare.h"
 
+#include "testbench/image_codec.h"
 #include "testbench/user_error.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,12 +29,6 @@ void check_pair(const image8& a, const image8& b, const std::string& name_a, con
                          "): sizes differ");
 }
 
-// An ImageBuf wrapping the image's bytes (no copy; the image must outlive it).
-OIIO::ImageBuf wrap(const image8& i) {
-    OIIO::ImageSpec spec(i.width, i.height, i.channels, OIIO::TypeDesc::UINT8);
-    return OIIO::ImageBuf(spec, const_cast<uint8_t*>(i.values.data()));
-}
-
 image8 to_rgb(const image8& i) {
     image8 out(i.width, i.height, 3);
     for (int y = 0; y < i.height; ++y)
@@ -49,24 +42,21 @@ image8 to_rgb(const image8& i) {
 image_comparison compare_rgb8(const image8& a, const image8& b, const std::string& name_a,
                               const std::string& name_b) {
     check_pair(a, b, name_a, name_b);
-    const OIIO::ImageBuf ba = wrap(a), bb = wrap(b);
-    OIIO::ROI rgb = ba.roi();
-    rgb.chbegin = 0;
-    rgb.chend = 3;
     // OIIO 2.4 sets `error` whenever a pixel exceeds failthresh, so failthresh is out of reach
     // (2 > any 8-bit difference) and warnthresh, half a level, counts the differing pixels.
-    const auto r = OIIO::ImageBufAlgo::compare(ba, bb, 2.0f, 0.5f / 255.0f, rgb, /*nthreads=*/1);
-    if (r.error) throw user_error("cannot compare " + name_a + " with " + name_b + ": " + OIIO::geterror());
+    codec_comparison r;
+    const std::string why = image_codec_module().compare_rgb(a, b, 2.0f, 0.5f / 255.0f, r);
+    if (!why.empty()) throw user_error("cannot compare " + name_a + " with " + name_b + ": " + why);
     image_comparison c;
     c.width = a.width;
     c.height = a.height;
     c.rms_error = r.rms_error * 255.0;
-    c.mean_error = r.meanerror * 255.0;
-    c.max_error = std::round(r.maxerror * 255.0);  // a whole number of levels, without float dust
-    c.max_x = r.maxx;
-    c.max_y = r.maxy;
-    c.max_channel = r.maxc;
-    c.pixels_differing = r.nwarn;
+    c.mean_error = r.mean_error * 255.0;
+    c.max_error = std::round(r.max_error * 255.0);  // a whole number of levels, without float dust
+    c.max_x = r.max_x;
+    c.max_y = r.max_y;
+    c.max_channel = r.max_channel;
+    c.pixels_differing = r.warnings;
     if (c.max_error == 0.0) {
         c.rms_error = c.mean_error = 0.0;
         c.max_x = c.max_y = c.max_channel = 0;
@@ -127,12 +117,12 @@ image8 montage(const image8& a, const image8& b, const image8& diff, int gap) {
     gap = std::max(gap, 0);
     const image8 parts[3] = {to_rgb(a), to_rgb(b), to_rgb(diff)};
     image8 out(a.width + b.width + diff.width + 2 * gap, a.height, 3, 128);
-    OIIO::ImageBuf dst = wrap(out);
-    int x = 0;
+    int x0 = 0;
     for (const image8& p : parts) {
-        if (!OIIO::ImageBufAlgo::paste(dst, x, 0, 0, 0, wrap(p), OIIO::ROI::All(), /*nthreads=*/1))
-            throw user_error("montage: " + dst.geterror());
-        x += p.width + gap;
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x)
+                for (int c = 0; c < 3; ++c) out.at(x0 + x, y, c) = p.at(x, y, c);
+        x0 += p.width + gap;
     }
     return out;
 }

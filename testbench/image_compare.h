@@ -45,7 +45,7 @@ std::string summary(const image_comparison& c);
 image8 difference_image(const image8& a, const image8& b, double full_scale_levels = 32.0);
 
 // a | b | diff side by side, `gap` columns of mid grey between them, on RGB (alpha dropped;
-// grey images expanded). The three must have the same height. Built with ImageBufAlgo::paste.
+// grey images expanded). The three must have the same height.
 image8 montage(const image8& a, const image8& b, const image8& diff, int gap = 4);
 
 }  // namespace bumpsim

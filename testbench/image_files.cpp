@@ -1,9 +1,7 @@
 #include "testbench/image_files.h"
 
+#include "testbench/image_codec.h"
 #include "testbench/user_error.h"
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -17,28 +15,9 @@
 namespace bumpsim {
 namespace {
 
-float_image from_buffer(OIIO::ImageBuf& buf, const std::string& what) {
-    if (!buf.read(0, 0, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
-        std::string why = buf.geterror();
-        if (why.empty()) why = "unreadable or unsupported image";
-        throw user_error(what + ": cannot read image: " + why);
-    }
-    const OIIO::ImageSpec& spec = buf.spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw user_error(what + ": image has zero size");
-    float_image out(spec.width, spec.height, spec.nchannels);
-    OIIO::ROI roi = buf.roi();
-    roi.zend = roi.zbegin + 1;  // a volume image: its first slice
-    if (!buf.get_pixels(roi, OIIO::TypeDesc::FLOAT, out.values.data()))
-        throw user_error(what + ": cannot read pixels: " + buf.geterror());
-    return out;
-}
-
-// Alpha as the file stores it (unassociated in PNG, TIFF): OIIO would premultiply by default.
-OIIO::ImageSpec read_config() {
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    return config;
+// A failure of the image module, as a user_error naming `what`.
+void check(const std::string& error, const std::string& what) {
+    if (!error.empty()) throw user_error(what + ": " + error);
 }
 
 bool is_regular_file(const std::string& path) {
@@ -68,9 +47,9 @@ std::string temp_name_beside(const std::string& path) {
 
 float_image read_image_file(const std::string& path) {
     if (!is_regular_file(path)) throw user_error(path + ": no such image file");
-    const OIIO::ImageSpec config = read_config();
-    OIIO::ImageBuf buf(path, 0, 0, nullptr, &config);
-    return from_buffer(buf, path);
+    float_image out;
+    check(image_codec_module().read(path, nullptr, 0, out), path);
+    return out;
 }
 
 float_image read_texture(const texture_ref& t) {
@@ -81,16 +60,15 @@ float_image read_texture(const texture_ref& t) {
         else if (t.mime_type == "image/jpeg") name += ".jpg";
         else if (!extension_of(t.description).empty()) name += "." + extension_of(t.description);
         else throw user_error(what + ": embedded image of unknown type '" + t.mime_type + "'");
-        OIIO::Filesystem::IOMemReader reader(t.encoded.data(), t.encoded.size());
-        const OIIO::ImageSpec config = read_config();
-        OIIO::ImageBuf buf(name, 0, 0, nullptr, &config, &reader);
-        return from_buffer(buf, what);
+        float_image out;
+        check(image_codec_module().read(name, t.encoded.data(), t.encoded.size(), out), what);
+        return out;
     }
     if (t.path.empty()) throw user_error(what + ": no image given");
     if (!is_regular_file(t.path)) throw user_error(what + ": no such image file " + t.path);
-    const OIIO::ImageSpec config = read_config();
-    OIIO::ImageBuf buf(t.path, 0, 0, nullptr, &config);
-    return from_buffer(buf, what);
+    float_image out;
+    check(image_codec_module().read(t.path, nullptr, 0, out), what);
+    return out;
 }
 
 image8 read_image8_file(const std::string& path) {
@@ -104,13 +82,10 @@ void write_image_file(const std::string& path, const image8& image) {
     if (image.empty() || image.channels > 4 ||
         image.values.size() != size_t(image.width) * image.height * image.channels)
         throw user_error(path + ": nothing to write (empty or malformed image)");
+    const image_codec& codec = image_codec_module();  // loaded before the temporary is made
     const std::string temp = temp_name_beside(path);
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
-    if (image.channels == 4) spec.alpha_channel = 3;
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // the bytes as given, not divided by alpha
-    OIIO::ImageBuf buf(spec, const_cast<uint8_t*>(image.values.data()));
-    if (!buf.write(temp, OIIO::TypeDesc::UINT8)) {
-        const std::string why = buf.geterror();
+    const std::string why = codec.write(temp, image);
+    if (!why.empty()) {
         std::remove(temp.c_str());
         throw user_error(path + ": cannot write image: " + why);
     }

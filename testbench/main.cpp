@@ -1,11 +1,16 @@
 // bumpsim: a SystemC/TLM-2.0 architecture model of the angular bump-mapping pipeline.
 #include "testbench/commands.h"
+#include "testbench/image_codec.h"
 #include "testbench/model_bug.h"
+#include "testbench/sweep_process.h"
 #include "testbench/user_error.h"
 
 #include <iostream>
 
-int main(int argc, char** argv) {
+namespace {
+
+// The whole command line, also called in sweep workers forked from `bumpsim sweep`.
+int bumpsim_main(int argc, char** argv) {
     using namespace bumpsim;
     CLI::App app{"bumpsim: architecture model of the angular (polar) bump-mapping pipeline"};
     app.require_subcommand(0, 1);
@@ -40,4 +45,14 @@ int main(int argc, char** argv) {
                   << "\n";
         return exit_model_bug;
     }
+}
+
+// Loaded once in a sweep before its first worker is forked, so that no point pays for it.
+void load_image_module() { bumpsim::image_codec_module(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    bumpsim::set_in_process_main(bumpsim_main, load_image_module);
+    return bumpsim_main(argc, argv);
 }

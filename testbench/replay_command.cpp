@@ -122,7 +122,7 @@ int replay_frame(const replay_options& o) {
     make_output_dir(o.out);
 
     const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config, std::move(source)); },
-                                  [&](pipeline& built) { traces.attach(built); });
+                                  [&](pipeline& built) { traces.attach(built); }, "replay");
     capture.commit(*p, std::cout);
     traces.write();
     const run_outputs written = write_run_outputs(o.out, *p, h.scene, params.effective_json());

@@ -16,6 +16,7 @@ struct sweep_cli {
     sweep_options options;
     std::string shard_text;
     bool plot = false;
+    bool spawn_workers = false;
 };
 
 void print_outputs(const std::string& dir) {
@@ -72,7 +73,13 @@ void add_sweep_command(CLI::App& app, command_runner& run) {
     cmd->add_option("--worker", cli->options.worker,
                     "executable run as `WORKER run ...` for each point (default: this bumpsim)")
         ->type_name("EXE");
-    cmd->callback([&run, cli] { run = [cli] { return run_sweep_command(*cli); }; });
+    cmd->add_flag("--spawn-workers", cli->spawn_workers,
+                  "start every point as a new process instead of forking it from this one (slower: "
+                  "each pays the start-up; for comparison)");
+    cmd->callback([&run, cli] {
+        cli->options.fork_workers = !cli->spawn_workers;
+        run = [cli] { return run_sweep_command(*cli); };
+    });
 }
 
 void add_sweep_merge_command(CLI::App& app, command_runner& run) {

@@ -60,7 +60,8 @@ job_result judge(const worker_job& job, int status) {
 }  // namespace
 
 std::map<std::string, job_result> run_jobs(const std::vector<worker_job>& jobs, unsigned parallel,
-                                           bool show_progress) {
+                                           bool show_progress, bool fork_workers) {
+    const auto start = fork_workers ? start_worker : spawn_process;
     std::map<std::string, job_result> results;
     std::map<pid_t, const worker_job*> running;
     progress_line progress(show_progress, jobs.size());
@@ -75,7 +76,7 @@ std::map<std::string, job_result> run_jobs(const std::vector<worker_job>& jobs, 
         while (next < jobs.size() && running.size() < std::max(1u, parallel)) {
             const worker_job& job = jobs[next++];
             try {
-                running[spawn_process(job.argv, job.dir + "/stdout.txt", job.dir + "/stderr.txt")] =
+                running[start(job.argv, job.dir + "/stdout.txt", job.dir + "/stderr.txt")] =
                     &job;
             } catch (const user_error& e) {
                 record(job, {false, e.what()});

@@ -22,8 +22,9 @@ struct job_result {
 // Runs every job, starting them in list order. A job is ok when its process exits with status
 // 0 and leaves a complete DIR/report.json. A job that fails (or cannot start) does not stop
 // the others. `show_progress`: a single updating line "runs done/total, rate, ETA" on stderr
-// when stderr is a terminal; nothing otherwise.
+// when stderr is a terminal; nothing otherwise. `fork_workers`: start each job with start_worker
+// (forked when it is this executable, sweep_process.h), else with spawn_process.
 std::map<std::string, job_result> run_jobs(const std::vector<worker_job>& jobs, unsigned parallel,
-                                           bool show_progress);
+                                           bool show_progress, bool fork_workers = true);
 
 }  // namespace bumpsim

@@ -11,12 +11,80 @@
 #include <climits>
 #include <csignal>
 #include <cstring>
+#include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 extern char** environ;
 
 namespace bumpsim {
+namespace {
+
+in_process_main registered_main = nullptr;
+void (*registered_prepare)() = nullptr;
+bool prepared = false;
+
+// In the child: `fd` becomes `path` opened with `flags` (exits 127 as a failed exec would).
+void redirect(int fd, const char* path, int flags) {
+    const int opened = ::open(path, flags, 0666);
+    if (opened < 0 || ::dup2(opened, fd) < 0) {
+        const std::string why = std::string("bumpsim: ") + path + ": " + std::strerror(errno) + "\n";
+        if (::write(STDERR_FILENO, why.data(), why.size()) < 0) {}
+        ::_exit(127);
+    }
+    if (opened != fd) ::close(opened);
+}
+
+pid_t fork_process(const std::vector<std::string>& argv, const std::string& stdout_path,
+                   const std::string& stderr_path) {
+    if (!prepared) {
+        prepared = true;
+        if (registered_prepare) registered_prepare();
+    }
+    std::cout.flush();  // nothing buffered in the parent is written twice
+    std::cerr.flush();
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0) throw user_error(argv[0] + ": cannot fork a worker: " + std::strerror(errno));
+    if (pid > 0) return pid;
+    // The child: the streams of an executed worker, then its main().
+    const int flags = O_WRONLY | O_CREAT | O_TRUNC;
+    redirect(STDIN_FILENO, "/dev/null", O_RDONLY);
+    redirect(STDOUT_FILENO, stdout_path.c_str(), flags);
+    if (stderr_path == stdout_path) {
+        if (::dup2(STDOUT_FILENO, STDERR_FILENO) < 0) ::_exit(127);
+    } else {
+        redirect(STDERR_FILENO, stderr_path.c_str(), flags);
+    }
+    std::vector<std::string> copy = argv;
+    std::vector<char*> args;
+    for (std::string& a : copy) args.push_back(a.data());
+    args.push_back(nullptr);
+    int status = 3;  // exit_model_bug, should anything escape main
+    try {
+        status = registered_main(static_cast<int>(copy.size()), args.data());
+    } catch (...) {
+    }
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    ::_exit(status);  // not exit(): the parent's atexit handlers and static objects are its own
+}
+
+}  // namespace
+
+void set_in_process_main(in_process_main main, void (*prepare)()) {
+    registered_main = main;
+    registered_prepare = prepare;
+}
+
+pid_t start_worker(const std::vector<std::string>& argv, const std::string& stdout_path,
+                   const std::string& stderr_path) {
+    if (registered_main && !argv.empty() && argv[0] == self_executable())
+        return fork_process(argv, stdout_path, stderr_path);
+    return spawn_process(argv, stdout_path, stderr_path);
+}
 
 pid_t spawn_process(const std::vector<std::string>& argv, const std::string& stdout_path,
                     const std::string& stderr_path) {

@@ -190,7 +190,7 @@ sweep_summary run_sweep(const sweep_options& options) {
     }
     const unsigned cores = std::thread::hardware_concurrency();
     const unsigned parallel = options.jobs ? options.jobs : (cores ? cores : 1);
-    const auto ran = run_jobs(jobs, parallel, options.progress);
+    const auto ran = run_jobs(jobs, parallel, options.progress, options.fork_workers);
     summary.spawned = jobs.size();
 
     std::vector<sweep_row> rows;

@@ -25,6 +25,9 @@ struct sweep_options {
     shard part;            // --shard i/N
     std::string worker;    // executable run as `WORKER run ...` per point; "": this one
     bool progress = true;  // the progress line, when stderr is a terminal
+    // Workers that are this bumpsim are forked from the sweep process (no new exec, the
+    // libraries loaded once); false: each is a new process (--spawn-workers).
+    bool fork_workers = true;
 };
 
 struct sweep_summary {

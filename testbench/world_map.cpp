@@ -1,11 +1,10 @@
 #include "testbench/world_map.h"
 
 #include "model/input_error.h"
+#include "testbench/image_codec.h"
 #include "testbench/image_files.h"
 #include "testbench/user_error.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <sys/stat.h>
 
@@ -20,13 +19,9 @@ bool exists(const std::string& path) {
 // Resamples to width x height with a box filter (area average; single-threaded, deterministic).
 float_image resized(const float_image& in, int width, int height) {
     if (in.width == width && in.height == height) return in;
-    OIIO::ImageSpec spec(in.width, in.height, in.channels, OIIO::TypeDesc::FLOAT);
-    const OIIO::ImageBuf src(spec, const_cast<float*>(in.values.data()));
     float_image out(width, height, in.channels);
-    OIIO::ImageSpec out_spec(width, height, in.channels, OIIO::TypeDesc::FLOAT);
-    OIIO::ImageBuf dst(out_spec, out.values.data());
-    if (!OIIO::ImageBufAlgo::resize(dst, src, "box", 0.0f, OIIO::ROI::All(), /*nthreads=*/1))
-        throw user_error("cannot resize the Earth image: " + dst.geterror());
+    const std::string why = image_codec_module().resize_box(in, out);
+    if (!why.empty()) throw user_error("cannot resize the Earth image: " + why);
     return out;
 }
 

@@ -19,6 +19,7 @@ void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_t
     const cycle_count leave = std::max(slot.finish, ready) + stage_.timing().latency;
     ++batches_;
     fragments_ += batch.fragments.size();
+    fragments_done_.store(fragments_, std::memory_order_relaxed);
     if (tap_)  // trace tap (docs/traces.md)
         tap_->on_batch({tap_id_, batch.block, static_cast<uint32_t>(batch.fragments.size()), items, arrival,
                         slot.start_ticks / stage_.timing().lanes, stage_.next_free(), slot.finish, ready, leave});

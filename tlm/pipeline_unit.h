@@ -15,6 +15,7 @@
 #include "tlm/timing.h"
 #include "tlm/trace_tap.h"
 
+#include <atomic>
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
@@ -31,6 +32,8 @@ public:
     const pipeline_stage& stage() const { return stage_; }
     uint64_t batches() const { return batches_; }
     uint64_t fragments() const { return fragments_; }
+    // fragments(), readable from another thread while the simulation runs (a progress display).
+    uint64_t fragments_done() const { return fragments_done_.load(std::memory_order_relaxed); }
     // busy_cycles, utilization, batches, fragments, items (under the unit's group)
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles,
                         const std::string& item_unit) const;
@@ -56,6 +59,7 @@ protected:
 private:
     void b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
     uint64_t batches_ = 0, fragments_ = 0;
+    std::atomic<uint64_t> fragments_done_{0};
     trace_tap* tap_ = nullptr;
     trace_unit tap_id_ = trace_unit::bvf;
 };

@@ -20,6 +20,8 @@ rasterizer::rasterizer(sc_core::sc_module_name name, const clock_domain& clock, 
       stage_(timing),
       pool_(static_cast<size_t>(options.block_width) * options.block_height) {
     block_depth_.resize(static_cast<size_t>(options.block_width) * options.block_height);
+    block_total_ = uint64_t((scene.width + options.block_width - 1) / options.block_width) *
+                   uint64_t((scene.height + options.block_height - 1) / options.block_height);
     SC_THREAD(run);
 }
 
@@ -61,6 +63,7 @@ void rasterizer::run() {
             ++batches_;
         }
         payload.release();
+        blocks_done_.store(uint64_t(b) + 1, std::memory_order_relaxed);
 
         quantum_keeper_.set(clock_.delay_until(stage_.next_free()));
         if (quantum_keeper_.need_sync()) {
@@ -69,6 +72,7 @@ void rasterizer::run() {
         }
     }
     frame_end_ = std::max(frame_end_, stage_.next_free());
+    blocks_done_.store(block_total_, std::memory_order_relaxed);
     finished_ = true;
 }
 

@@ -19,6 +19,7 @@
 #include "tlm/timing.h"
 #include "tlm/trace_tap.h"
 
+#include <atomic>
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
@@ -47,6 +48,10 @@ public:
     bool finished() const { return finished_; }
     // The cycle the last batch, pixel and depth write of the frame completed.
     cycle_count frame_end() const { return frame_end_; }
+    // Blocks handed out so far and in the whole frame; readable from another thread while the
+    // simulation runs (a progress display).
+    uint64_t blocks_done() const { return blocks_done_.load(std::memory_order_relaxed); }
+    uint64_t block_total() const { return block_total_; }
     // The frame's raster counts (final after the simulation).
     const raster_counts& counts() const { return source_->counts(); }
     const pipeline_stage& stage() const { return stage_; }
@@ -71,6 +76,8 @@ private:
     bool finished_ = false;
     cycle_count frame_end_ = 0;
     uint64_t batches_ = 0, syncs_ = 0;
+    uint64_t block_total_ = 0;
+    std::atomic<uint64_t> blocks_done_{0};
     trace_tap* tap_ = nullptr;
 };
 

@@ -4,7 +4,9 @@ set(cli_tests
   rotate_not_a_number rotate_out_of_range rotate_bad_options rotate_keeps_old_output
   shade_small_csv shade_bad_input tables_hex eval_small
   run_scene_file run_bad_scene_file  # bumpsim run --scene FILE.toml (docs/scenes.md)
-  replay_traces)                     # bumpsim replay --perfetto --stl (docs/replay.md, docs/traces.md)
+  replay_traces                      # bumpsim replay --perfetto --stl (docs/replay.md, docs/traces.md)
+  image_module_on_demand             # OpenImageIO loaded on the first image only (testbench/image_codec.h)
+  progress_terminal_only)            # run/compare/replay progress on a terminal only (frame_progress.h)
 foreach(t IN LISTS cli_tests)
   add_test(NAME cli.${t}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:bumpsim>

@@ -318,6 +318,30 @@ replay_traces)
     fail "replay with a slower memory failed"
   cmp -s run/stl/bvf.stl slow/stl/bvf.stl && fail "a 200-cycle BVF memory left the BVF trace's cycles unchanged"
   ;;
+image_module_on_demand)
+  # OpenImageIO (~266 shared libraries) is in libbumpsim_oiio.so, loaded on the first image.
+  ldd "$bumpsim" > ldd.txt || fail "ldd failed"
+  grep -q OpenImageIO ldd.txt && fail "bumpsim links OpenImageIO at start: $(grep OpenImageIO ldd.txt)"
+  LD_DEBUG=files "$bumpsim" --help > help.txt 2> ld_help.txt || fail "--help failed"
+  grep -q 'libOpenImageIO\|libbumpsim_oiio' ld_help.txt && fail "--help loaded the image module"
+  LD_DEBUG=files "$bumpsim" tables --out tables > /dev/null 2> ld_tables.txt || fail "tables failed"
+  grep -q 'libbumpsim_oiio' ld_tables.txt && fail "tables loaded the image module"
+  LD_DEBUG=files "$bumpsim" run --set frame.width=16 --set frame.height=16 --out out > /dev/null 2> ld_run.txt ||
+    fail "run failed"
+  grep -q 'libbumpsim_oiio' ld_run.txt || fail "run wrote frame.png without loading the image module"
+  [ "$(head -c 4 out/frame.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "out/frame.png is not a PNG"
+  ;;
+progress_terminal_only)
+  # A frame of a few seconds: progress on a terminal (script gives the command a pty), none
+  # when stderr is a file; the same frame either way.
+  big="--set frame.width=1024 --set frame.height=1024"
+  "$bumpsim" run $big --out file > /dev/null 2> stderr.txt || fail "run failed"
+  grep -q 'of the blocks' stderr.txt && fail "progress printed to a file: $(cat stderr.txt)"
+  script -qec "$bumpsim run $big --out tty" typescript.txt < /dev/null > /dev/null || fail "run in script failed"
+  grep -q 'run: [0-9,]* fragments, [0-9]*% of the blocks, [0-9.]* M fragments/s, ETA [0-9]*:[0-9][0-9]' \
+    typescript.txt || fail "no progress line on the terminal: $(tr '\r' '\n' < typescript.txt | head -5)"
+  cmp -s file/frame.png tty/frame.png || fail "the frame differs with a terminal"
+  ;;
 *)
   fail "unknown test"
   ;;

@@ -31,3 +31,12 @@ add_test(NAME sweep/plot_script
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep.py
           ${PROJECT_SOURCE_DIR}/traces/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plot_script)
 set_tests_properties(sweep/plot_script PROPERTIES TIMEOUT 60)
+
+# The documented Slurm job array (docs/sweeps.md) on a one-node Slurm started on localhost:
+# munged, slurmctld and slurmd from Debian's slurm-wlm and munge (setup.sh installs them), a
+# generated configuration in a scratch directory, the merged result checked against a local
+# sweep. Skipped (exit 77, the reason in the test's output) when the packages are missing.
+add_test(NAME sweep/slurm_job_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_job_array.sh $<TARGET_FILE:bumpsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/slurm_job_array)
+set_tests_properties(sweep/slurm_job_array PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -145,3 +145,50 @@ set = { "vru.algorithm" = "reference" }
     CHECK(manifest["points"][0]["config_hash"].is_string());
     CHECK(manifest["points"][0]["config_hash"] != manifest["points"][1]["config_hash"]);
 }
+
+TEST_CASE("forked workers give the outputs of spawned ones: rows, frames, reports, error rows") {
+    scratch_dir dir;
+    write_text(dir / "spec.toml", R"(
+scene = "fig14"
+[set]
+"frame.width" = 24
+"frame.height" = 16
+[grid]
+"vru.algorithm" = ["paper", "exact-angular"]
+[[point]]
+"vru.lanes" = 0
+[reference]
+set = { "vru.algorithm" = "reference" }
+)");
+    const auto forked = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "forked"});
+    const auto spawned =
+        bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "spawned", "--spawn-workers"});
+    INFO(forked.out << forked.err << spawned.out << spawned.err);
+    CHECK(forked.exit_status == 1);  // the out-of-range point, in both
+    CHECK(spawned.exit_status == 1);
+    CHECK(forked.out.substr(0, forked.out.find('\n')) == spawned.out.substr(0, spawned.out.find('\n')));
+    CHECK(csv_without_host(dir / "forked/results.csv") == csv_without_host(dir / "spawned/results.csv"));
+    const auto rows = read_results_jsonl(dir / "forked/results.jsonl");
+    REQUIRE(rows.size() == 3);
+    CHECK(rows[0].ok);
+    CHECK(rows[1].ok);
+    CHECK_THAT(rows[2].error, Catch::Contains("exit status 2"));
+    CHECK_THAT(rows[2].error, Catch::Contains("vru.lanes"));
+    for (const auto& point : fs::directory_iterator(dir / "forked/points")) {
+        const std::string id = point.path().filename().string();
+        INFO("point " << id);
+        const fs::path other = dir / "spawned/points" / id;
+        REQUIRE(fs::exists(other));
+        for (const char* file : {"stdout.txt", "stderr.txt", "frame.png"}) {
+            CHECK(fs::exists(point.path() / file) == fs::exists(other / file));
+            if (fs::exists(point.path() / file) && fs::exists(other / file))
+                CHECK(read_file(point.path() / file) == read_file(other / file));
+        }
+        if (fs::exists(point.path() / "report.json")) {
+            auto a = read_json_file(point.path() / "report.json"), b = read_json_file(other / "report.json");
+            a.erase("host");
+            b.erase("host");
+            CHECK(a == b);
+        }
+    }
+}

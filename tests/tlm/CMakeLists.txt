@@ -19,3 +19,5 @@ target_sources(bumpsim_tlm_tests PRIVATE test_traces.cpp)
 target_link_libraries(bumpsim_tlm_tests PRIVATE bumpsim_test_support)
 # Fragment CSV, fragment records and bumpsim replay (docs/replay.md).
 target_sources(bumpsim_tlm_tests PRIVATE test_replay.cpp)
+# The progress line of run, compare and replay (testbench/frame_progress.h).
+target_sources(bumpsim_tlm_tests PRIVATE test_progress.cpp)
