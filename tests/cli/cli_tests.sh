@@ -324,7 +324,7 @@ image_module_on_demand)
   grep -q OpenImageIO ldd.txt && fail "bumpsim links OpenImageIO at start: $(grep OpenImageIO ldd.txt)"
   LD_DEBUG=files "$bumpsim" --help > help.txt 2> ld_help.txt || fail "--help failed"
   grep -q 'libOpenImageIO\|libbumpsim_oiio' ld_help.txt && fail "--help loaded the image module"
-  LD_DEBUG=files "$bumpsim" tables --out tables > /dev/null 2> ld_tables.txt || fail "tables failed"
+  LD_DEBUG=files "$bumpsim" tables --index-bits 8 --out tables > /dev/null 2> ld_tables.txt || fail "tables failed"
   grep -q 'libbumpsim_oiio' ld_tables.txt && fail "tables loaded the image module"
   LD_DEBUG=files "$bumpsim" run --set frame.width=16 --set frame.height=16 --out out > /dev/null 2> ld_run.txt ||
     fail "run failed"

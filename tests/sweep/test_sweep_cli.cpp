@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <sstream>
 
 using namespace bumpsim;
 using namespace bumpsim::test;
@@ -26,6 +27,19 @@ outcome bumpsim_cli(const scratch_dir& dir, std::vector<std::string> args) {
     const int status = run_process(args, dir / "cli.out", dir / "cli.err");
     REQUIRE(WIFEXITED(status));
     return {WEXITSTATUS(status), read_file(dir / "cli.out"), read_file(dir / "cli.err")};
+}
+
+// A run's text without its host figures (host.seconds, ...: not deterministic) and with the
+// sweep's output directory `out` written as DIR.
+std::string without_host(const std::string& text, const std::string& out) {
+    std::istringstream in(text);
+    std::string result;
+    for (std::string line; std::getline(in, line);) {
+        if (line.find("host.") != std::string::npos) continue;
+        for (size_t at; (at = line.find(out)) != std::string::npos;) line.replace(at, out.size(), "DIR");
+        result += line + "\n";
+    }
+    return result;
 }
 
 }  // namespace
@@ -177,15 +191,17 @@ set = { "vru.algorithm" = "reference" }
     for (const auto& point : fs::directory_iterator(dir / "forked/points")) {
         const std::string id = point.path().filename().string();
         INFO("point " << id);
-        const fs::path other = dir / "spawned/points" / id;
+        const std::string other = dir / ("spawned/points/" + id);
         REQUIRE(fs::exists(other));
         for (const char* file : {"stdout.txt", "stderr.txt", "frame.png"}) {
-            CHECK(fs::exists(point.path() / file) == fs::exists(other / file));
-            if (fs::exists(point.path() / file) && fs::exists(other / file))
-                CHECK(read_file(point.path() / file) == read_file(other / file));
+            const std::string a = (point.path() / file).string(), b = other + "/" + file;
+            CHECK(fs::exists(a) == fs::exists(b));
+            if (fs::exists(a) && fs::exists(b)) CHECK(without_host(read_file(a), dir / "forked") ==
+                                                  without_host(read_file(b), dir / "spawned"));
         }
         if (fs::exists(point.path() / "report.json")) {
-            auto a = read_json_file(point.path() / "report.json"), b = read_json_file(other / "report.json");
+            auto a = read_json_file((point.path() / "report.json").string()),
+                 b = read_json_file(other + "/report.json");
             a.erase("host");
             b.erase("host");
             CHECK(a == b);
