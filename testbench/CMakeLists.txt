@@ -13,8 +13,11 @@ add_library(bumpsim_run STATIC
   report.cpp               # report.json and the text summary
   trace_outputs.cpp        # --vcd, --perfetto, --stl of a run (docs/traces.md)
   fragment_capture.cpp     # --fragments-csv, --record-fragments of a run (docs/replay.md)
+  frame_progress.cpp       # progress line of run, compare, replay on a terminal
 )
 target_include_directories(bumpsim_run PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)  # frame_progress: a host thread
+target_link_libraries(bumpsim_run PRIVATE Threads::Threads)
 target_link_libraries(bumpsim_run
   PUBLIC bumpsim_tlm bumpsim_traces bumpsim_config bumpsim_scene nlohmann_json::nlohmann_json)
 

@@ -5,6 +5,7 @@
 #include "testbench/config/atomic_file.h"
 #include "model/errors.h"
 #include "testbench/commands.h"
+#include "testbench/frame_progress.h"
 #include "testbench/frame_run.h"
 #include "testbench/scene/image_compare.h"
 #include "testbench/scene/image_files.h"
@@ -233,7 +234,10 @@ int run_compare(const compare_options& o) {
     const auto t1 = clock::now();
     auto pb = std::make_unique<pipeline>("b", b.scene, b.config);
     const auto t2 = clock::now();
-    simulate();
+    {
+        const frame_progress progress("compare", {pa.get(), pb.get()});  // on a terminal only
+        simulate();
+    }
     const auto t3 = clock::now();
     if (!pa->finished() || !pb->finished())
         throw model_bug("a pipeline stopped before the end of its frame");

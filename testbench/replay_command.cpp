@@ -129,7 +129,7 @@ int replay_frame(const replay_options& o) {
     make_output_dir(o.out);
 
     const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config, std::move(source)); },
-                                  [&](pipeline& built) { traces.attach(built); });
+                                  [&](pipeline& built) { traces.attach(built); }, "replay");
     finish_frame(o.out, *p, capture, traces, h.scene, params.effective_json(), title);
     return 0;
 }

@@ -26,8 +26,18 @@ add_library(bumpsim_scene STATIC
   surface_maps.cpp       # a material's bump map (polar) and colour texture
   world_map.cpp          # Fig. 15's Earth image or its stand-in
   image_compare.cpp      # PSNR, errors, false-colour difference, montage
+  image_codec.cpp        # loads libbumpsim_oiio.so on first use (dlopen)
 )
 target_include_directories(bumpsim_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_scene
   PUBLIC bumpsim_surface bumpsim_render bumpsim_config nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OIIO tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tomlplusplus::tomlplusplus)
+  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
+# OpenImageIO only in this module, loaded on first image use: a process that touches no image
+# file never loads OIIO's ~266 shared libraries (testbench/scene/image_codec.h). Built beside bumpsim.
+add_library(bumpsim_oiio MODULE image_codec_oiio.cpp)
+set_target_properties(bumpsim_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(bumpsim_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bumpsim_oiio PRIVATE PkgConfig::OIIO)
+add_dependencies(bumpsim_scene bumpsim_oiio)
+target_compile_definitions(bumpsim_scene PRIVATE
+  "BUMPSIM_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:bumpsim_oiio>\"")

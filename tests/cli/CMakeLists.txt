@@ -6,7 +6,9 @@ set(cli_tests
   run_scene_file run_bad_scene_file  # bumpsim run --scene FILE.toml (docs/scenes.md)
   replay_traces                      # bumpsim replay --perfetto --stl (docs/replay.md, docs/traces.md)
   output_paths_are_safe              # symlinks, devices, folders, two outputs on one path
-  interrupted_run_leaves_nothing)    # SIGINT/SIGTERM/SIGHUP during a frame
+  interrupted_run_leaves_nothing     # SIGINT/SIGTERM/SIGHUP during a frame
+  image_module_on_demand             # OpenImageIO loaded on the first image only (testbench/image_codec.h)
+  progress_terminal_only)            # run/compare/replay progress on a terminal only (frame_progress.h)
 foreach(t IN LISTS cli_tests)
   add_test(NAME cli.${t}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:bumpsim>

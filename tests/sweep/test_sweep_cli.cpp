@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <sstream>
 
 using namespace bumpsim;
 using namespace bumpsim::test;
@@ -26,6 +27,19 @@ outcome bumpsim_cli(const scratch_dir& dir, std::vector<std::string> args) {
     const int status = run_process(args, dir / "cli.out", dir / "cli.err");
     REQUIRE(WIFEXITED(status));
     return {WEXITSTATUS(status), read_file(dir / "cli.out"), read_file(dir / "cli.err")};
+}
+
+// A run's text without its host figures (host.seconds, ...: not deterministic) and with the
+// sweep's output directory `out` written as DIR.
+std::string without_host(const std::string& text, const std::string& out) {
+    std::istringstream in(text);
+    std::string result;
+    for (std::string line; std::getline(in, line);) {
+        if (line.find("host.") != std::string::npos) continue;
+        for (size_t at; (at = line.find(out)) != std::string::npos;) line.replace(at, out.size(), "DIR");
+        result += line + "\n";
+    }
+    return result;
 }
 
 }  // namespace
@@ -144,4 +158,53 @@ set = { "vru.algorithm" = "reference" }
     const auto manifest = read_json_file(dir / "out/manifest.json");
     CHECK(manifest["points"][0]["config_hash"].is_string());
     CHECK(manifest["points"][0]["config_hash"] != manifest["points"][1]["config_hash"]);
+}
+
+TEST_CASE("forked workers give the outputs of spawned ones: rows, frames, reports, error rows") {
+    scratch_dir dir;
+    write_text(dir / "spec.toml", R"(
+scene = "fig14"
+[set]
+"frame.width" = 24
+"frame.height" = 16
+[grid]
+"vru.algorithm" = ["paper", "exact-angular"]
+[[point]]
+"vru.lanes" = 0
+[reference]
+set = { "vru.algorithm" = "reference" }
+)");
+    const auto forked = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "forked"});
+    const auto spawned =
+        bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "spawned", "--spawn-workers"});
+    INFO(forked.out << forked.err << spawned.out << spawned.err);
+    CHECK(forked.exit_status == 1);  // the out-of-range point, in both
+    CHECK(spawned.exit_status == 1);
+    CHECK(forked.out.substr(0, forked.out.find('\n')) == spawned.out.substr(0, spawned.out.find('\n')));
+    CHECK(csv_without_host(dir / "forked/results.csv") == csv_without_host(dir / "spawned/results.csv"));
+    const auto rows = read_results_jsonl(dir / "forked/results.jsonl");
+    REQUIRE(rows.size() == 3);
+    CHECK(rows[0].ok);
+    CHECK(rows[1].ok);
+    CHECK_THAT(rows[2].error, Catch::Contains("exit status 2"));
+    CHECK_THAT(rows[2].error, Catch::Contains("vru.lanes"));
+    for (const auto& point : fs::directory_iterator(dir / "forked/points")) {
+        const std::string id = point.path().filename().string();
+        INFO("point " << id);
+        const std::string other = dir / ("spawned/points/" + id);
+        REQUIRE(fs::exists(other));
+        for (const char* file : {"stdout.txt", "stderr.txt", "frame.png"}) {
+            const std::string a = (point.path() / file).string(), b = other + "/" + file;
+            CHECK(fs::exists(a) == fs::exists(b));
+            if (fs::exists(a) && fs::exists(b)) CHECK(without_host(read_file(a), dir / "forked") ==
+                                                  without_host(read_file(b), dir / "spawned"));
+        }
+        if (fs::exists(point.path() / "report.json")) {
+            auto a = read_json_file((point.path() / "report.json").string()),
+                 b = read_json_file(other + "/report.json");
+            a.erase("host");
+            b.erase("host");
+            CHECK(a == b);
+        }
+    }
 }
