@@ -24,33 +24,29 @@ bool op_counts::operator==(const op_counts& o) const {
            square_roots == o.square_roots && table_reads == o.table_reads;
 }
 
+op_counts make_op_counts(uint64_t multiplies, uint64_t adds,
+                         std::initializer_list<std::pair<table_id, uint64_t>> reads,
+                         uint64_t divides, uint64_t square_roots) {
+    op_counts c;
+    c.multiplies = multiplies;
+    c.adds = adds;
+    c.divides = divides;
+    c.square_roots = square_roots;
+    for (const auto& [id, n] : reads) c.table_reads[static_cast<int>(id)] += n;
+    return c;
+}
+
+void record_table_accesses(const table_set& tables, const op_counts& c) {
+    for (int i = 0; i < table_count; ++i)
+        if (c.table_reads[i]) tables[static_cast<table_id>(i)].record_accesses(c.table_reads[i]);
+}
+
 datapath_formats datapath_formats::for_width(int bits) {
     datapath_formats f;
     f.angle = {bits, bits - 3, true};
     f.value = {bits, bits - 4, true};
     f.ratio = {bits, bits / 2, true};
     return f;
-}
-
-datapath::datapath(const table_set& tables, op_counts& counts)
-    : tables_(tables),
-      counts_(counts),
-      float_mode_(tables.config().float_mode),
-      formats_(datapath_formats::for_width(tables.config().datapath_bits)) {}
-
-double datapath::div(double a, double b, const fixed_format& f) {
-    ++counts_.divides;
-    if (b == 0.0) {  // a hardware divider saturates; so does the model, in both modes
-        const double big = f.max_value();
-        return a == 0.0 ? 0.0 : (a > 0.0 ? big : -big);
-    }
-    return float_mode_ ? a / b : quantize(static_cast<long double>(a) / b, f);
-}
-
-double datapath::sqrt(double a, const fixed_format& f) {
-    ++counts_.square_roots;
-    const double r = a > 0.0 ? std::sqrt(a) : 0.0;
-    return float_mode_ ? r : quantize(static_cast<long double>(std::sqrt(static_cast<long double>(a > 0 ? a : 0))), f);
 }
 
 double wrap_signed_turns(double t) { return t - std::floor(t + 0.5); }

@@ -1,16 +1,29 @@
-// The arithmetic of a unit: one algorithm, two modes.
+// The arithmetic of a unit: one algorithm text, two number types.
 //
-// In float mode every operation is exact double arithmetic and every table read evaluates the
-// exact function. In bit-accurate mode each result is quantised to the fixed-point format the
-// algorithm states for it and each table read returns the ROM entry. Every operation is
-// counted, so that an algorithm's hardware cost is read off the code that computes it.
+// An algorithm is written once, as a template over a datapath `Dp` (basic_datapath<Arith,
+// Count>), and instantiated twice:
+// - float_arith: every operation is exact double arithmetic and every table read evaluates the
+//   exact function;
+// - fixed_arith: values are raw integer words (fixed_word), each result is rounded to the
+//   fixed-point format the algorithm states for it, and each table read returns the ROM word
+//   at the address the hardware forms from the word's bits.
+// Neither instantiation tests the mode per operation: the mode is chosen once per call
+// (with_datapath).
+//
+// Counting costs nothing per operation: every algorithm has a single path per call (the same
+// operations for every input), stated once as a table (its path_counts), and the algorithm
+// adds that table to its counts once per call. The count_each_op policy counts every
+// operation as it is performed; tests/core/test_counts.cpp checks the path tables against it.
 #pragma once
 
 #include "model/fixed_point.h"
 #include "tables/table_set.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <initializer_list>
+#include <utility>
 
 namespace bumpsim {
 
@@ -26,6 +39,14 @@ struct op_counts {
     bool operator==(const op_counts& o) const;
 };
 
+// An op_counts from its parts (the algorithms' path tables).
+op_counts make_op_counts(uint64_t multiplies, uint64_t adds,
+                         std::initializer_list<std::pair<table_id, uint64_t>> reads,
+                         uint64_t divides = 0, uint64_t square_roots = 0);
+
+// Adds the table reads of `c` to the tables' own access counters.
+void record_table_accesses(const table_set& tables, const op_counts& c);
+
 // The word formats of a datapath of `bits`-bit adders and multipliers.
 struct datapath_formats {
     fixed_format angle;  // turns, signed, 3 integer bits (+-4 turns before wrapping)
@@ -34,51 +55,147 @@ struct datapath_formats {
     static datapath_formats for_width(int bits);
 };
 
-class datapath {
-public:
-    datapath(const table_set& tables, op_counts& counts);
+// Float mode: double arithmetic, exact functions.
+struct float_arith {
+    using value = double;
+    static value input(double x, const fixed_format&) { return x; }
+    static value constant(double c, const fixed_format&) { return c; }
+    static value exactly(double x) { return x; }
+    static value add(value a, value b, const fixed_format&) { return a + b; }
+    static value sub(value a, value b, const fixed_format&) { return a - b; }
+    static value mul(value a, value b, const fixed_format&) { return a * b; }
+    static value div(value a, value b, const fixed_format& f) {
+        if (b == 0.0) return a == 0.0 ? 0.0 : (a > 0.0 ? f.max_value() : -f.max_value());
+        return a / b;  // a hardware divider saturates on 0; so does float mode
+    }
+    static value sqrt(value a, const fixed_format&) { return a > 0.0 ? std::sqrt(a) : 0.0; }
+    static value read(const lookup_table& t, value x) { return t.exact(x); }
+};
 
-    bool float_mode() const { return float_mode_; }
+// Bit-accurate mode: integer words, ROM words.
+struct fixed_arith {
+    using value = fixed_word;
+    static value input(double x, const fixed_format& f) { return to_word(x, f); }
+    static value constant(double c, const fixed_format& f) { return to_word(c, f); }
+    static value exactly(double x) { return exact_word(x); }
+    static value add(value a, value b, const fixed_format& f) { return word_add(a, b, f); }
+    static value sub(value a, value b, const fixed_format& f) { return word_sub(a, b, f); }
+    static value mul(value a, value b, const fixed_format& f) { return word_mul(a, b, f); }
+    static value div(value a, value b, const fixed_format& f) { return word_div(a, b, f); }
+    static value sqrt(value a, const fixed_format& f) { return word_sqrt(a, f); }
+    static value read(const lookup_table& t, value x) { return t.read_word(x); }
+};
+
+// Counting policies.
+struct count_nothing {
+    void add() {}
+    void mul() {}
+    void div() {}
+    void sqrt() {}
+    void read(table_id) {}
+};
+struct count_each_op {
+    op_counts* counts;
+    void add() { ++counts->adds; }
+    void mul() { ++counts->multiplies; }
+    void div() { ++counts->divides; }
+    void sqrt() { ++counts->square_roots; }
+    void read(table_id id) { ++counts->table_reads[static_cast<int>(id)]; }
+};
+
+template <class Arith, class Count = count_nothing>
+class basic_datapath {
+public:
+    using value = typename Arith::value;
+
+    explicit basic_datapath(const table_set& tables, Count count = {})
+        : tables_(tables), count_(count), formats_(datapath_formats::for_width(tables.config().datapath_bits)) {}
+
     const datapath_formats& formats() const { return formats_; }
+    const table_set& tables() const { return tables_; }
 
     // A value entering the unit (an input register): quantised, not counted.
-    double input(double x, const fixed_format& f) const { return float_mode_ ? x : quantize(x, f); }
+    value input(double x, const fixed_format& f) const { return Arith::input(x, f); }
+    // A constant operand (e.g. 90 degrees), as a word of f. Not counted: wiring.
+    value constant(double c, const fixed_format& f) const { return Arith::constant(c, f); }
+    // An earlier result of this datapath, kept as a double between calls, as a value again
+    // (exact: no rounding). Not counted.
+    value exactly(double x) const { return Arith::exactly(x); }
 
-    double add(double a, double b, const fixed_format& f) {
-        ++counts_.adds;
-        return float_mode_ ? a + b : quantize(static_cast<long double>(a) + b, f);
+    value add(value a, value b, const fixed_format& f) { count_.add(); return Arith::add(a, b, f); }
+    value sub(value a, value b, const fixed_format& f) { count_.add(); return Arith::sub(a, b, f); }
+    value mul(value a, value b, const fixed_format& f) { count_.mul(); return Arith::mul(a, b, f); }
+    value div(value a, value b, const fixed_format& f) { count_.div(); return Arith::div(a, b, f); }
+    value sqrt(value a, const fixed_format& f) { count_.sqrt(); return Arith::sqrt(a, f); }
+    value read(table_id id, value x) {
+        count_.read(id);
+        return Arith::read(tables_[id], x);
     }
-    double sub(double a, double b, const fixed_format& f) {
-        ++counts_.adds;
-        return float_mode_ ? a - b : quantize(static_cast<long double>(a) - b, f);
-    }
-    double mul(double a, double b, const fixed_format& f) {
-        ++counts_.multiplies;
-        return float_mode_ ? a * b : quantize(static_cast<long double>(a) * b, f);
-    }
-    double div(double a, double b, const fixed_format& f);
-    double sqrt(double a, const fixed_format& f);
-
-    double read(table_id id, double x) {
-        ++counts_.table_reads[static_cast<int>(id)];
-        const lookup_table& t = tables_[id];
-        return float_mode_ ? t.read_exact(x) : t.read(x);
-    }
-
-    // Wiring, not arithmetic, so not counted: a shift by one, and a conditional negation
-    // or a constant bit flip driven by a sign bit (the quadrant fix-ups of erratum E5).
-    static double half(double x) { return 0.5 * x; }
-    static double negate_if(bool c, double x) { return c ? -x : x; }
 
 private:
     const table_set& tables_;
-    op_counts& counts_;
-    bool float_mode_;
+    Count count_;
     datapath_formats formats_;
 };
 
-// Wrap an angle in turns into [-0.5, 0.5) and [0, 1): the free overflow of a turn counter.
+// Runs `algorithm(dp)` (a generic lambda) on the datapath of the tables' mode; with `each`
+// non-null, counting each operation into it. The one mode test of a call.
+template <class F>
+auto with_datapath(const table_set& tables, op_counts* each, F&& algorithm) {
+    if (tables.config().float_mode) {
+        if (each) return algorithm(basic_datapath<float_arith, count_each_op>(tables, {each}));
+        return algorithm(basic_datapath<float_arith>(tables));
+    }
+    if (each) return algorithm(basic_datapath<fixed_arith, count_each_op>(tables, {each}));
+    return algorithm(basic_datapath<fixed_arith>(tables));
+}
+
+// Wiring, not arithmetic, so not counted, for both number types: a shift by one, a
+// conditional negation or a constant bit flip driven by a sign bit (the quadrant fix-ups of
+// erratum E5), the sign-magnitude of a word, and the free overflow of a turn counter.
+inline double half(double x) { return 0.5 * x; }
+inline fixed_word half(fixed_word x) { return {x.raw, x.frac + 1}; }
+inline double negate_if(bool c, double x) { return c ? -x : x; }
+inline fixed_word negate_if(bool c, fixed_word x) { return {c ? -x.raw : x.raw, x.frac}; }
+inline double magnitude(double x) { return std::fabs(x); }
+inline fixed_word magnitude(fixed_word x) { return {x.raw < 0 ? -x.raw : x.raw, x.frac}; }
+inline double value_of(double x) { return x; }
+inline bool is_negative(double x) { return x < 0.0; }
+inline bool is_negative(fixed_word x) { return x.raw < 0; }
+// x + c for a constant c that is exact at x's binary point (e.g. half a turn).
+inline double offset(double x, double c) { return x + c; }
+inline fixed_word offset(fixed_word x, double c) {
+    return {x.raw + static_cast<int64_t>(c * pow2(x.frac)), x.frac};
+}
+
+// Wrap an angle in turns into [-0.5, 0.5) and [0, 1).
 double wrap_signed_turns(double t);
 double wrap_unsigned_turns(double t);
+inline fixed_word wrap_signed_turns(fixed_word t) {  // requires t.frac >= 1
+    const int64_t turn = int64_t{1} << t.frac;
+    return {((t.raw + turn / 2) & (turn - 1)) - turn / 2, t.frac};
+}
+inline fixed_word wrap_unsigned_turns(fixed_word t) {  // requires t.frac >= 0
+    return {t.raw & ((int64_t{1} << t.frac) - 1), t.frac};
+}
+
+// A nonzero magnitude `big` normalised to m in [1, 2) by a leading-one detector and a shift,
+// and `small` shifted by the same amount (wiring): m = big * 2^-e, shifted = small * 2^-e.
+struct normalised_pair {
+    double m, shifted;
+};
+inline normalised_pair normalise(double big, double small) {
+    int e = 0;
+    const double m = 2.0 * std::frexp(big, &e);  // big = m * 2^(e-1)
+    return {m, std::ldexp(small, 1 - e)};
+}
+struct normalised_words {
+    fixed_word m, shifted;
+};
+inline normalised_words normalise(fixed_word big, fixed_word small) {  // big.raw > 0
+    const int lead = 63 - __builtin_clzll(static_cast<uint64_t>(big.raw));
+    const int e = lead - big.frac;  // big in [2^e, 2^(e+1))
+    return {{big.raw, lead}, {small.raw, small.frac + e}};
+}
 
 }  // namespace bumpsim

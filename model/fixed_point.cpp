@@ -1,5 +1,7 @@
 #include "model/fixed_point.h"
 
+#include "model/errors.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -36,32 +38,73 @@ bool operator==(const fixed_format& a, const fixed_format& b) {
     return a.bits == b.bits && a.frac == b.frac && a.is_signed == b.is_signed;
 }
 
+fixed_word to_word(double x, const fixed_format& f) {
+    if (std::isnan(x)) throw model_bug("a NaN entered the datapath (a " + f.describe() + " word)");
+    const int64_t hi = f.max_raw(), lo = f.min_raw();
+    const double scaled = x * pow2(f.frac);  // exact unless it underflows (then |x| << LSB)
+    if (scaled >= static_cast<double>(hi)) return {hi, f.frac};
+    if (scaled <= static_cast<double>(lo)) return {lo, f.frac};
+    // |scaled| < 2^62 here: floor and the fraction are exact in double
+    const double whole = std::floor(scaled);
+    int64_t r = static_cast<int64_t>(whole) + (scaled - whole >= 0.5 ? 1 : 0);
+    if (r > hi) r = hi;
+    return {r, f.frac};
+}
+
+fixed_word exact_word(double x) {
+    if (!std::isfinite(x)) throw model_bug("exact_word: a non-finite value carried as a word");
+    if (x == 0.0) return {0, 0};
+    int e = 0;
+    const double fr = std::frexp(x, &e);                      // x = fr * 2^e, |fr| in [0.5, 1)
+    int64_t m = static_cast<int64_t>(std::ldexp(fr, 53));     // exact: 53 significant bits
+    const int zeros = __builtin_ctzll(static_cast<uint64_t>(m));
+    return {m >> zeros, 53 - e - zeros};
+}
+
+fixed_word word_div(fixed_word a, fixed_word b, const fixed_format& f) {
+    if (b.raw == 0) {  // a hardware divider saturates
+        if (a.raw == 0) return {0, f.frac};
+        return {a.raw > 0 ? f.max_raw() : -f.max_raw(), f.frac};
+    }
+    // q = round(a / b * 2^f.frac) = round(N / D), N / D = a.raw * 2^k / b.raw
+    const int k = b.frac - a.frac + f.frac;
+    if (k >= 64 || k <= -64)
+        throw model_bug("word_div: binary points too far apart (" + std::to_string(k) + " bits)");
+    __int128 n = a.raw, d = b.raw;
+    if (k >= 0) n <<= k; else d <<= -k;
+    if (d < 0) { n = -n; d = -d; }
+    // floor((2n + d) / 2d): round to nearest, ties toward +infinity
+    const __int128 num = 2 * n + d, den = 2 * d;
+    __int128 q = num / den;
+    if (num % den != 0 && num < 0) --q;
+    return round_to(q, f.frac, f);
+}
+
 namespace {
 
-// Powers of two 2^k for k in [-128, 128]: multiplying by one is exact and much faster than
-// ldexp on a long double (quantize is the model's innermost operation).
-struct powers_of_two {
-    long double p[257];
-    powers_of_two() {
-        for (int k = -128; k <= 128; ++k) p[k + 128] = std::ldexp(1.0L, k);
-    }
-    long double operator()(int k) const { return p[k + 128]; }
-};
-const powers_of_two pow2;
+// floor(sqrt(x)) for an unsigned 128-bit x: a double estimate, corrected exactly.
+unsigned __int128 isqrt(unsigned __int128 x) {
+    unsigned __int128 r = static_cast<unsigned __int128>(std::sqrt(static_cast<double>(x)));
+    while (r > 0 && r * r > x) --r;
+    while ((r + 1) * (r + 1) <= x) ++r;
+    return r;
+}
 
 }  // namespace
 
-double quantize(long double x, const fixed_format& f) {
-    if (std::isnan(x)) return 0.0;  // callers never pass NaN; a NaN must not escape regardless
-    const long double scaled = x * pow2(f.frac);
-    const int magnitude_bits = f.is_signed ? f.bits - 1 : f.bits;
-    const long double hi = pow2(magnitude_bits) - 1.0L;
-    const long double lo = f.is_signed ? -pow2(magnitude_bits) : 0.0L;
-    long double r = std::floor(scaled + 0.5L);
-    if (r > hi) r = hi;
-    if (r < lo) r = lo;
-    return static_cast<double>(r * pow2(-f.frac));
+fixed_word word_sqrt(fixed_word a, const fixed_format& f) {
+    if (a.raw <= 0) return {0, f.frac};
+    // r = round(sqrt(a) * 2^f.frac) = floor((floor(sqrt(4 a 4^f.frac)) + 1) / 2)
+    const int k = 2 * f.frac + 2 - a.frac;
+    if (k >= 64 || k <= -64)
+        throw model_bug("word_sqrt: binary points too far apart (" + std::to_string(k) + " bits)");
+    const unsigned __int128 x = k >= 0 ? static_cast<unsigned __int128>(a.raw) << k
+                                       : static_cast<unsigned __int128>(a.raw >> -k);
+    const unsigned __int128 r = (isqrt(x) + 1) >> 1;
+    return round_to(static_cast<__int128>(r), f.frac, f);
 }
+
+double quantize(double x, const fixed_format& f) { return value_of(to_word(x, f)); }
 
 int64_t to_raw(double x, const fixed_format& f) {
     return static_cast<int64_t>(std::llround(std::ldexp(x, f.frac)));

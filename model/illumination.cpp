@@ -10,44 +10,61 @@ namespace bumpsim {
 
 namespace {
 
+template <class V>
 struct polar_turns {
-    double phi, theta;
+    V phi, theta;
 };
 
-polar_turns read_angles(const datapath& dp, const polar& p) {
+template <class Dp>
+polar_turns<typename Dp::value> read_angles(const Dp& dp, const polar& p) {
     const fixed_format& f = dp.formats().angle;
     return {dp.input(radians_to_turns(wrap_phi(p.phi)), f),
             dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f)};
 }
 
 // Common shell: two dot products (the second optional), the light tables, one final adder.
+// `Unit` supplies the dot product (a template over the datapath, `dot_path` its counts).
+template <class Unit>
 class table_illumination : public illumination_algorithm {
 public:
-    table_illumination(const numeric_config& c, const phong_params& p)
-        : illumination_algorithm(c, p), ambient_(dark_entry(tables_)) {}
-    double accumulate_light(double sum, double intensity) override {
-        datapath dp(tables_, counts_);
-        const fixed_format& v = dp.formats().value;
-        return dp.add(sum, dp.sub(intensity, ambient_, v), v);
-    }
-    shade_result shade(const polar& l, const polar* h, const polar& n) override {
-        datapath dp(tables_, counts_);
-        const polar_turns nt = read_angles(dp, n);
-        shade_result r;
-        r.n_dot_l = dot(dp, read_angles(dp, l), nt);
-        r.diffuse = dp.read(table_id::diffuse, r.n_dot_l);
-        if (h) {
-            r.n_dot_h = dot(dp, read_angles(dp, *h), nt);
-            r.specular = dp.read(table_id::specular, r.n_dot_h);
-            r.intensity = dp.add(r.diffuse, r.specular, dp.formats().value);
-        } else {
-            r.intensity = r.diffuse;
-        }
-        return r;
+    table_illumination(const numeric_config& c, const phong_params& p, const op_counts& dot_path)
+        : illumination_algorithm(c, p), ambient_(dark_entry(tables_)) {
+        shade_path_ = dot_path;
+        shade_path_ += make_op_counts(0, 0, {{table_id::diffuse, 1}});
+        shade_path_with_h_ = shade_path_;
+        shade_path_with_h_ += dot_path;
+        shade_path_with_h_ += make_op_counts(0, 1, {{table_id::specular, 1}});
+        accumulate_path_ = make_op_counts(0, 2, {});
     }
 
 protected:
-    virtual double dot(datapath& dp, const polar_turns& a, const polar_turns& n) = 0;
+    double compute_accumulate(double sum, double intensity, op_counts* each) override {
+        return with_datapath(tables_, each, [&](auto dp) {
+            const fixed_format& v = dp.formats().value;
+            return value_of(dp.add(dp.exactly(sum), dp.sub(dp.exactly(intensity), dp.exactly(ambient_), v), v));
+        });
+    }
+    shade_result compute_shade(const polar& l, const polar* h, const polar& n, op_counts* each) override {
+        return with_datapath(tables_, each, [&](auto dp) {
+            const Unit& unit = static_cast<const Unit&>(*this);
+            const auto nt = read_angles(dp, n);
+            shade_result r;
+            const auto n_dot_l = unit.dot(dp, read_angles(dp, l), nt);
+            const auto diffuse = dp.read(table_id::diffuse, n_dot_l);
+            r.n_dot_l = value_of(n_dot_l);
+            r.diffuse = value_of(diffuse);
+            if (h) {
+                const auto n_dot_h = unit.dot(dp, read_angles(dp, *h), nt);
+                const auto specular = dp.read(table_id::specular, n_dot_h);
+                r.n_dot_h = value_of(n_dot_h);
+                r.specular = value_of(specular);
+                r.intensity = value_of(dp.add(diffuse, specular, dp.formats().value));
+            } else {
+                r.intensity = r.diffuse;
+            }
+            return r;
+        });
+    }
 
 private:
     // What the diffuse table gives a light that does not reach the surface: Ia ka as stored.
@@ -62,25 +79,25 @@ private:
 //   N'.A' = 1/2 [cos(a + b) + cos(a - b)] + 1/2 [cos(a - b) - cos(a + b)] cos(phi_A - phi_N')
 // Per dot product: 3 cosine reads, 1 multiply, 6 adds; with the final adder, 13 adds for the
 // unit (section 5.2's count; Table 1's 11 is not reproduced, see README).
-class paper_illumination final : public table_illumination {
+class paper_illumination final : public table_illumination<paper_illumination> {
 public:
     paper_illumination(const numeric_config& c, const phong_params& p, bool printed_sign)
-        : table_illumination(c, p), printed_sign_(printed_sign) {}
+        : table_illumination(c, p, make_op_counts(1, 6, {{table_id::cos, 3}})), printed_sign_(printed_sign) {}
     const char* name() const override { return "paper"; }
 
-protected:
-    double dot(datapath& dp, const polar_turns& a, const polar_turns& n) override {
+    template <class Dp, class V = typename Dp::value>
+    V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         const auto& f = dp.formats();
-        const double sum = dp.add(a.theta, n.theta, f.angle);
-        const double diff = dp.sub(a.theta, n.theta, f.angle);
-        const double dphi = dp.sub(a.phi, n.phi, f.angle);
-        const double cos_sum = dp.read(table_id::cos, sum);
-        const double cos_diff = dp.read(table_id::cos, diff);
-        const double cos_dphi = dp.read(table_id::cos, dphi);
-        const double even = dp.add(cos_sum, cos_diff, f.value);
-        const double odd = printed_sign_ ? dp.sub(cos_sum, cos_diff, f.value)   // as printed
-                                         : dp.sub(cos_diff, cos_sum, f.value);  // E8
-        return datapath::half(dp.add(even, dp.mul(odd, cos_dphi, f.value), f.value));
+        const V sum = dp.add(a.theta, n.theta, f.angle);
+        const V diff = dp.sub(a.theta, n.theta, f.angle);
+        const V dphi = dp.sub(a.phi, n.phi, f.angle);
+        const V cos_sum = dp.read(table_id::cos, sum);
+        const V cos_diff = dp.read(table_id::cos, diff);
+        const V cos_dphi = dp.read(table_id::cos, dphi);
+        const V even = dp.add(cos_sum, cos_diff, f.value);
+        const V odd = printed_sign_ ? dp.sub(cos_sum, cos_diff, f.value)   // as printed
+                                    : dp.sub(cos_diff, cos_sum, f.value);  // E8
+        return half(dp.add(even, dp.mul(odd, cos_dphi, f.value), f.value));
     }
 
 private:
@@ -90,17 +107,18 @@ private:
 // Kim, Lee, Park 2001, eqs. 3/4 with erratum E2 corrected (cos(phi_h - phi_n') for N'.H'):
 //   N'.A' = cos a cos b + sin a sin b cos(phi_A - phi_N')
 // Per dot product: 5 table reads, 3 multiplies, 2 adds.
-class kim_illumination final : public table_illumination {
+class kim_illumination final : public table_illumination<kim_illumination> {
 public:
-    using table_illumination::table_illumination;
+    kim_illumination(const numeric_config& c, const phong_params& p)
+        : table_illumination(c, p, make_op_counts(3, 2, {{table_id::cos, 3}, {table_id::sin, 2}})) {}
     const char* name() const override { return "kim"; }
 
-protected:
-    double dot(datapath& dp, const polar_turns& a, const polar_turns& n) override {
+    template <class Dp, class V = typename Dp::value>
+    V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         const auto& f = dp.formats();
-        const double dphi = dp.sub(a.phi, n.phi, f.angle);
-        const double cc = dp.mul(dp.read(table_id::cos, a.theta), dp.read(table_id::cos, n.theta), f.value);
-        const double ss = dp.mul(dp.read(table_id::sin, a.theta), dp.read(table_id::sin, n.theta), f.value);
+        const V dphi = dp.sub(a.phi, n.phi, f.angle);
+        const V cc = dp.mul(dp.read(table_id::cos, a.theta), dp.read(table_id::cos, n.theta), f.value);
+        const V ss = dp.mul(dp.read(table_id::sin, a.theta), dp.read(table_id::sin, n.theta), f.value);
         return dp.add(cc, dp.mul(ss, dp.read(table_id::cos, dphi), f.value), f.value);
     }
 };
@@ -108,20 +126,25 @@ protected:
 // Cartesian dot products, as in an SGI / Peercy pipeline: the vectors arrive as Cartesian
 // table-format words (the conversion from polar is outside the unit). 3 multiplies, 2 adds
 // per dot product.
-class cartesian_illumination final : public table_illumination {
+class cartesian_illumination final : public table_illumination<cartesian_illumination> {
 public:
-    using table_illumination::table_illumination;
+    cartesian_illumination(const numeric_config& c, const phong_params& p)
+        : table_illumination(c, p, make_op_counts(3, 2, {})) {}
     const char* name() const override { return "cartesian"; }
 
-protected:
-    double dot(datapath& dp, const polar_turns& a, const polar_turns& n) override {
+    template <class Dp, class V = typename Dp::value>
+    V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         const fixed_format& v = dp.formats().value;
         const fixed_format component = fixed_format::for_range(tables_.config().entry_bits, 1.0, true);
-        auto word = [&](const polar_turns& p) {
-            const glm::dvec3 c = to_cartesian({turns_to_radians(p.phi), turns_to_radians(p.theta)});
-            return glm::dvec3{dp.input(c.x, component), dp.input(c.y, component), dp.input(c.z, component)};
+        struct vec {
+            V x, y, z;
         };
-        const glm::dvec3 x = word(a), y = word(n);
+        auto word = [&](const polar_turns<V>& p) {
+            const glm::dvec3 c =
+                to_cartesian({turns_to_radians(value_of(p.phi)), turns_to_radians(value_of(p.theta))});
+            return vec{dp.input(c.x, component), dp.input(c.y, component), dp.input(c.z, component)};
+        };
+        const vec x = word(a), y = word(n);
         return dp.add(dp.add(dp.mul(x.x, y.x, v), dp.mul(x.y, y.y, v), v), dp.mul(x.z, y.z, v), v);
     }
 };
@@ -131,10 +154,12 @@ class reference_illumination final : public illumination_algorithm {
 public:
     using illumination_algorithm::illumination_algorithm;
     const char* name() const override { return "reference"; }
-    double accumulate_light(double sum, double intensity) override {
+
+protected:
+    double compute_accumulate(double sum, double intensity, op_counts*) override {
         return sum + (intensity - phong_.ambient_intensity * phong_.ka);
     }
-    shade_result shade(const polar& l, const polar* h, const polar& n) override {
+    shade_result compute_shade(const polar& l, const polar* h, const polar& n, op_counts*) override {
         const glm::dvec3 nv = to_cartesian(n);
         shade_result r;
         r.n_dot_l = glm::dot(to_cartesian(l), nv);

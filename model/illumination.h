@@ -35,12 +35,31 @@ public:
 
     virtual const char* name() const = 0;
     // l, h and n_perturbed in reference space. `h` null skips the specular path entirely
-    // (ks = 0: nothing is read or computed for it).
-    virtual shade_result shade(const polar& l, const polar* h, const polar& n_perturbed) = 0;
+    // (ks = 0: nothing is read or computed for it). Adds shade_path_counts(h) to counts().
+    shade_result shade(const polar& l, const polar* h, const polar& n_perturbed) {
+        const shade_result r = compute_shade(l, h, n_perturbed, nullptr);
+        record(h ? shade_path_with_h_ : shade_path_);
+        return r;
+    }
     // Several lights (all of intensity Ii): the intensity of light k > 0, from shade(), added
     // to the sum of the lights before it without its ambient term (the diffuse table folds
     // Ia ka into every light): sum + (intensity - Ia ka), two adders.
-    virtual double accumulate_light(double sum, double intensity) = 0;
+    double accumulate_light(double sum, double intensity) {
+        const double r = compute_accumulate(sum, intensity, nullptr);
+        record(accumulate_path_);
+        return r;
+    }
+    // The same results, counting each operation as it is performed into `each` (counts() is
+    // left alone): what the path tables are checked against (tests/core/test_counts.cpp).
+    shade_result shade_counting_each_op(const polar& l, const polar* h, const polar& n, op_counts& each) {
+        return compute_shade(l, h, n, &each);
+    }
+    double accumulate_light_counting_each_op(double sum, double intensity, op_counts& each) {
+        return compute_accumulate(sum, intensity, &each);
+    }
+    // The operations of one call (one path per call, the same for every input).
+    const op_counts& shade_path_counts(bool with_h) const { return with_h ? shade_path_with_h_ : shade_path_; }
+    const op_counts& accumulate_path_counts() const { return accumulate_path_; }
 
     const op_counts& counts() const { return counts_; }
     void reset_counts() {
@@ -51,9 +70,20 @@ public:
     const phong_params& phong() const { return phong_; }
 
 protected:
+    // The algorithm itself; `each` non-null counts every operation into it.
+    virtual shade_result compute_shade(const polar& l, const polar* h, const polar& n, op_counts* each) = 0;
+    virtual double compute_accumulate(double sum, double intensity, op_counts* each) = 0;
+
     table_set tables_;
     phong_params phong_;
+    op_counts shade_path_, shade_path_with_h_, accumulate_path_;  // set by the implementations
     op_counts counts_;
+
+private:
+    void record(const op_counts& c) {
+        counts_ += c;
+        record_table_accesses(tables_, c);
+    }
 };
 
 const std::vector<std::string>& illumination_algorithm_names();

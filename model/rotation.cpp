@@ -38,32 +38,44 @@ namespace {
 // products are datapath words.
 class cartesian_rotation final : public rotation_algorithm {
 public:
-    using rotation_algorithm::rotation_algorithm;
+    explicit cartesian_rotation(const numeric_config& config) : rotation_algorithm(config) {
+        path_counts_ = make_op_counts(12, 8, {}, 3, 1);
+    }
     const char* name() const override { return "cartesian"; }
-    polar rotate(const polar& a, const polar& n, const polar* tangent) override {
-        datapath dp(tables_, counts_);
+
+protected:
+    polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) override {
+        return with_datapath(tables_, each, [&](auto dp) { return run(dp, a, n, tangent); });
+    }
+
+private:
+    template <class Dp>
+    polar run(Dp& dp, const polar& a, const polar& n, const polar* tangent) const {
+        using value = typename Dp::value;
         const fixed_format& v = dp.formats().value;
         const fixed_format component =
             fixed_format::for_range(tables_.config().entry_bits, 1.0, true);
         const reference_frame fr = frame_of(n, tangent);
-        const glm::dvec3 av = to_cartesian(a);
-        auto word = [&](const glm::dvec3& x) {
-            return glm::dvec3{dp.input(x.x, component), dp.input(x.y, component),
-                              dp.input(x.z, component)};
+        struct vec {
+            value x, y, z;
         };
-        const glm::dvec3 rows[3] = {word(fr.t), word(fr.b), word(fr.n)};
-        const glm::dvec3 aw = word(av);
-        double r[3];
+        auto word = [&](const glm::dvec3& x) {
+            return vec{dp.input(x.x, component), dp.input(x.y, component), dp.input(x.z, component)};
+        };
+        const vec rows[3] = {word(fr.t), word(fr.b), word(fr.n)};
+        const vec aw = word(to_cartesian(a));
+        value r[3];
         for (int i = 0; i < 3; ++i) {
-            const double p0 = dp.mul(rows[i].x, aw.x, v);
-            const double p1 = dp.mul(rows[i].y, aw.y, v);
-            const double p2 = dp.mul(rows[i].z, aw.z, v);
+            const value p0 = dp.mul(rows[i].x, aw.x, v);
+            const value p1 = dp.mul(rows[i].y, aw.y, v);
+            const value p2 = dp.mul(rows[i].z, aw.z, v);
             r[i] = dp.add(dp.add(p0, p1, v), p2, v);
         }
-        const double ss = dp.add(dp.add(dp.mul(r[0], r[0], v), dp.mul(r[1], r[1], v), v),
-                                 dp.mul(r[2], r[2], v), v);
-        const double len = dp.sqrt(ss, v);
-        const glm::dvec3 unit{dp.div(r[0], len, v), dp.div(r[1], len, v), dp.div(r[2], len, v)};
+        const value ss = dp.add(dp.add(dp.mul(r[0], r[0], v), dp.mul(r[1], r[1], v), v),
+                                dp.mul(r[2], r[2], v), v);
+        const value len = dp.sqrt(ss, v);
+        const glm::dvec3 unit{value_of(dp.div(r[0], len, v)), value_of(dp.div(r[1], len, v)),
+                              value_of(dp.div(r[2], len, v))};
         return to_polar(unit);  // conversion for comparison, outside the unit
     }
 };
@@ -73,7 +85,9 @@ class reference_rotation final : public rotation_algorithm {
 public:
     using rotation_algorithm::rotation_algorithm;
     const char* name() const override { return "reference"; }
-    polar rotate(const polar& a, const polar& n, const polar* tangent) override {
+
+protected:
+    polar compute(const polar& a, const polar& n, const polar* tangent, op_counts*) override {
         const reference_frame fr = frame_of(n, tangent);
         const glm::dmat3 to_reference = glm::transpose(glm::dmat3(fr.t, fr.b, fr.n));
         return to_polar(to_reference * to_cartesian(a));

@@ -27,8 +27,20 @@ public:
 
     virtual const char* name() const = 0;
     // A rotated into the reference space of n. `tangent` may be null. Never NaN or Inf:
-    // phi in [0, 2 pi), theta in [0, pi].
-    virtual polar rotate(const polar& a, const polar& n, const polar* tangent = nullptr) = 0;
+    // phi in [0, 2 pi), theta in [0, pi]. Adds path_counts() to counts().
+    polar rotate(const polar& a, const polar& n, const polar* tangent = nullptr) {
+        const polar r = compute(a, n, tangent, nullptr);
+        counts_ += path_counts_;
+        record_table_accesses(tables_, path_counts_);
+        return r;
+    }
+    // The same result, counting each operation as it is performed into `each` (counts() is
+    // left alone): what the path table is checked against (tests/core/test_counts.cpp).
+    polar rotate_counting_each_op(const polar& a, const polar& n, const polar* tangent, op_counts& each) {
+        return compute(a, n, tangent, &each);
+    }
+    // The operations of one call: the algorithms have one path, the same for every input.
+    const op_counts& path_counts() const { return path_counts_; }
 
     // Operations performed by all calls so far.
     const op_counts& counts() const { return counts_; }
@@ -39,7 +51,11 @@ public:
     const table_set& tables() const { return tables_; }
 
 protected:
+    // The algorithm itself; `each` non-null counts every operation into it.
+    virtual polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) = 0;
+
     table_set tables_;
+    op_counts path_counts_;  // set by each implementation's constructor
     op_counts counts_;
 };
 

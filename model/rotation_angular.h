@@ -5,25 +5,40 @@
 
 namespace bumpsim {
 
-// atan2 from atan(|num / den|) and the signs; angles in turns, result in [0, 1).
-double quadrant_phi(double atan_magnitude, bool num_negative, bool den_negative);
+// atan2 from atan(|num / den|) and the signs; angles in turns, result in [0, 1). Wiring only:
+// a constant subtraction from half a turn and a conditional negation (E5: eq. 10's atan alone
+// loses the quadrant). For both number types (double, fixed_word).
+template <class V>
+V quadrant_phi(V atan_magnitude, bool num_negative, bool den_negative) {
+    const V half_plane = den_negative ? offset(negate_if(true, atan_magnitude), 0.5) : atan_magnitude;
+    return wrap_unsigned_turns(negate_if(num_negative, half_plane));
+}
 
 class paper_rotation final : public rotation_algorithm {
 public:
-    paper_rotation(const numeric_config& config, bool printed_e1_halves = false)
-        : rotation_algorithm(config), printed_e1_halves_(printed_e1_halves) {}
+    paper_rotation(const numeric_config& config, bool printed_e1_halves = false);
     const char* name() const override { return "paper"; }
-    polar rotate(const polar& a, const polar& n, const polar* tangent) override;
+
+protected:
+    polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) override;
 
 private:
+    template <class Dp>
+    polar run(Dp& dp, const polar& a, const polar& n) const;
     bool printed_e1_halves_;
 };
 
 class exact_angular_rotation final : public rotation_algorithm {
 public:
-    using rotation_algorithm::rotation_algorithm;
+    explicit exact_angular_rotation(const numeric_config& config);
     const char* name() const override { return "exact-angular"; }
-    polar rotate(const polar& a, const polar& n, const polar* tangent) override;
+
+protected:
+    polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) override;
+
+private:
+    template <class Dp>
+    polar run(Dp& dp, const polar& a, const polar& n) const;
 };
 
 }  // namespace bumpsim

@@ -22,6 +22,9 @@ index_map index_map::linear(int bits, double lo, double hi) {
     m.bits = bits;
     m.lo = lo;
     m.hi = hi;
+    int e = 0;
+    const double fr = std::frexp(hi - lo, &e);
+    m.range_log2 = fr == 0.5 ? e - 1 : 0;  // checked by lookup_table: hi - lo = 2^range_log2
     return m;
 }
 
@@ -69,6 +72,47 @@ uint32_t index_map::address_of(double x) const {
                 address = std::ldexp(static_cast<double>(k), mant_bits) + mant;  // carry ok
             }
             return static_cast<uint32_t>(std::min(address, static_cast<double>(n - 1)));
+        }
+    }
+    return 0;
+}
+
+namespace {
+
+// x * 2^-s rounded to nearest, ties up (an adder of half an LSB and an arithmetic shift).
+__int128 round_shift(__int128 x, int s) {
+    if (s > 0) return (x + (static_cast<__int128>(1) << (s - 1))) >> s;
+    return x << -s;
+}
+
+}  // namespace
+
+uint32_t index_map::address_of(fixed_word w) const {
+    const uint32_t n = size();
+    switch (type) {
+        case kind::periodic:  // the bits below one turn, rounded at the address's LSB
+            return static_cast<uint32_t>(static_cast<uint64_t>(round_shift(w.raw, w.frac - bits))) & (n - 1);
+        case kind::linear: {
+            const __int128 offset = w.raw - (static_cast<__int128>(static_cast<int64_t>(lo)) << w.frac);
+            const __int128 k = round_shift(offset * (n - 1), w.frac + range_log2);
+            return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
+        }
+        case kind::minifloat: {
+            const int mant_bits = bits - exp_bits;
+            const uint64_t m = static_cast<uint64_t>(w.raw < 0 ? -w.raw : w.raw);
+            if (m == 0) return 0;
+            const int lead = 63 - __builtin_clzll(m);  // leading-one detector
+            const int exponent = lead - w.frac;         // |x| in [2^exponent, 2^(exponent+1))
+            if (exponent >= emin + (1 << exp_bits) - 1) return n - 1;  // saturate
+            __int128 address;
+            if (exponent < emin) {  // subnormal: |x| / 2^emin in mant_bits bits
+                address = round_shift(m, w.frac + emin - mant_bits);
+            } else {
+                const int k = exponent - emin + 1;
+                const __int128 mant = round_shift(m - (uint64_t{1} << lead), lead - mant_bits);
+                address = (static_cast<__int128>(k) << mant_bits) + mant;  // carry ok
+            }
+            return static_cast<uint32_t>(address > n - 1 ? n - 1 : address);
         }
     }
     return 0;
@@ -123,10 +167,16 @@ lookup_table::lookup_table(std::string name, std::string function, std::function
       domain_(std::move(domain)) {
     if (index_.bits < 1 || index_.bits > 20)
         throw std::invalid_argument("lookup_table " + name_ + ": index bits out of range");
+    if (index_.type == index_map::kind::linear &&
+        (std::ldexp(1.0, index_.range_log2) != index_.hi - index_.lo || index_.lo != std::floor(index_.lo)))
+        throw std::invalid_argument("lookup_table " + name_ +
+                                    ": a linear index needs an integer lo and a power-of-two range");
+    codes_.resize(index_.size());
     entries_.resize(index_.size());
     for (uint32_t a = 0; a < index_.size(); ++a) {
         const double v = function_(index_.grid_value(a));
-        entries_[a] = quantize(v, entry_);  // saturates, maps NaN to 0: no NaN in a ROM
+        codes_[a] = std::isnan(v) ? 0 : to_word(v, entry_).raw;  // saturated; no NaN in a ROM
+        entries_[a] = value_of({codes_[a], entry_.frac});
     }
 }
 

@@ -25,6 +25,7 @@ struct index_map {
     double lo = 0.0, hi = 1.0;  // linear
     int exp_bits = 4;           // minifloat
     int emin = -8;              // minifloat: values below 2^emin are subnormal (linear)
+    int range_log2 = 0;         // linear: log2(hi - lo) when that is an integer (see linear())
 
     static index_map periodic(int bits);
     static index_map linear(int bits, double lo, double hi);
@@ -32,7 +33,13 @@ struct index_map {
     static index_map minifloat(int bits, double max_value);
 
     uint32_t size() const { return 1u << bits; }
+    // The address of a value (the specification: rounding in double, exact for every word).
     uint32_t address_of(double x) const;
+    // The address of a datapath word, with integer operations as the hardware forms it: a bit
+    // slice (periodic), a subtraction, a multiply by 2^bits - 1 and a shift (linear: its range
+    // hi - lo must be a power of two), a leading-one detector and a shift (minifloat). Equal
+    // to address_of(value_of(w)) for every word (tests/core/test_tables.cpp).
+    uint32_t address_of(fixed_word w) const;
     double grid_value(uint32_t address) const;  // the input value an entry stands for
     std::string describe() const;
 };
@@ -46,6 +53,11 @@ public:
                  index_map index, fixed_format entry, std::string domain,
                  std::function<double(double)> exact = nullptr);
 
+    // The ROM entry at the address of a datapath word, as a word of the entry format. Not
+    // counted: the algorithms record their reads per call (record_accesses).
+    fixed_word read_word(fixed_word x) const { return {codes_[index_.address_of(x)], entry_.frac}; }
+    void record_accesses(uint64_t n) const { accesses_ += n; }
+
     // Read in table mode: the entry at the address of x. Counts one access.
     double read(double x) const {
         ++accesses_;
@@ -57,13 +69,15 @@ public:
         return exact_(x);
     }
     double evaluate(double x) const { return function_(x); }  // not counted
+    double exact(double x) const { return exact_(x); }        // float mode's read, not counted
 
     const std::string& name() const { return name_; }
     const std::string& function() const { return function_text_; }
     const std::string& domain() const { return domain_; }
     const index_map& index() const { return index_; }
     const fixed_format& entry_format() const { return entry_; }
-    const std::vector<double>& entries() const { return entries_; }
+    const std::vector<double>& entries() const { return entries_; }  // the codes' values
+    const std::vector<int64_t>& codes() const { return codes_; }     // the ROM words
 
     uint64_t accesses() const { return accesses_; }
     void reset_accesses() { accesses_ = 0; }
@@ -76,6 +90,7 @@ private:
     index_map index_;
     fixed_format entry_;
     std::string domain_;
+    std::vector<int64_t> codes_;
     std::vector<double> entries_;
     mutable uint64_t accesses_ = 0;
 };

@@ -179,3 +179,51 @@ TEST_CASE("illumination op counts per shade (section 5.2, E6)", "[counts]") {
         }
     }
 }
+
+// Counting costs nothing per operation: each call adds its algorithm's path table. Here the
+// table is checked against the operations really performed (the count_each_op policy), call by
+// call, on every input, in both modes, and the results are checked to be the same either way.
+TEST_CASE("path tables equal the per-operation counts on every input", "[counts]") {
+    const auto inputs = count_inputs();
+    for (const numeric_config& c : {float_config(), table_config(6), table_config(10), table_config(14)}) {
+        CAPTURE(c.describe());
+        for (const std::string& name : rotation_algorithm_names()) {
+            CAPTURE(name);
+            auto r = make_rotation(name, c);
+            int wrong_counts = 0, wrong_results = 0;
+            for (const auto& in : inputs) {
+                op_counts each;
+                const polar counted = r->rotate_counting_each_op(in.a, in.n, nullptr, each);
+                const polar plain = r->rotate(in.a, in.n);
+                if (!(each == r->path_counts())) ++wrong_counts;
+                if (!(counted.phi == plain.phi && counted.theta == plain.theta)) ++wrong_results;
+            }
+            CHECK(wrong_counts == 0);
+            CHECK(wrong_results == 0);
+        }
+        const phong_params ph;
+        auto shade_inputs = random_shade_inputs(5000, 43);
+        const auto edges = adversarial_shade_inputs();
+        shade_inputs.insert(shade_inputs.end(), edges.begin(), edges.end());
+        for (const std::string& name : illumination_algorithm_names()) {
+            CAPTURE(name);
+            auto u = make_illumination(name, c, ph);
+            int wrong_counts = 0, wrong_results = 0;
+            for (const auto& in : shade_inputs)
+                for (bool with_h : {false, true}) {
+                    op_counts each;
+                    const polar* h = with_h ? &in.h : nullptr;
+                    const shade_result counted = u->shade_counting_each_op(in.l, h, in.n, each);
+                    const shade_result plain = u->shade(in.l, h, in.n);
+                    if (!(each == u->shade_path_counts(with_h))) ++wrong_counts;
+                    if (counted.intensity != plain.intensity || counted.n_dot_l != plain.n_dot_l) ++wrong_results;
+                    op_counts acc;
+                    const double sum = u->accumulate_light_counting_each_op(plain.intensity, plain.intensity, acc);
+                    if (!(acc == u->accumulate_path_counts())) ++wrong_counts;
+                    if (sum != u->accumulate_light(plain.intensity, plain.intensity)) ++wrong_results;
+                }
+            CHECK(wrong_counts == 0);
+            CHECK(wrong_results == 0);
+        }
+    }
+}

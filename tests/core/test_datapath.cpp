@@ -19,26 +19,30 @@ TEST_CASE("datapath formats of the paper's 32-bit datapath", "[datapath]") {
     CHECK(f.ratio == fixed_format{32, 16, true});
 }
 
-TEST_CASE("datapath: bit-accurate operations are quantised, float ones exact, all counted", "[datapath]") {
+TEST_CASE("datapath: bit-accurate operations are quantised, float ones exact, counted when asked", "[datapath]") {
     numeric_config c;
     const table_set tables(c);
     op_counts n;
-    datapath dp(tables, n);
-    REQUIRE_FALSE(dp.float_mode());
+    basic_datapath<fixed_arith, count_each_op> dp(tables, {&n});
     const fixed_format q{16, 8, true};
     const double third = 1.0 / 3.0;
-    CHECK(dp.input(third, q) == quantize(third, q));
-    CHECK(dp.add(third, third, q) == quantize(2 * third, q));
-    CHECK(dp.sub(third, 1.0, q) == quantize(third - 1.0, q));
-    CHECK(dp.mul(third, 3.0, q) == quantize(1.0, q));
-    CHECK(dp.mul(100.0, 100.0, q) == q.max_value());  // saturates
-    CHECK(dp.div(1.0, 3.0, q) == quantize(third, q));
-    CHECK(dp.div(1.0, 0.0, q) == q.max_value());       // a divider saturates on 0
-    CHECK(dp.div(-1.0, 0.0, q) == -q.max_value());
-    CHECK(dp.div(0.0, 0.0, q) == 0.0);
-    CHECK(dp.sqrt(2.0, q) == quantize(std::sqrt(2.0), q));
-    CHECK(dp.sqrt(-1.0, q) == 0.0);
-    CHECK(dp.read(table_id::sin, 0.1) == tables[table_id::sin].entries()[tables[table_id::sin].index().address_of(0.1)]);
+    const fixed_word t = dp.input(third, q);
+    CHECK(value_of(t) == quantize(third, q));
+    CHECK(value_of(dp.add(t, t, q)) == quantize(2 * value_of(t), q));
+    CHECK(value_of(dp.sub(t, dp.constant(1.0, q), q)) == quantize(value_of(t) - 1.0, q));
+    CHECK(value_of(dp.mul(t, dp.constant(3.0, q), q)) == quantize(3 * value_of(t), q));
+    CHECK(value_of(dp.mul(dp.constant(100.0, {16, 0, true}), dp.constant(100.0, {16, 0, true}), q)) ==
+          q.max_value());  // saturates
+    CHECK(value_of(dp.div(dp.constant(1.0, q), dp.constant(3.0, q), q)) == quantize(third, q));
+    CHECK(value_of(dp.div(dp.constant(1.0, q), dp.constant(0.0, q), q)) == q.max_value());  // a divider saturates on 0
+    CHECK(value_of(dp.div(dp.constant(-1.0, q), dp.constant(0.0, q), q)) == -q.max_value());
+    CHECK(value_of(dp.div(dp.constant(0.0, q), dp.constant(0.0, q), q)) == 0.0);
+    CHECK(value_of(dp.sqrt(dp.constant(2.0, q), q)) == quantize(std::sqrt(2.0), q));
+    CHECK(value_of(dp.sqrt(dp.constant(-1.0, q), q)) == 0.0);
+    const fixed_word x = dp.input(0.1, dp.formats().angle);
+    CHECK(value_of(dp.read(table_id::sin, x)) ==
+          tables[table_id::sin].entries()[tables[table_id::sin].index().address_of(value_of(x))]);
+    CHECK(value_of(dp.exactly(0.375)) == 0.375);
     CHECK(n.adds == 2u);
     CHECK(n.multiplies == 2u);
     CHECK(n.divides == 4u);
@@ -50,8 +54,7 @@ TEST_CASE("datapath: bit-accurate operations are quantised, float ones exact, al
     fc.float_mode = true;
     const table_set ft(fc);
     op_counts m;
-    datapath fdp(ft, m);
-    REQUIRE(fdp.float_mode());
+    basic_datapath<float_arith, count_each_op> fdp(ft, {&m});
     CHECK(fdp.input(third, q) == third);
     CHECK(fdp.add(third, third, q) == 2 * third);
     CHECK(fdp.mul(third, 3.0, q) == third * 3.0);
@@ -59,11 +62,34 @@ TEST_CASE("datapath: bit-accurate operations are quantised, float ones exact, al
     CHECK(fdp.div(1.0, 0.0, q) == q.max_value());  // no infinity in float mode either
     CHECK(fdp.read(table_id::sin, 0.1) == std::sin(two_pi * 0.1));
 
+    // the uncounted policy computes the same and counts nothing
+    basic_datapath<fixed_arith> quiet(tables);
+    CHECK(value_of(quiet.mul(t, t, q)) == value_of(dp.mul(t, t, q)));
+
     op_counts sum = n;
     sum += m;
     CHECK(sum.adds == n.adds + m.adds);
     CHECK(sum.table_accesses() == 2u);
     CHECK_FALSE(sum == n);
+}
+
+TEST_CASE("wiring on words equals wiring on their values", "[datapath]") {
+    for (int64_t raw : {-5000000000LL, -536870912LL, -1LL, 0LL, 1LL, 268435456LL, 536870911LL, 536870912LL, 4000000000LL}) {
+        const fixed_word w{raw, 29};
+        CAPTURE(raw);
+        CHECK(value_of(wrap_signed_turns(w)) == wrap_signed_turns(value_of(w)));
+        CHECK(value_of(wrap_unsigned_turns(w)) == wrap_unsigned_turns(value_of(w)));
+        CHECK(value_of(half(w)) == half(value_of(w)));
+        CHECK(value_of(negate_if(true, w)) == -value_of(w));
+        CHECK(value_of(magnitude(w)) == std::fabs(value_of(w)));
+        CHECK(value_of(offset(w, 0.5)) == value_of(w) + 0.5);
+        if (raw > 0) {
+            const auto words = normalise(w, fixed_word{raw / 3, 29});
+            const auto values = normalise(value_of(w), value_of(fixed_word{raw / 3, 29}));
+            CHECK(value_of(words.m) == values.m);
+            CHECK(value_of(words.shifted) == values.shifted);
+        }
+    }
 }
 
 TEST_CASE("turn wrapping", "[datapath]") {

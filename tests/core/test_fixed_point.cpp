@@ -1,9 +1,11 @@
 // Fixed-point formats: rounding, saturation, range selection, raw codes.
+#include "model/errors.h"
 #include "model/fixed_point.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -50,20 +52,85 @@ TEST_CASE("quantize rounds to nearest, ties up", "[fixed_point]") {
     CHECK(log.count == 0);
 }
 
-TEST_CASE("quantize saturates and never returns NaN", "[fixed_point]") {
+TEST_CASE("quantize saturates; a NaN entering the datapath is a model bug", "[fixed_point]") {
     const fixed_format s{16, 14, true};
     CHECK(quantize(10.0, s) == s.max_value());
     CHECK(quantize(-10.0, s) == s.min_value());
     CHECK(quantize(std::numeric_limits<double>::infinity(), s) == s.max_value());
     CHECK(quantize(-std::numeric_limits<double>::infinity(), s) == s.min_value());
-    CHECK(quantize(std::numeric_limits<double>::quiet_NaN(), s) == 0.0);
+    CHECK_THROWS_AS(quantize(std::numeric_limits<double>::quiet_NaN(), s), model_bug);
+    CHECK_THROWS_AS(to_word(std::numeric_limits<double>::quiet_NaN(), s), model_bug);
     const fixed_format u{16, 16, false};
     CHECK(quantize(-0.25, u) == 0.0);
     CHECK(quantize(1.0, u) == u.max_value());
-    // a 32-bit word: sums of 32-bit operands are exact before rounding (long double)
+    // a 32-bit word: sums of 32-bit operands are exact before rounding (integer words)
     const fixed_format w{32, 29, true};
-    const long double sum = static_cast<long double>(0.125) + std::ldexp(1.0, -29);
-    CHECK(quantize(sum, w) == 0.125 + std::ldexp(1.0, -29));
+    const fixed_word sum = word_add(to_word(0.125, w), {1, 29}, w);
+    CHECK(value_of(sum) == 0.125 + std::ldexp(1.0, -29));
+}
+
+namespace {
+
+// The reference of the word arithmetic, computed independently of round_to's shifts: the exact
+// rational result rounded as floor(x + 1/2) by an integer floor division.
+int64_t floor_div(__int128 n, __int128 d) {
+    __int128 q = n / d;
+    if ((n % d != 0) && ((n < 0) != (d < 0))) --q;
+    return static_cast<int64_t>(q);
+}
+
+}  // namespace
+
+TEST_CASE("word arithmetic: exact before one rounding, ties up, saturated", "[fixed_point]") {
+    const fixed_format v{32, 28, true}, r{32, 16, true}, small{16, 8, true};
+    testing::sample_generator g(5);
+    int wrong = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const fixed_word a{static_cast<int64_t>(g.uniform(-2147483648.0, 2147483647.0)), 28};
+        const fixed_word b{static_cast<int64_t>(g.uniform(-2147483648.0, 2147483647.0)), 30};
+        // a + b at 28 fraction bits: (4 a + b) / 4, rounded
+        const int64_t want_sum = std::clamp<int64_t>(floor_div(2 * (4 * static_cast<__int128>(a.raw) + b.raw) + 4, 8),
+                                                     v.min_raw(), v.max_raw());
+        if (word_add(a, b, v).raw != want_sum) ++wrong;
+        // a * b at 16 fraction bits: a b / 2^42, rounded
+        const __int128 p = static_cast<__int128>(a.raw) * b.raw;
+        const int64_t want_product = std::clamp<int64_t>(floor_div(2 * p + (static_cast<__int128>(1) << 42),
+                                                                   static_cast<__int128>(1) << 43),
+                                                         r.min_raw(), r.max_raw());
+        if (word_mul(a, b, r).raw != want_product) ++wrong;
+        // a / b at 16 fraction bits: a 2^18 / b, rounded
+        if (b.raw != 0) {
+            const __int128 n = (static_cast<__int128>(a.raw) << 18) * (b.raw < 0 ? -1 : 1);
+            const __int128 d = b.raw < 0 ? -static_cast<__int128>(b.raw) : b.raw;
+            const int64_t want = std::clamp<int64_t>(floor_div(2 * n + d, 2 * d), r.min_raw(), r.max_raw());
+            if (word_div(a, b, r).raw != want) ++wrong;
+        }
+        // sqrt |a| at 28 fraction bits: the nearest integer s to sqrt(|a| 2^28)
+        const fixed_word m{a.raw < 0 ? -a.raw : a.raw, 28};
+        const int64_t s = word_sqrt(m, v).raw;
+        const __int128 x4 = static_cast<__int128>(m.raw) << 30;  // 4 |a| 2^28
+        if (m.raw > 0 && !((2 * s - 1) * static_cast<__int128>(2 * s - 1) <= x4 && x4 < (2 * s + 1) * static_cast<__int128>(2 * s + 1)))
+            ++wrong;
+    }
+    CHECK(wrong == 0);
+    // ties go up, on both signs
+    CHECK(word_mul({1, 0}, {1, 1}, {16, 0, true}).raw == 1);    // 0.5 -> 1
+    CHECK(word_mul({-1, 0}, {1, 1}, {16, 0, true}).raw == 0);   // -0.5 -> 0
+    CHECK(word_div({3, 0}, {2, 0}, {16, 0, true}).raw == 2);    // 1.5 -> 2
+    CHECK(word_div({-3, 0}, {2, 0}, {16, 0, true}).raw == -1);  // -1.5 -> -1
+    // saturation, and the divider's zero divisor
+    CHECK(word_mul({1000, 0}, {1000, 0}, small).raw == small.max_raw());
+    CHECK(word_mul({-1000, 0}, {1000, 0}, small).raw == small.min_raw());
+    CHECK(word_add({1, 0}, {0, 0}, {16, 30, true}).raw == 32767);  // left shift saturates
+    CHECK(word_div({5, 3}, {0, 3}, small).raw == small.max_raw());
+    CHECK(word_div({-5, 3}, {0, 3}, small).raw == -small.max_raw());
+    CHECK(word_div({0, 3}, {0, 3}, small).raw == 0);
+    CHECK(word_sqrt({-4, 0}, small).raw == 0);
+    CHECK(word_sqrt({4, 0}, small).raw == 2 << 8);
+    // exact_word and to_word
+    CHECK(value_of(exact_word(0.1)) == 0.1);
+    CHECK(value_of(exact_word(-3.0 * 1024)) == -3.0 * 1024);
+    CHECK(value_of(to_word(1.0 / 3.0, small)) == std::floor(256.0 / 3.0 + 0.5) / 256.0);
 }
 
 TEST_CASE("fixed_format::for_range picks the narrowest integer part", "[fixed_point]") {
