@@ -9,3 +9,4 @@ add_subdirectory(scene)  # meshes, maps, model and image files, image comparison
 add_subdirectory(sweep)   # bumpsim sweep / sweep-merge, with a fake worker
 add_subdirectory(compare)  # presets, bumpsim compare and run --preset end to end
 add_subdirectory(golden)   # every built-in scene against tests/golden/<scene>.png
+add_subdirectory(regression)  # output hashes of frames and unit commands (docs/numeric_core.md)

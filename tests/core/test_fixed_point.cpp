@@ -52,7 +52,7 @@ TEST_CASE("quantize rounds to nearest, ties up", "[fixed_point]") {
     CHECK(log.count == 0);
 }
 
-TEST_CASE("quantize saturates; a NaN entering the datapath is a model bug", "[fixed_point]") {
+TEST_CASE("quantize saturates, and a NaN entering the datapath is a model bug", "[fixed_point]") {
     const fixed_format s{16, 14, true};
     CHECK(quantize(10.0, s) == s.max_value());
     CHECK(quantize(-10.0, s) == s.min_value());

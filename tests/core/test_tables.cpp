@@ -285,3 +285,41 @@ TEST_CASE("light tables can have their own width, configs are validated", "[tabl
     f.float_mode = true;
     CHECK(f.describe() == "float");
 }
+
+// Bit-accurate reads address the ROM from the word's bits (integer operations); the double
+// address_of is the specification. Both must agree on every word: random words of the binary
+// points the datapath produces (and a few far outside the tables' domains), every table.
+TEST_CASE("index maps: the integer address of a word equals the address of its value", "[tables]") {
+    testing::sample_generator g(17);
+    for (int bits : {4, 6, 8, 10, 12, 14, 16}) {
+        const table_set t(table_config(bits, 16), test_phong);
+        for (table_id id : testing::all_table_ids()) {
+            const index_map& m = t[id].index();
+            CAPTURE(m.describe());
+            int wrong = 0;
+            for (int frac : {7, 14, 16, 17, 18, 28, 29, 30, 40}) {
+                for (int i = 0; i < 4000; ++i) {
+                    // words of up to 32 bits (the datapath's), magnitudes from far below one
+                    // address LSB to far above the domain
+                    const int width = static_cast<int>(g.uniform(0.0, 31.99));
+                    const fixed_word w{static_cast<int64_t>(std::ldexp(g.uniform(-1.0, 1.0), width)), frac};
+                    if (m.address_of(w) != m.address_of(value_of(w))) ++wrong;
+                }
+                for (int64_t raw : {int64_t{0}, int64_t{1}, int64_t{-1}, int64_t{1} << 20, -(int64_t{1} << 20)}) {
+                    const fixed_word w{raw, frac};
+                    if (m.address_of(w) != m.address_of(value_of(w))) ++wrong;
+                }
+            }
+            // every grid point and the midpoints between grid points (the ties), as words, where
+            // the grid is dyadic (periodic, minifloat)
+            for (uint32_t a = 0; m.type != index_map::kind::linear && a + 1 < m.size(); ++a) {
+                const double mid = 0.5 * (m.grid_value(a) + m.grid_value(a + 1));
+                for (double x : {m.grid_value(a), mid, -mid}) {
+                    const fixed_word w = exact_word(x);
+                    if (w.frac >= 0 && w.frac <= 60 && m.address_of(w) != m.address_of(x)) ++wrong;
+                }
+            }
+            CHECK(wrong == 0);
+        }
+    }
+}
