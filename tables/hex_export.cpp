@@ -56,16 +56,14 @@ void write_readmemh(std::ostream& out, const lookup_table& table) {
     const index_map& idx = table.index();
     const int digits = (f.bits + 3) / 4;
     for (const auto& line : readmemh_header(table)) out << line << "\n";
-    const auto& entries = table.entries();
-    if (entries.size() != idx.size())
+    const auto& codes = table.codes();  // the ROM words as stored
+    if (codes.size() != idx.size())
         throw std::logic_error("write_readmemh: " + table.name() + " has a wrong entry count");
-    const int64_t lo = to_raw(f.min_value(), f), hi = to_raw(f.max_value(), f);
     char buf[24];
-    for (double e : entries) {
-        const int64_t raw = to_raw(e, f);
-        if (raw < lo || raw > hi || quantize(e, f) != e)
-            throw std::logic_error("write_readmemh: " + table.name() + " entry " + g17(e) +
-                                   " is not a value of " + f.describe());
+    for (int64_t raw : codes) {
+        if (raw < f.min_raw() || raw > f.max_raw())
+            throw std::logic_error("write_readmemh: " + table.name() + " code " + std::to_string(raw) +
+                                   " is not a code of " + f.describe());
         std::snprintf(buf, sizeof buf, "%0*" PRIx64 "\n", digits, to_bits(raw, f));
         out << buf;
     }
