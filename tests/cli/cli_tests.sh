@@ -379,9 +379,10 @@ image_module_on_demand)
   [ "$(head -c 4 out/frame.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "out/frame.png is not a PNG"
   ;;
 progress_terminal_only)
-  # A frame of a few seconds: progress on a terminal (script gives the command a pty), none
-  # when stderr is a file; the same frame either way.
-  big="--set frame.width=1024 --set frame.height=1024"
+  # A frame of a few seconds (about 4 s on a quiet 2-core machine; progress shows after 1 s):
+  # progress on a terminal (script gives the command a pty), none when stderr is a file; the same
+  # frame either way.
+  big="--preset exact-angular --set bvf.sampling=bilinear --set frame.width=2048 --set frame.height=2048"
   "$bumpsim" run $big --out file > /dev/null 2> stderr.txt || fail "run failed"
   grep -q 'of the blocks' stderr.txt && fail "progress printed to a file: $(cat stderr.txt)"
   script -qec "$bumpsim run $big --out tty" typescript.txt < /dev/null > /dev/null || fail "run in script failed"
