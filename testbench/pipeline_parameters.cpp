@@ -12,6 +12,7 @@ namespace bumpsim {
 namespace {
 
 constexpr int64_t max_cycles = 1000000;
+const char* const hop_names[] = {"raster_bvf", "bvf_vru", "vru_iu"};
 
 void declare_unit(parameters& p, const std::string& unit, const std::string& what,
                   const unit_timing& d, const std::string& item) {
@@ -30,6 +31,9 @@ void declare_memory(parameters& p, const std::string& name, const std::string& w
                   "latency of the " + what + ": cycles from a request's last byte to its data", 0, max_cycles);
     p.declare_int("memory." + name + ".bytes_per_cycle", d.bytes_per_cycle, "bytes/cycle",
                   "bandwidth of the " + what, 1, 1024);
+    p.declare_int("memory." + name + ".max_outstanding", d.max_outstanding, "requests",
+                  "requests in flight at most at the " + what + "; a request beyond waits in its queue "
+                  "(K requests over latency L: K / (L + transfer) per cycle); 0 = unbounded", 0, 1 << 20);
 }
 
 unit_timing unit_from(const parameters& p, const std::string& unit) {
@@ -40,7 +44,8 @@ unit_timing unit_from(const parameters& p, const std::string& unit) {
 
 memory_config memory_from(const parameters& p, const std::string& name) {
     return {static_cast<cycle_count>(p.get_int("memory." + name + ".latency")),
-            static_cast<uint32_t>(p.get_int("memory." + name + ".bytes_per_cycle"))};
+            static_cast<uint32_t>(p.get_int("memory." + name + ".bytes_per_cycle")),
+            static_cast<uint32_t>(p.get_int("memory." + name + ".max_outstanding"))};
 }
 
 bool power_of_two(int64_t v) { return v > 0 && (v & (v - 1)) == 0; }
@@ -52,7 +57,15 @@ void declare_pipeline_parameters(parameters& p) {
     const scene_settings s;
     p.declare_real("clock.mhz", d.clock_mhz, "MHz", "clock frequency of every unit and memory", 1.0, 100000.0);
     p.declare_int("hop.latency", static_cast<int64_t>(d.hop_latency), "cycles",
-                  "latency of each fragment-batch socket hop (rasterizer->BVF->VRU->IU)", 0, max_cycles);
+                  "latency of each fragment-batch socket hop (rasterizer->BVF->VRU->IU), unless hop.<from>_<to>.latency is set", 0, max_cycles);
+    for (const char* h : hop_names) {
+        p.declare_int(std::string("hop.") + h + ".latency", -1, "cycles",
+                      std::string("latency of the ") + h + " hop; -1 = hop.latency", -1, max_cycles);
+        p.declare_int(std::string("hop.") + h + ".depth", 0, "fragments",
+                      std::string("depth of the FIFO at the end of the ") + h +
+                      " hop (the next unit's input); a full FIFO stalls the unit before it; "
+                      "below a batch's size it holds one batch; 0 = unbounded", 0, 1 << 20);
+    }
     p.declare_int("sim.quantum", static_cast<int64_t>(d.quantum_cycles), "cycles",
                   "temporal-decoupling quantum of the rasterizer (tlm_quantumkeeper): affects host speed only, not results",
                   1, 1000000000);
@@ -129,6 +142,11 @@ pipeline_config pipeline_config_from(const parameters& p) {
     pipeline_config c;
     c.clock_mhz = p.get_real("clock.mhz");
     c.hop_latency = static_cast<cycle_count>(p.get_int("hop.latency"));
+    pipeline_config::hop* hops[] = {&c.raster_bvf, &c.bvf_vru, &c.vru_iu};
+    for (int i = 0; i < 3; ++i) {
+        hops[i]->latency = p.get_int(std::string("hop.") + hop_names[i] + ".latency");
+        hops[i]->depth = static_cast<uint32_t>(p.get_int(std::string("hop.") + hop_names[i] + ".depth"));
+    }
     c.quantum_cycles = static_cast<cycle_count>(p.get_int("sim.quantum"));
 
     raster_options& r = c.frame.raster;

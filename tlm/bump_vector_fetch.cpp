@@ -11,12 +11,11 @@ bump_vector_fetch::bump_vector_fetch(sc_core::sc_module_name name, const clock_d
                                      const texture_options& texture, const cache_config& cache,
                                      std::vector<scene_object> objects,
                                      std::vector<mapped_texture> bump_maps,
-                                     std::vector<mapped_texture> color_maps)
-    : pipeline_unit(name, clock, timing),
+                                     std::vector<mapped_texture> color_maps, uint32_t input_depth)
+    : pipeline_unit(name, clock, timing, input_depth, hop_latency),
       out("out"),
       mem("mem"),
       tex_mem("tex_mem"),
-      hop_latency_(hop_latency),
       sampling_(texture.sampling),
       twist_correction_(texture.twist_correction),
       objects_(std::move(objects)),
@@ -79,7 +78,7 @@ cycle_count bump_vector_fetch::process(fragment_batch& batch, const stage_slot& 
 
 cycle_count bump_vector_fetch::deliver(tlm::tlm_generic_payload& payload, fragment_batch&,
                                        cycle_count leave) {
-    return send_batch(out, clock_, payload, leave + hop_latency_);
+    return send(out, payload, leave);
 }
 
 void bump_vector_fetch::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {

@@ -24,14 +24,14 @@ struct mapped_texture {
 
 class bump_vector_fetch : public pipeline_unit {
 public:
-    tlm_utils::simple_initiator_socket<bump_vector_fetch> out;      // to the VRU
+    batch_out_socket<bump_vector_fetch> out;                        // to the VRU
     tlm_utils::simple_initiator_socket<bump_vector_fetch> mem;      // bump vector memory
     tlm_utils::simple_initiator_socket<bump_vector_fetch> tex_mem;  // color texture memory
 
     bump_vector_fetch(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
                       cycle_count hop_latency, const texture_options& texture, const cache_config& cache,
                       std::vector<scene_object> objects, std::vector<mapped_texture> bump_maps,
-                      std::vector<mapped_texture> color_maps);
+                      std::vector<mapped_texture> color_maps, uint32_t input_depth = 0);
 
     const texel_stream& bump_stream() const { return bump_; }
     const texel_stream& color_stream() const { return color_; }
@@ -48,7 +48,6 @@ private:
     cycle_count read_taps(texel_stream& stream, const mapped_texture& map, const sample_taps& taps,
                           cycle_count at);
 
-    cycle_count hop_latency_;
     sampling_mode sampling_;
     bool twist_correction_;
     std::vector<scene_object> objects_;

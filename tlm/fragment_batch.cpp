@@ -35,6 +35,7 @@ tlm::tlm_generic_payload& batch_pool::acquire() {
     slot* s = free_.back();
     free_.pop_back();
     s->batch.fragments.clear();
+    s->batch.completed = 0;
     s->payload.set_command(tlm::TLM_WRITE_COMMAND);
     s->payload.set_address(0);
     s->payload.set_data_ptr(nullptr);

@@ -1,12 +1,22 @@
 // Fragment batches on the pipeline's sockets: a tlm_generic_payload (command write, no data
 // bytes) carrying a batch_extension that points to the batch. Payloads and their batches come
 // from a pool with a memory manager (STYLE.md 8): none is allocated per batch.
+//
+// The batch sockets have their own protocol types (batch_protocol_types), so that binding a
+// batch socket to a memory's (base protocol) socket does not compile. The delay a unit returns
+// from b_transport follows the base protocol's meaning for a blocking call: the time the target
+// accepted the batch (it entered the unit's input FIFO); when the batch's last pixel is written
+// travels in the batch (`completed`).
 #pragma once
 
 #include "model/fragment.h"
 #include "model/raster.h"
 
 #include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <cstdint>
 
 #include <memory>
 #include <vector>
@@ -17,7 +27,19 @@ struct fragment_batch {
     int block = 0;        // the rasterizer's block index
     raster_block region;  // its pixels
     std::vector<fragment> fragments;
+    uint64_t completed = 0;  // cycle its last pixel write completed (set by the IU)
 };
+
+// The fragment-batch protocol: the generic payload and phases, but a type of its own.
+struct batch_protocol_types {
+    using tlm_payload_type = tlm::tlm_generic_payload;
+    using tlm_phase_type = tlm::tlm_phase;
+};
+using batch_initiator_socket = tlm::tlm_initiator_socket<32, batch_protocol_types>;
+template <typename Module>
+using batch_out_socket = tlm_utils::simple_initiator_socket<Module, 32, batch_protocol_types>;
+template <typename Module>
+using batch_in_socket = tlm_utils::simple_target_socket<Module, 32, batch_protocol_types>;
 
 class batch_extension : public tlm::tlm_extension<batch_extension> {
 public:

@@ -9,8 +9,8 @@ namespace bumpsim {
 
 illumination_unit::illumination_unit(sc_core::sc_module_name name, const clock_domain& clock,
                                      const unit_timing& timing, const scene_data& scene,
-                                     const shading_options& shading)
-    : pipeline_unit(name, clock, timing),
+                                     const shading_options& shading, uint32_t input_depth)
+    : pipeline_unit(name, clock, timing, input_depth, 0),
       mem("mem"),
       illumination_(scene, shading),
       frame_width_(scene.width) {}
@@ -41,7 +41,8 @@ cycle_count illumination_unit::deliver(tlm::tlm_generic_payload&, fragment_batch
         i = j;
     }
     last_write_ = std::max(last_write_, done);
-    return done;
+    batch.completed = done;
+    return leave;  // the last unit: nothing downstream to take the batch
 }
 
 void illumination_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {

@@ -22,7 +22,7 @@ public:
     tlm_utils::simple_initiator_socket<illumination_unit> mem;  // framebuffer
 
     illumination_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
-                      const scene_data& scene, const shading_options& shading);
+                      const scene_data& scene, const shading_options& shading, uint32_t input_depth = 0);
 
     const illumination_bank& algorithms() const { return illumination_; }
     // The cycle the last pixel write completed.

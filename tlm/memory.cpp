@@ -10,7 +10,7 @@ memory::memory(sc_core::sc_module_name name, const clock_domain& clock, const me
     : sc_module(name),
       in("in"),
       clock_(clock),
-      channel_(config.latency, config.bytes_per_cycle),
+      channel_(config.latency, config.bytes_per_cycle, config.max_outstanding),
       data_(size, fill) {
     in.register_b_transport(this, &memory::b_transport);
 }
@@ -57,6 +57,28 @@ void memory::register_stats(stat_group& g, const std::function<cycle_count()>& f
         const cycle_count c = frame_cycles();
         return c ? channel_.busy_cycles() / c : 0.0;
     }, "fraction", "busy_cycles / frame.cycles: the share of the port's bandwidth used");
+    g.add("max_outstanding", "requests", "requests in flight at most (memory.<m>.max_outstanding; 0 = unbounded)",
+          [this] { return stat_value::of(channel_.max_outstanding()); });
+    stat_group& f = g.group("in_flight");
+    f.add_real("mean", [this, frame_cycles] {
+        const cycle_count c = frame_cycles();
+        return c ? static_cast<double>(channel_.residency_cycles()) / c : 0.0;
+    }, "requests", "time-averaged requests in flight, transfer start to data complete (residency / frame.cycles)");
+    f.add("max", "requests", "most requests in flight seen by a request as its transfer started, itself included",
+          [this] { return stat_value::of(channel_.max_in_flight()); });
+    stat_group& h = f.group("histogram");
+    for (size_t k = 0; k < memory_channel::histogram_buckets; ++k) {
+        const std::string name = k + 1 == memory_channel::histogram_buckets ? std::to_string(k) + "_or_more" : std::to_string(k);
+        h.add(name, "requests", "requests that found " + name + " others in flight as they started",
+              [this, k] { return stat_value::of(channel_.in_flight_histogram()[k]); });
+    }
+    g.add_real("achieved_bytes_per_cycle", [this, frame_cycles] {
+        const cycle_count c = frame_cycles();
+        return c ? static_cast<double>(bytes_read_ + bytes_written_) / c : 0.0;
+    }, "bytes/cycle", "bytes read and written / frame.cycles");
+    g.add_real("mean_queueing_delay", [this] {
+        return channel_.requests() ? static_cast<double>(channel_.queueing_cycles()) / channel_.requests() : 0.0;
+    }, "cycles", "mean cycles a request waited before its transfer started (bandwidth or outstanding limit)");
 }
 
 cycle_count memory_port::read(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,

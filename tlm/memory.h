@@ -20,6 +20,7 @@ namespace bumpsim {
 struct memory_config {
     cycle_count latency = 10;
     uint32_t bytes_per_cycle = 8;
+    uint32_t max_outstanding = 0;  // requests in flight at most (0 = unbounded)
 };
 
 class memory : public sc_core::sc_module {

@@ -51,12 +51,12 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
                   static_cast<byte_count>(scene.width) * scene.height * 4),
       depth_buffer("depth_buffer", clock_, config.depth_buffer,
                    static_cast<byte_count>(scene.width) * scene.height * depth_word_bytes, 0xff),
-      raster("raster", clock_, config.raster, config.hop_latency, scene, config.frame.raster, std::move(source)),
-      bvf("bvf", clock_, config.bvf, config.hop_latency, config.frame.texture, config.cache,
-          scene.objects, images_.bump_maps, images_.color_maps),
-      vru("vru", clock_, config.vru, config.hop_latency, config.frame.shading.rotation,
-          config.frame.shading.numeric),
-      iu("iu", clock_, config.iu, scene, config.frame.shading),
+      raster("raster", clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster, std::move(source)),
+      bvf("bvf", clock_, config.bvf, config.latency_of(config.bvf_vru), config.frame.texture, config.cache,
+          scene.objects, images_.bump_maps, images_.color_maps, config.raster_bvf.depth),
+      vru("vru", clock_, config.vru, config.latency_of(config.vru_iu), config.frame.shading.rotation,
+          config.frame.shading.numeric, config.bvf_vru.depth),
+      iu("iu", clock_, config.iu, scene, config.frame.shading, config.vru_iu.depth),
       width_(scene.width),
       height_(scene.height) {
     bvf_memory.contents() = std::move(images_.bvf);

@@ -12,7 +12,15 @@ namespace bumpsim {
 
 struct pipeline_config {
     double clock_mhz = 200.0;
-    cycle_count hop_latency = 1;       // cycles per fragment-batch socket hop
+    cycle_count hop_latency = 1;       // cycles per fragment-batch socket hop (every hop's default)
+    // The three hops, each with its latency and the depth of the FIFO at its end (the next
+    // unit's input), in fragments; 0 = unbounded.
+    struct hop {
+        int64_t latency = -1;  // cycles; -1 = hop_latency
+        uint32_t depth = 0;
+    };
+    hop raster_bvf, bvf_vru, vru_iu;
+    cycle_count latency_of(const hop& h) const { return h.latency < 0 ? hop_latency : static_cast<cycle_count>(h.latency); }
     cycle_count quantum_cycles = 10000;
 
     frame_options frame;  // rasterizer, texture formats and sampling, algorithms and numerics

@@ -5,26 +5,51 @@
 namespace bumpsim {
 
 pipeline_unit::pipeline_unit(sc_core::sc_module_name name, const clock_domain& clock,
-                             const unit_timing& timing)
-    : sc_module(name), in("in"), clock_(clock), stage_(timing) {
+                             const unit_timing& timing, uint32_t input_depth, cycle_count output_hop_latency)
+    : sc_module(name),
+      in("in"),
+      clock_(clock),
+      stage_(timing),
+      stalls_(timing.lanes),
+      fifo_(input_depth),
+      output_hop_latency_(output_hop_latency) {
     in.register_b_transport(this, &pipeline_unit::b_transport);
 }
 
 void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay) {
     fragment_batch& batch = batch_of(payload);
     const cycle_count arrival = clock_.at(delay);
+    const uint64_t n = batch.fragments.size();
+    const cycle_count accepted = fifo_.accept(arrival, n);
     const uint64_t items = work_items(batch);
-    const stage_slot slot = stage_.occupy(arrival, items);
+    const stage_slot slot = stage_.occupy(accepted, items);
+    for (uint64_t j = 0; j < n; ++j)  // fragment j enters the stage with item j x items / n
+        fifo_.started(stage_.issue(slot, n ? j * items / n : 0));
     const cycle_count ready = process(batch, slot);
     const cycle_count leave = std::max(slot.finish, ready) + stage_.timing().latency;
+    stalls_.batch(slot.start_ticks, slot.end_ticks, ready);
     ++batches_;
-    fragments_ += batch.fragments.size();
+    fragments_ += n;
     if (tap_)  // trace tap (docs/traces.md)
-        tap_->on_batch({tap_id_, batch.block, static_cast<uint32_t>(batch.fragments.size()), items, arrival,
+        tap_->on_batch({tap_id_, batch.block, static_cast<uint32_t>(n), items, arrival,
                         slot.start_ticks / stage_.timing().lanes, stage_.next_free(), slot.finish, ready, leave});
-    const cycle_count done = deliver(payload, batch, leave);
-    delay = clock_.delay_until(done);
+    offered_ = leave;
+    const cycle_count taken = deliver(payload, batch, leave);
+    if (taken > offered_) {  // back-pressure: the next unit's FIFO was full
+        const cycle_count hold = taken - output_hop_latency_;
+        const cycle_count pipe = leave - slot.finish;  // what follows the stage: latency and memory wait
+        stage_.hold_until(hold > pipe ? hold - pipe : 0);
+        stalls_.hold(hold > pipe ? hold - pipe : 0);
+    }
+    delay = clock_.delay_until(accepted);
     payload.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+cycle_count pipeline_unit::send(batch_initiator_socket& out, tlm::tlm_generic_payload& payload, cycle_count leave) {
+    cycle_count offered = 0;
+    const cycle_count taken = send_batch(out, clock_, payload, leave + output_hop_latency_, &offered);
+    offered_ = offered;
+    return taken;
 }
 
 void pipeline_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles,
@@ -39,11 +64,42 @@ void pipeline_unit::register_stats(stat_group& g, const std::function<cycle_coun
     g.add_counter("fragments", &fragments_, "fragments", "fragments processed");
     g.add("items", item_unit, "work items the stage was occupied for (" + item_unit + ")",
           [this] { return stat_value::of(stage_.items()); });
+    register_stall_stats(g.group("stalls"), stalls_, frame_cycles);
+    register_fifo_stats(g.group("input_fifo"), fifo_, frame_cycles);
 }
 
-cycle_count send_batch(tlm::tlm_initiator_socket<>& out, const clock_domain& clock,
-                       tlm::tlm_generic_payload& payload, cycle_count at) {
+void register_stall_stats(stat_group& g, const stall_account& s, const std::function<cycle_count()>& frame_cycles) {
+    g.add_real("busy", [&s, frame_cycles] { return s.at(frame_cycles()).busy; }, "cycles",
+               "cycles taking items (= busy_cycles)");
+    g.add_real("blocked", [&s, frame_cycles] { return s.at(frame_cycles()).blocked; }, "cycles",
+               "idle cycles with its output not taken (the next unit's input FIFO full)");
+    g.add_real("waiting_for_memory", [&s, frame_cycles] { return s.at(frame_cycles()).memory; }, "cycles",
+               "idle cycles while memory data of a batch it holds were outstanding");
+    g.add_real("starved", [&s, frame_cycles] { return s.at(frame_cycles()).starved; }, "cycles",
+               "idle cycles with nothing to do (input empty); busy + blocked + waiting_for_memory + starved = frame.cycles");
+}
+
+void register_fifo_stats(stat_group& g, const batch_fifo& f, const std::function<cycle_count()>& frame_cycles) {
+    g.add("depth", "fragments", "input FIFO depth (hop.<from>_<to>.depth; 0 = unbounded)",
+          [&f] { return stat_value::of(f.depth()); });
+    g.add_real("mean_occupancy", [&f, frame_cycles] {
+        const cycle_count c = frame_cycles();
+        return c ? static_cast<double>(f.residency_cycles()) / c : 0.0;
+    }, "fragments", "time-averaged fragments waiting in the FIFO (residency / frame.cycles)");
+    g.add("max_occupancy", "fragments", "most fragments in the FIFO seen by an arriving batch, its own included",
+          [&f] { return stat_value::of(f.max_occupancy()); });
+    stat_group& h = g.group("occupancy_histogram");
+    for (size_t k = 0; k < batch_fifo::histogram_buckets; ++k) {
+        const std::string name = k + 1 == batch_fifo::histogram_buckets ? std::to_string(k) + "_or_more" : std::to_string(k);
+        h.add(name, "batches", "batches that found " + name + " fragments in the FIFO, their own included",
+              [&f, k] { return stat_value::of(f.histogram()[k]); });
+    }
+}
+
+cycle_count send_batch(batch_initiator_socket& out, const clock_domain& clock,
+                       tlm::tlm_generic_payload& payload, cycle_count at, cycle_count* offered) {
     sc_core::sc_time delay = clock.delay_until(at);
+    if (offered) *offered = clock.at(delay);
     payload.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
     out->b_transport(payload, delay);
     if (payload.is_response_error())

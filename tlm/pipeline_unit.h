@@ -6,10 +6,17 @@
 //   start  = max(a, next free)            occupancy = items x interval / lanes
 //   ready  = when the last memory data needed are in (0 = none)
 //   leave  = max(start + occupancy, ready) + latency
-// The delay returned through `in` is the time until the batch is complete downstream (at the
-// framebuffer); the caller does not wait for it.
+// Back-pressure (docs/pipeline.md, "Timing model"): the batch first enters the unit's input
+// FIFO (tlm/fifo.h, depth `hop.<from>_<to>.depth` fragments, 0 = unbounded): start is then
+// max(accepted, next free). When the next unit accepts the batch later than it was offered
+// (leave + hop latency), the unit is blocked: it takes no new work before
+// accepted - hop latency - (leave - finish), so that its next batch could leave as the FIFO
+// frees (its pipeline and outstanding memory reads hold the batch meanwhile).
+// The delay returned through `in` is the time the batch was accepted (the base protocol's
+// meaning); the cycle the batch is complete at the framebuffer travels in the batch.
 #pragma once
 
+#include "tlm/fifo.h"
 #include "tlm/fragment_batch.h"
 #include "tlm/statistics.h"
 #include "tlm/timing.h"
@@ -17,7 +24,6 @@
 
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 #include <functional>
 #include <string>
@@ -26,12 +32,13 @@ namespace bumpsim {
 
 class pipeline_unit : public sc_core::sc_module {
 public:
-    tlm_utils::simple_target_socket<pipeline_unit> in;
+    batch_in_socket<pipeline_unit> in;
 
     const pipeline_stage& stage() const { return stage_; }
     uint64_t batches() const { return batches_; }
     uint64_t fragments() const { return fragments_; }
-    // busy_cycles, utilization, batches, fragments, items (under the unit's group)
+    const batch_fifo& input_fifo() const { return fifo_; }
+    // busy_cycles, utilization, batches, fragments, items, stall breakdown, input FIFO (under the unit's group)
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles,
                         const std::string& item_unit) const;
     // Report every batch to `tap` (nullptr: none) as unit `id`; before sc_start() (docs/traces.md).
@@ -41,27 +48,43 @@ public:
     }
 
 protected:
-    pipeline_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing);
+    // `input_depth`: the input FIFO's depth in fragments (0 = unbounded); `output_hop_latency`:
+    // cycles of the hop to the next unit (send()).
+    pipeline_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
+                  uint32_t input_depth, cycle_count output_hop_latency);
 
     virtual uint64_t work_items(const fragment_batch& batch) const = 0;
     // The unit's arithmetic on the batch; returns when memory data it needed are in (0: none).
     virtual cycle_count process(fragment_batch& batch, const stage_slot& slot) = 0;
-    // Hand the batch on at cycle `leave`; returns the cycle it is complete downstream.
+    // Hand the batch on at cycle `leave`; returns the cycle the next unit accepted it (`leave`
+    // for the last unit, which sets batch.completed).
     virtual cycle_count deliver(tlm::tlm_generic_payload& payload, fragment_batch& batch,
                                 cycle_count leave) = 0;
+    // Send the batch down `out` after the output hop; returns when the next unit accepted it.
+    cycle_count send(batch_initiator_socket& out, tlm::tlm_generic_payload& payload, cycle_count leave);
 
     const clock_domain& clock_;
     pipeline_stage stage_;
+    stall_account stalls_;
 
 private:
     void b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
+    batch_fifo fifo_;
+    cycle_count output_hop_latency_;
+    cycle_count offered_ = 0;  // set by send(): when the batch reached the next unit's input
     uint64_t batches_ = 0, fragments_ = 0;
+    uint64_t blocked_cycles_ = 0, memory_wait_cycles_ = 0;
     trace_tap* tap_ = nullptr;
     trace_unit tap_id_ = trace_unit::bvf;
 };
 
-// Send a batch through an initiator socket at cycle `at`; returns the cycle it completes.
-cycle_count send_batch(tlm::tlm_initiator_socket<>& out, const clock_domain& clock,
-                       tlm::tlm_generic_payload& payload, cycle_count at);
+// The stall breakdown (tlm/timing.h stall_account) and an input FIFO's occupancy, as statistics.
+void register_stall_stats(stat_group& g, const stall_account& s, const std::function<cycle_count()>& frame_cycles);
+void register_fifo_stats(stat_group& g, const batch_fifo& f, const std::function<cycle_count()>& frame_cycles);
+
+// Send a batch through a batch socket at cycle `at`; returns the cycle the target accepted it.
+// `offered` (optional) receives the cycle it reached the target (`at`, or now if later).
+cycle_count send_batch(batch_initiator_socket& out, const clock_domain& clock,
+                       tlm::tlm_generic_payload& payload, cycle_count at, cycle_count* offered = nullptr);
 
 }  // namespace bumpsim

@@ -18,6 +18,7 @@ rasterizer::rasterizer(sc_core::sc_module_name name, const clock_domain& clock, 
       frame_width_(scene.width),
       source_(source ? std::move(source) : std::make_unique<raster_core_source>(scene, options)),
       stage_(timing),
+      stalls_(timing.lanes),
       pool_(static_cast<size_t>(options.block_width) * options.block_height) {
     block_depth_.resize(static_cast<size_t>(options.block_width) * options.block_height);
     SC_THREAD(run);
@@ -52,12 +53,21 @@ void rasterizer::run() {
         if (r.depth_updates) frame_end_ = std::max(frame_end_, transfer_depth(blk, true, slot.finish));
 
         const cycle_count leave = std::max(slot.finish, depth_ready) + stage_.timing().latency;
+        stalls_.batch(slot.start_ticks, slot.end_ticks, depth_ready);
         if (tap_)  // trace tap (docs/traces.md)
             tap_->on_batch({trace_unit::rasterizer, b, static_cast<uint32_t>(batch.fragments.size()),
                             r.depth_tests, t, slot.start_ticks / stage_.timing().lanes, stage_.next_free(),
                             slot.finish, depth_ready, leave});
         if (!batch.fragments.empty()) {
-            frame_end_ = std::max(frame_end_, send_batch(out, clock_, payload, leave + hop_latency_));
+            cycle_count offered = 0;
+            const cycle_count taken = send_batch(out, clock_, payload, leave + hop_latency_, &offered);
+            if (taken > offered) {  // back-pressure: the BVF's input FIFO was full (tlm/pipeline_unit.h)
+                const cycle_count hold = taken - hop_latency_;
+                const cycle_count pipe = leave - slot.finish;  // latency and the depth read's wait
+                stage_.hold_until(hold > pipe ? hold - pipe : 0);
+                stalls_.hold(hold > pipe ? hold - pipe : 0);
+            }
+            frame_end_ = std::max(frame_end_, batch.completed);
             ++batches_;
         }
         payload.release();
@@ -83,6 +93,7 @@ void rasterizer::register_stats(stat_group& g, const std::function<cycle_count()
     g.add("items", "depth tests", "depth tests the stage was occupied for",
           [this] { return stat_value::of(stage_.items()); });
     g.add_counter("quantum_syncs", &syncs_, "syncs", "temporal-decoupling synchronisations (wait() calls)");
+    register_stall_stats(g.group("stalls"), stalls_, frame_cycles);
 }
 
 }  // namespace bumpsim

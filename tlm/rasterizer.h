@@ -33,7 +33,7 @@ constexpr uint32_t depth_word_bytes = 4;
 
 class rasterizer : public sc_core::sc_module {
 public:
-    tlm_utils::simple_initiator_socket<rasterizer> out;    // fragment batches, to the BVF
+    batch_out_socket<rasterizer> out;                      // fragment batches, to the BVF
     tlm_utils::simple_initiator_socket<rasterizer> depth;  // depth buffer memory
 
     SC_HAS_PROCESS(rasterizer);
@@ -64,6 +64,7 @@ private:
     int frame_width_;
     std::unique_ptr<fragment_source> source_;
     pipeline_stage stage_;
+    stall_account stalls_;
     batch_pool pool_;
     memory_port depth_port_;
     std::vector<uint32_t> block_depth_;

@@ -6,7 +6,9 @@
 #include <systemc>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace bumpsim {
 
@@ -56,6 +58,7 @@ private:
 // When a batch occupies a stage. Times in whole cycles; `start_ticks` keeps the fraction.
 struct stage_slot {
     uint64_t start_ticks = 0;  // 1 tick = 1 / lanes cycle
+    uint64_t end_ticks = 0;    // the last item has entered
     cycle_count finish = 0;    // the cycle the last item has entered (before the latency)
 };
 
@@ -71,6 +74,7 @@ public:
         stage_slot s;
         s.start_ticks = std::max(arrival * timing_.lanes, next_free_ticks_);
         next_free_ticks_ = s.start_ticks + items * timing_.interval;
+        s.end_ticks = next_free_ticks_;
         busy_ticks_ += items * timing_.interval;
         items_ += items;
         s.finish = ceil_cycles(next_free_ticks_);
@@ -82,6 +86,8 @@ public:
     }
     // The cycle the stage can take new work (rounded down: the fraction is kept inside).
     cycle_count next_free() const { return next_free_ticks_ / timing_.lanes; }
+    // Back-pressure: the stage takes no new work before cycle c (its output is not yet taken).
+    void hold_until(cycle_count c) { next_free_ticks_ = std::max(next_free_ticks_, c * timing_.lanes); }
 
     const unit_timing& timing() const { return timing_; }
     double busy_cycles() const { return static_cast<double>(busy_ticks_) / timing_.lanes; }
@@ -95,30 +101,122 @@ private:
     uint64_t items_ = 0;
 };
 
+// Where a stage's time went, as a partition of [0, frame end) in ticks of 1 / lanes cycle:
+// busy (taking items), blocked (its output not taken: back-pressure), waiting for memory (idle
+// while data of a batch it holds are outstanding), starved (idle with nothing to do: input
+// empty). An idle gap is blocked first, up to the hold; then waiting for memory, up to the
+// data of the batches before it; the rest is starved.
+struct stall_breakdown {
+    double busy = 0, blocked = 0, memory = 0, starved = 0;  // cycles
+};
+
+class stall_account {
+public:
+    explicit stall_account(uint32_t lanes) : lanes_(lanes) {}
+
+    // The stage may not start new work before cycle c (back-pressure).
+    void hold(cycle_count c) { hold_ticks_ = std::max(hold_ticks_, c * lanes_); }
+    // A batch occupied the stage over ticks [start, end); its memory data were in at cycle `ready`.
+    void batch(uint64_t start_ticks, uint64_t end_ticks, cycle_count ready) {
+        split(start_ticks, totals_);
+        totals_[0] += end_ticks - start_ticks;
+        end_ticks_ = end_ticks;
+        ready_ticks_ = std::max(ready_ticks_, ready * lanes_);
+    }
+    // The breakdown of a frame that ended at cycle `frame_end`.
+    stall_breakdown at(cycle_count frame_end) const {
+        uint64_t t[4] = {totals_[0], totals_[1], totals_[2], totals_[3]};
+        split(std::max(frame_end * lanes_, end_ticks_), t);
+        const double l = lanes_;
+        return {t[0] / l, t[1] / l, t[2] / l, t[3] / l};
+    }
+
+private:
+    // Add the idle gap from the last batch's end to `to` to t[1..3].
+    void split(uint64_t to, uint64_t* t) const {
+        const uint64_t gap = to > end_ticks_ ? to - end_ticks_ : 0;
+        const uint64_t blocked = std::min(gap, hold_ticks_ > end_ticks_ ? hold_ticks_ - end_ticks_ : 0);
+        const uint64_t from = end_ticks_ + blocked;
+        const uint64_t memory = std::min(gap - blocked, ready_ticks_ > from ? ready_ticks_ - from : 0);
+        t[1] += blocked;
+        t[2] += memory;
+        t[3] += gap - blocked - memory;
+    }
+    uint32_t lanes_;
+    uint64_t hold_ticks_ = 0, end_ticks_ = 0, ready_ticks_ = 0;
+    uint64_t totals_[4] = {};  // busy, blocked, memory, starved
+};
+
 // A memory port: requests are served in arrival order at `bytes_per_cycle`, and each one's
 // data are there `latency` cycles after its last byte was transferred (a pipelined memory:
 // latency overlaps, bandwidth does not). Time kept in ticks of 1 / bytes_per_cycle cycle.
+// With `max_outstanding` K > 0 at most K requests are in flight: request i starts its transfer
+// no earlier than request i - K completed (K requests over a latency L sustain K / (L + transfer)
+// requests per cycle). 0 = unbounded. Requests that cannot start wait in the port's queue.
 class memory_channel {
 public:
-    memory_channel(cycle_count latency, uint32_t bytes_per_cycle)
-        : latency_(latency), bytes_per_cycle_(bytes_per_cycle) {}
+    memory_channel(cycle_count latency, uint32_t bytes_per_cycle, uint32_t max_outstanding = 0)
+        : latency_(latency), bytes_per_cycle_(bytes_per_cycle), max_outstanding_(max_outstanding) {
+        if (max_outstanding_) completions_.assign(max_outstanding_, 0);
+    }
 
     // The cycle the data of a request of `bytes` arriving at `arrival` are complete.
     cycle_count access(cycle_count arrival, byte_count bytes) {
-        const uint64_t start = std::max(arrival * bytes_per_cycle_, next_free_ticks_);
+        uint64_t start = std::max(arrival * bytes_per_cycle_, next_free_ticks_);
+        if (max_outstanding_) start = std::max(start, completions_[requests_ % max_outstanding_] * bytes_per_cycle_);
         next_free_ticks_ = start + bytes;
         busy_ticks_ += bytes;
-        return (next_free_ticks_ + bytes_per_cycle_ - 1) / bytes_per_cycle_ + latency_;
+        const cycle_count complete = (next_free_ticks_ + bytes_per_cycle_ - 1) / bytes_per_cycle_ + latency_;
+        if (max_outstanding_) completions_[requests_ % max_outstanding_] = complete;
+        account(arrival, start / bytes_per_cycle_, complete);
+        ++requests_;
+        return complete;
     }
     double busy_cycles() const { return static_cast<double>(busy_ticks_) / bytes_per_cycle_; }
     cycle_count latency() const { return latency_; }
     uint32_t bytes_per_cycle() const { return bytes_per_cycle_; }
+    uint32_t max_outstanding() const { return max_outstanding_; }
+
+    uint64_t requests() const { return requests_; }
+    // Sum over requests of (completion - transfer start): mean in flight = this / frame cycles (Little).
+    uint64_t residency_cycles() const { return residency_; }
+    // Sum over requests of (transfer start - arrival): the cycles requests waited in the queue
+    // for bandwidth or for a free outstanding slot.
+    uint64_t queueing_cycles() const { return queueing_; }
+    // The most requests in flight (transfer started, data not yet complete) seen by a request as
+    // its transfer starts, itself included (at most max_outstanding when bounded).
+    uint64_t max_in_flight() const { return max_in_flight_; }
+    // in_flight_histogram()[k]: requests that found k others in flight as they started (last bucket: k or more).
+    static constexpr size_t histogram_buckets = 17;
+    const uint64_t* in_flight_histogram() const { return histogram_; }
 
 private:
+    // Starts and completions never decrease (served in order, one latency): a FIFO of the
+    // requests still in flight gives their number as each one starts.
+    void account(cycle_count arrival, cycle_count start, cycle_count complete) {
+        while (in_flight_head_ < in_flight_.size() && in_flight_[in_flight_head_] <= start) ++in_flight_head_;
+        if (in_flight_head_ > 4096 && in_flight_head_ * 2 > in_flight_.size()) {
+            in_flight_.erase(in_flight_.begin(), in_flight_.begin() + static_cast<std::ptrdiff_t>(in_flight_head_));
+            in_flight_head_ = 0;
+        }
+        const uint64_t others = in_flight_.size() - in_flight_head_;
+        in_flight_.push_back(complete);
+        max_in_flight_ = std::max(max_in_flight_, others + 1);
+        ++histogram_[std::min<uint64_t>(others, histogram_buckets - 1)];
+        residency_ += complete - start;
+        queueing_ += start > arrival ? start - arrival : 0;
+    }
+
     cycle_count latency_;
     uint32_t bytes_per_cycle_;
+    uint32_t max_outstanding_;
     uint64_t next_free_ticks_ = 0;
     uint64_t busy_ticks_ = 0;
+    std::vector<cycle_count> completions_;  // ring: completion of the last K requests
+    uint64_t requests_ = 0, residency_ = 0, queueing_ = 0, max_in_flight_ = 0;
+    std::vector<cycle_count> in_flight_;
+    size_t in_flight_head_ = 0;
+    uint64_t histogram_[histogram_buckets] = {};
 };
 
 }  // namespace bumpsim

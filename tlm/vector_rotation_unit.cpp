@@ -6,10 +6,10 @@ namespace bumpsim {
 
 vector_rotation_unit::vector_rotation_unit(sc_core::sc_module_name name, const clock_domain& clock,
                                            const unit_timing& timing, cycle_count hop_latency,
-                                           const std::string& algorithm, const numeric_config& numeric)
-    : pipeline_unit(name, clock, timing),
+                                           const std::string& algorithm, const numeric_config& numeric,
+                                           uint32_t input_depth)
+    : pipeline_unit(name, clock, timing, input_depth, hop_latency),
       out("out"),
-      hop_latency_(hop_latency),
       rotation_(make_rotation(algorithm, numeric)) {}
 
 uint64_t vector_rotation_unit::work_items(const fragment_batch& batch) const {
@@ -29,7 +29,7 @@ cycle_count vector_rotation_unit::process(fragment_batch& batch, const stage_slo
 
 cycle_count vector_rotation_unit::deliver(tlm::tlm_generic_payload& payload, fragment_batch&,
                                           cycle_count leave) {
-    return send_batch(out, clock_, payload, leave + hop_latency_);
+    return send(out, payload, leave);
 }
 
 void vector_rotation_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {

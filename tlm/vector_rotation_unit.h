@@ -16,11 +16,11 @@ namespace bumpsim {
 
 class vector_rotation_unit : public pipeline_unit {
 public:
-    tlm_utils::simple_initiator_socket<vector_rotation_unit> out;  // to the IU
+    batch_out_socket<vector_rotation_unit> out;  // to the IU
 
     vector_rotation_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
                          cycle_count hop_latency, const std::string& algorithm,
-                         const numeric_config& numeric);
+                         const numeric_config& numeric, uint32_t input_depth = 0);
 
     const rotation_algorithm& algorithm() const { return *rotation_; }
     uint64_t light_rotations() const { return light_rotations_; }
@@ -32,7 +32,6 @@ private:
     cycle_count process(fragment_batch& batch, const stage_slot& slot) override;
     cycle_count deliver(tlm::tlm_generic_payload& payload, fragment_batch& batch, cycle_count leave) override;
 
-    cycle_count hop_latency_;
     std::unique_ptr<rotation_algorithm> rotation_;
     uint64_t light_rotations_ = 0, half_rotations_ = 0;
 };

@@ -16,13 +16,16 @@
 
 namespace bumpsim::test {
 
-struct harness : sc_core::sc_module {
-    tlm_utils::simple_initiator_socket<harness> out;
-    std::function<void(harness&)> body;
+// `Types`: the protocol of its socket (tlm_base_protocol_types to a memory,
+// batch_protocol_types to a unit).
+template <typename Types>
+struct basic_harness : sc_core::sc_module {
+    tlm_utils::simple_initiator_socket<basic_harness, 32, Types> out;
+    std::function<void(basic_harness&)> body;
     bool ran = false;
 
-    SC_HAS_PROCESS(harness);
-    explicit harness(sc_core::sc_module_name name) : sc_module(name), out("out") { SC_THREAD(run); }
+    SC_HAS_PROCESS(basic_harness);
+    explicit basic_harness(sc_core::sc_module_name name) : sc_module(name), out("out") { SC_THREAD(run); }
     void run() {
         if (body) body(*this);
         ran = true;
@@ -33,9 +36,11 @@ struct harness : sc_core::sc_module {
         return delay;
     }
 };
+using harness = basic_harness<tlm::tlm_base_protocol_types>;    // drives a memory
+using batch_harness = basic_harness<batch_protocol_types>;     // drives a unit
 
 struct batch_sink : sc_core::sc_module {
-    tlm_utils::simple_target_socket<batch_sink> in;
+    batch_in_socket<batch_sink> in;
     std::vector<sc_core::sc_time> arrivals;  // the delay each batch arrived with
     std::vector<fragment> fragments;         // everything that arrived, in order
 

@@ -97,7 +97,7 @@ namespace {
 // One VRU between a harness and a sink (several of them can share one simulation).
 struct vru_rig {
     bool specular_;
-    test::harness h;
+    test::batch_harness h;
     test::batch_sink sink;
     vector_rotation_unit vru;
     sc_time returned;
@@ -107,7 +107,7 @@ struct vru_rig {
           vru(name, clock200, timing, 2, "paper", numeric_config{}) {
         h.out.bind(vru.in);
         vru.out.bind(sink.in);
-        h.body = [this](test::harness& self) {
+        h.body = [this](test::batch_harness& self) {
             batch_pool pool;
             tlm::tlm_generic_payload& p = pool.acquire();
             fill_batch(batch_of(p), 10, specular_);
@@ -130,7 +130,7 @@ TEST_CASE("vru: delay = items x interval / lanes + latency + hop: counts rotatio
         const cycle_count items = specular ? 20 : 10;
         const cycle_count leave = 100 + items * 3 / 2 + 12;
         CHECK(cycles_of(r->sink.arrivals.at(0)) == leave + 2);  // + the hop
-        CHECK(cycles_of(r->returned) == leave + 2);             // the sink adds nothing
+        CHECK(cycles_of(r->returned) == 100);  // accepted on arrival (unbounded input FIFO)
         CHECK(r->vru.light_rotations() == 10);
         CHECK(r->vru.half_rotations() == (specular ? 10u : 0u));
         CHECK(r->vru.stage().busy_cycles() == Approx(items * 3 / 2.0));
@@ -147,7 +147,7 @@ TEST_CASE("vru: delay = items x interval / lanes + latency + hop: counts rotatio
 }
 
 TEST_CASE("iu: delay = fragments x interval / lanes + latency + the framebuffer write", "[module][iu]") {
-    test::harness h("h");
+    test::batch_harness h("h");
     memory fb("fb", clock200, {10, 8}, 64 * 64 * 4);
     const unit_timing timing{8, 2, 1};
     scene_data scene;
@@ -158,16 +158,19 @@ TEST_CASE("iu: delay = fragments x interval / lanes + latency + the framebuffer 
     h.out.bind(iu.in);
     iu.mem.bind(fb.in);
     sc_time returned;
-    h.body = [&](test::harness& self) {
+    cycle_count completed = 0;
+    h.body = [&](test::batch_harness& self) {
         batch_pool pool;
         tlm::tlm_generic_payload& p = pool.acquire();
         fill_batch(batch_of(p), 6);  // one run of 6 pixels on row 3
         returned = self.send(p, clock200.duration(50));
+        completed = batch_of(p).completed;
         p.release();
     };
     sc_core::sc_start();
     // 6 fragments x 2 cycles + latency 8, then 24 bytes at 8 bytes/cycle (3) + latency 10
-    CHECK(cycles_of(returned) == 50 + 12 + 8 + 3 + 10);
+    CHECK(completed == 50 + 12 + 8 + 3 + 10);
+    CHECK(cycles_of(returned) == 50);  // the delay returned: when the IU accepted the batch
     CHECK(fb.bytes_written() == 6 * 4);
     CHECK(fb.writes() == 1);
     CHECK(iu.fragments() == 6);
@@ -186,7 +189,7 @@ namespace {
 
 // One BVF with its two memories between a harness and a sink.
 struct bvf_rig {
-    test::harness h;
+    test::batch_harness h;
     test::batch_sink sink;
     encoded_texture map;
     memory mem, tex;
@@ -215,7 +218,7 @@ struct bvf_rig {
         bvf.out.bind(sink.in);
         bvf.mem.bind(mem.in);
         bvf.tex_mem.bind(tex.in);
-        h.body = [this](test::harness& self) {
+        h.body = [this](test::batch_harness& self) {
             batch_pool pool;
             tlm::tlm_generic_payload& p = pool.acquire();
             fill_batch(batch_of(p), 1);
@@ -247,9 +250,13 @@ TEST_CASE("bvf: texel reads through the memory socket: no reads for an object wi
         // taps x 2 bytes at 4 bytes/cycle + the memory's latency 20; then the unit's latency 2
         // and the hop 1
         const cycle_count data = 100 + (taps * 2 + 3) / 4 + 20;
-        CHECK(cycles_of(r->returned_bumped) == std::max<cycle_count>(101, data) + 2 + 1);
+        REQUIRE(r->sink.arrivals.size() == 2);
+        CHECK(cycles_of(r->sink.arrivals[0]) == std::max<cycle_count>(101, data) + 2 + 1);
         // object 1 has no bump map: no item, no read; the unit's latency and the hop only
-        CHECK(cycles_of(r->returned_plain) == 1000 + 2 + 1);
+        CHECK(cycles_of(r->sink.arrivals[1]) == 1000 + 2 + 1);
+        // the delays returned: when the BVF accepted each batch (unbounded input FIFO: on arrival)
+        CHECK(cycles_of(r->returned_bumped) == 100);
+        CHECK(cycles_of(r->returned_plain) == 1000);
         CHECK(r->bvf.stage().items() == 1);
         REQUIRE(r->sink.fragments.size() == 5);
         const polar expect = sample_normal(r->map, 0.5 / 16, 0.3, mode);

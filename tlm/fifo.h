@@ -1,0 +1,75 @@
+// The input FIFO of a unit, in fragments, as the LT timing model sees it: no queue of objects,
+// only the cycles at which fragments entered and left it. A batch offered at cycle `offered`
+// is accepted (its last fragment is in the FIFO) once the fragment `depth` places ahead of
+// that one has left the FIFO for the unit's stage (docs/pipeline.md, "Timing model"):
+//
+//   accept(k) = max(offered(k), start(last fragment of k - depth))
+//
+// Batches move whole (store and forward), so a FIFO holds at least one batch: a depth below
+// the batch's size acts as the batch's size. Depth 0 = unbounded: accept = offered.
+#pragma once
+
+#include "tlm/timing.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace bumpsim {
+
+class batch_fifo {
+public:
+    explicit batch_fifo(uint32_t depth) : depth_(depth) {
+        if (depth_) starts_.assign(depth_, 0);
+    }
+
+    // The cycle a batch of `fragments` offered at `offered` is all in the FIFO.
+    cycle_count accept(cycle_count offered, uint64_t fragments) {
+        cycle_count accepted = offered;
+        if (depth_ && fragments_ > 0) {
+            // The fragment that must have left: index (fragments_ + fragments - 1 - depth), at
+            // most the last one already recorded when the batch is larger than the FIFO.
+            const uint64_t back = fragments >= depth_ ? 0 : depth_ - fragments;  // places behind the last recorded
+            if (back < fragments_) accepted = std::max(accepted, starts_[(fragments_ - 1 - back) % depth_]);
+        }
+        // occupancy seen by this batch: fragments accepted earlier and not yet started, plus its own
+        while (pending_head_ < pending_.size() && pending_[pending_head_] <= accepted) ++pending_head_;
+        if (pending_head_ > 4096 && pending_head_ * 2 > pending_.size()) {
+            pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(pending_head_));
+            pending_head_ = 0;
+        }
+        const uint64_t occupancy = pending_.size() - pending_head_ + fragments;
+        max_occupancy_ = std::max(max_occupancy_, occupancy);
+        ++histogram_[std::min<uint64_t>(occupancy, histogram_buckets - 1)];
+        accepted_at_ = accepted;
+        return accepted;
+    }
+    // The next fragment of the batch just accepted leaves the FIFO (enters the stage) at cycle c;
+    // called once per fragment, in order.
+    void started(cycle_count c) {
+        if (depth_) starts_[fragments_ % depth_] = c;
+        pending_.push_back(c);
+        residency_ += c > accepted_at_ ? c - accepted_at_ : 0;
+        ++fragments_;
+    }
+
+    uint32_t depth() const { return depth_; }
+    // Sum over fragments of the cycles spent in the FIFO: mean occupancy = this / frame cycles.
+    uint64_t residency_cycles() const { return residency_; }
+    uint64_t max_occupancy() const { return max_occupancy_; }
+    // histogram()[k]: batches that found k fragments in the FIFO, their own included (last bucket: k or more).
+    static constexpr size_t histogram_buckets = 17;
+    const uint64_t* histogram() const { return histogram_; }
+
+private:
+    uint32_t depth_;
+    std::vector<cycle_count> starts_;  // ring: stage entry of the last `depth` fragments
+    uint64_t fragments_ = 0;
+    cycle_count accepted_at_ = 0;
+    std::vector<cycle_count> pending_;  // stage entries, in order (they never decrease)
+    size_t pending_head_ = 0;
+    uint64_t residency_ = 0, max_occupancy_ = 0;
+    uint64_t histogram_[histogram_buckets] = {};
+};
+
+}  // namespace bumpsim
