@@ -26,7 +26,7 @@ constexpr int fragment_count = 8;
 
 // The platform's source of fragments: one batch, sent at cycle 10.
 struct driver : sc_core::sc_module {
-    tlm_utils::simple_initiator_socket<driver> out;
+    batch_out_socket<driver> out;  // the fragment-batch protocol (tlm/fragment_batch.h)
     std::vector<fragment> sent;
     cycle_count completed_at = 0;
 
@@ -48,22 +48,23 @@ struct driver : sc_core::sc_module {
         }
         sent = batch.fragments;
         sc_core::sc_time delay = platform_clock.duration(10);
-        out->b_transport(payload, delay);
-        completed_at = platform_clock.at(delay);
+        out->b_transport(payload, delay);  // the returned delay: when the unit accepted the batch
+        completed_at = batch.completed;     // the completion cycle travels in the batch
         payload.release();
     }
 };
 
 // The platform's end of the line: keeps what arrives.
 struct sink : sc_core::sc_module {
-    tlm_utils::simple_target_socket<sink> in;
+    batch_in_socket<sink> in;
     std::vector<fragment> received;
 
     explicit sink(sc_core::sc_module_name name) : sc_module(name), in("in") {
         in.register_b_transport(this, &sink::b_transport);
     }
-    void b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time&) {
-        const fragment_batch& batch = batch_of(payload);
+    void b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay) {
+        fragment_batch& batch = batch_of(payload);
+        batch.completed = platform_clock.at(delay);  // the last unit of the line sets it
         received.insert(received.end(), batch.fragments.begin(), batch.fragments.end());
         payload.set_response_status(tlm::TLM_OK_RESPONSE);
     }
