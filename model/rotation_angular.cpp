@@ -1,5 +1,5 @@
 // The two angular rotation algorithms: the paper's (section 4.1) and an exact one in the same
-// table-and-adder style (NOTES.md, last bullet of the errata). All angles are in turns. Each is
+// table-and-adder style (docs/errata.md, the last section). All angles are in turns. Each is
 // one template over the datapath (model/datapath.h): float and bit-accurate mode run the same
 // text.
 #include "model/rotation_angular.h"
@@ -61,7 +61,7 @@ polar paper_rotation::run(Dp& dp, const polar& a, const polar& n) const {
     const value dphi = dp.sub(in.phi_a, in.phi_n, f.angle);  // adder 1
     value x_angle = dp.add(in.theta_a, dphi, f.angle);       // adder 2 (eq. 6, E1)
     value y_angle = dp.sub(in.theta_a, dphi, f.angle);       // adder 3
-    if (printed_e1_halves_) {  // eq. 6 as printed, for study: far off (NOTES.md E1)
+    if (printed_e1_halves_) {  // eq. 6 as printed, for study: far off (docs/errata.md, E1)
         x_angle = half(x_angle);
         y_angle = half(y_angle);
     }
