@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -207,6 +208,8 @@ int run_compare(const compare_options& o) {
         return 0;
     }
     if (o.out.empty()) throw user_error("compare: --out DIR is required");
+    if (!(std::isfinite(o.diff_scale) && o.diff_scale > 0.0))  // CLI11's PositiveNumber lets nan through
+        throw user_error("--diff-scale " + std::to_string(o.diff_scale) + ": must be a finite number of levels > 0");
     // Everything the user can get wrong is checked before the first SystemC object.
     side a, b;
     a.name = "a";

@@ -37,8 +37,10 @@ void copy_without_date(const std::string& from, std::ostream& to) {
 }
 
 std::vector<std::string> vcd_comments(const trace_header& h) {
-    std::vector<std::string> c = {"bumpsim run, scene " + h.scene + ": units and memories (docs/traces.md)"};
-    for (const std::string& line : configuration_lines(h.configuration)) c.push_back("configuration: " + line);
+    std::vector<std::string> c = {"bumpsim run, scene " + header_text(h.scene, true) +
+                                  ": units and memories (docs/traces.md)"};
+    for (const std::string& line : configuration_lines(h.configuration))
+        c.push_back("configuration: " + header_text(line, true));
     return c;
 }
 

@@ -1,6 +1,7 @@
 #include "traces/fragment_csv.h"
 
 #include "model/errors.h"
+#include "traces/trace_writers.h"
 
 #include <glm/geometric.hpp>
 
@@ -183,7 +184,7 @@ void fragment_csv::shaded(const fragment_batch& batch) {
 void fragment_csv::commit() {
     std::sort(rows_.begin(), rows_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::ostream& out = file_.stream();
-    for (const std::string& line : comment_) out << "# " << line << "\n";
+    for (const std::string& line : comment_) out << "# " << header_text(line) << "\n";
     const std::vector<std::string> columns = fragment_csv_columns(scene_.light_count);
     for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
     out << "\n";

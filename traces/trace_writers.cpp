@@ -1,6 +1,7 @@
 #include "traces/trace_writers.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <ostream>
 
 namespace bumpsim {
@@ -73,6 +74,21 @@ json counter(const std::string& name, cycle_count ts, json args) {
 }
 
 }  // namespace
+
+std::string header_text(const std::string& text, bool vcd) {
+    std::string out;
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n') out += "\\n";
+        else if (c == '\t') out += "\\t";
+        else if (u < 0x20 || u == 0x7f || (vcd && c == '$')) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", u);
+            out += buf;
+        } else out += c;
+    }
+    return out;
+}
 
 std::vector<std::string> configuration_lines(const nlohmann::json& configuration) {
     std::vector<std::string> out;
@@ -166,7 +182,7 @@ void write_stl(std::ostream& out, const trace_recorder& rec, trace_memory m, con
     std::stable_sort(rs.begin(), rs.end(),
                      [](const memory_record* a, const memory_record* b) { return a->issued < b->issued; });
     const char* name = trace_memory_name(m);
-    out << "# bumpsim memory trace of memory." << name << ", scene " << h.scene << " (docs/traces.md)\n"
+    out << "# bumpsim memory trace of memory." << name << ", scene " << header_text(h.scene) << " (docs/traces.md)\n"
         << "# DRAMSys .stl: cycle: (length) read|write 0xaddress\n"
         << "# cycles of the " << clock_text(h.clock_mhz) << " MHz pipeline clock (the trace player's clkMhz),"
         << " in issue order; length in bytes; address = byte offset in this memory\n"

@@ -19,6 +19,11 @@ struct trace_header {
     nlohmann::json configuration;  // effective values, nested by the keys' dots
 };
 
+// `text` on one line for a trace file's header or comment: control characters (a newline in a
+// scene path, say) as \n, \t or \xNN, so that no header line can become a data line. With
+// `vcd`, '$' too (a "$end" would close a VCD comment).
+std::string header_text(const std::string& text, bool vcd = false);
+
 // "key = value" for every configuration value (keys with dots, values as JSON).
 std::vector<std::string> configuration_lines(const nlohmann::json& configuration);
 

@@ -95,6 +95,14 @@ void removed_on_interrupt::release() {
     slot_ = -1;
 }
 
+void require_input_file(const std::string& path, const std::string& what) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) throw user_error(path + ": no such file (" + std::string(std::strerror(errno)) + ")");
+    if (S_ISDIR(st.st_mode)) throw user_error(path + ": is a directory, not " + what);
+    if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode) && !S_ISCHR(st.st_mode))
+        throw user_error(path + ": is not a regular file (" + what + ")");
+}
+
 output_target resolve_output_target(const std::string& path) {
     struct stat st {};
     if (::lstat(path.c_str(), &st) != 0) {

@@ -51,6 +51,10 @@ private:
     int slot_ = -1;  // -1: not registered (the table was full, or released)
 };
 
+// An input file the user named: throws user_error "PATH: no such file", "PATH: is a directory,
+// not a WHAT" or "PATH: is not a regular file" before anything reads it.
+void require_input_file(const std::string& path, const std::string& what);
+
 class atomic_output_file {
 public:
     // Creates the temporary file; throws user_error naming `path` when it cannot.

@@ -2,6 +2,7 @@
 
 #include "testbench/scene/image_codec.h"
 #include "model/errors.h"
+#include "testbench/config/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -18,11 +19,6 @@ namespace {
 // A failure of the image module, as a user_error naming `what`.
 void check(const std::string& error, const std::string& what) {
     if (!error.empty()) throw user_error(what + ": " + error);
-}
-
-bool is_regular_file(const std::string& path) {
-    struct stat st {};
-    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
 std::string extension_of(const std::string& path) {
@@ -46,7 +42,7 @@ std::string temp_name_beside(const std::string& path) {
 }  // namespace
 
 float_image read_image_file(const std::string& path) {
-    if (!is_regular_file(path)) throw user_error(path + ": no such image file");
+    require_input_file(path, "an image file");
     float_image out;
     check(image_codec_module().read(path, nullptr, 0, out), path);
     return out;
@@ -65,7 +61,11 @@ float_image read_texture(const texture_ref& t) {
         return out;
     }
     if (t.path.empty()) throw user_error(what + ": no image given");
-    if (!is_regular_file(t.path)) throw user_error(what + ": no such image file " + t.path);
+    try {
+        require_input_file(t.path, "an image file");
+    } catch (const user_error& e) {
+        throw user_error(what + ": " + e.what());
+    }
     float_image out;
     check(image_codec_module().read(t.path, nullptr, 0, out), what);
     return out;

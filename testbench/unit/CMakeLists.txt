@@ -10,4 +10,4 @@ add_library(bumpsim_unit STATIC
   eval_report.cpp        # Markdown tables and JSON of the evaluation
 )
 target_include_directories(bumpsim_unit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bumpsim_unit PUBLIC bumpsim_model CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bumpsim_unit PUBLIC bumpsim_model CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE bumpsim_config)

@@ -1,6 +1,7 @@
 #include "testbench/unit/csv_reader.h"
 
 #include "model/errors.h"
+#include "testbench/config/atomic_file.h"
 
 #include <charconv>
 #include <cmath>
@@ -43,7 +44,7 @@ std::optional<double> parse_finite_number(const std::string& s) {
     return std::nullopt;
 }
 
-csv_reader::csv_reader(std::string path) : path_(std::move(path)), in_(path_) {
+csv_reader::csv_reader(std::string path) : path_((require_input_file(path, "a CSV file"), std::move(path))), in_(path_) {
     if (!in_) throw user_error(path_ + ": cannot open for reading: " + std::strerror(errno));
     std::string line;
     while (std::getline(in_, line)) {

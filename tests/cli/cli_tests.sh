@@ -390,6 +390,31 @@ progress_terminal_only)
     typescript.txt || fail "no progress line on the terminal: $(tr '\r' '\n' < typescript.txt | head -5)"
   cmp -s file/frame.png tty/frame.png || fail "the frame differs with a terminal"
   ;;
+trace_headers_escaped)
+  # A scene path with a newline and a "$end" is written into trace headers escaped: the CSV keeps
+  # its two comment lines, every .stl line is a comment or a request, the VCD has no stray line.
+  name=$'odd\nname $end.toml'
+  printf '[camera]\nwidth = 16\nheight = 16\n[[light]]\ntype = "directional"\ndirection = [0, 0, 1]\n[[object]]\ntype = "plane"\n' > "$name"
+  "$bumpsim" run --scene "$name" --out out --fragments-csv f.csv --stl stl --vcd t.vcd >/dev/null || fail "run failed"
+  [ "$(grep -c '^#' f.csv)" -eq 2 ] || fail "the CSV has $(grep -c '^#' f.csv) comment lines, expected 2"
+  grep -q '^# .*odd\\nname' f.csv || fail "the CSV's comment does not carry the escaped name"
+  head -3 f.csv | tail -1 | grep -q '^x,y' || fail "the CSV's third line is not its header: $(sed -n 3p f.csv)"
+  for m in stl/*.stl; do
+    bad=$(grep -vcE '^#|^[0-9]+: \([0-9]+\) (read|write) 0x[0-9a-f]+$' "$m")
+    [ "$bad" -eq 0 ] || fail "$m has $bad lines that are neither comments nor requests"
+  done
+  grep -q '^name' t.vcd && fail "the VCD has a line made of the scene name"
+  grep -qF 'odd\nname \x24end.toml' t.vcd || fail "the VCD's comment does not carry the escaped name"
+  ;;
+folders_as_inputs)
+  # A folder given where a file is read is named as a folder, not "empty" or "missing".
+  mkdir in.csv map.png rec.frag
+  expect_user_error out.csv "in.csv: is a directory, not a CSV file" -- rotate --algorithm paper --tables 10 --input in.csv --output out.csv
+  printf '[camera]\nwidth = 16\nheight = 16\n[[light]]\ntype = "directional"\ndirection = [0, 0, 1]\n[[material]]\nname = "m"\ncolor_texture = "map.png"\n[[object]]\ntype = "plane"\nmaterial = "m"\n' > s.toml
+  expect_user_error out "map.png: is a directory, not an image file" -- run --scene s.toml --out out
+  expect_user_error out "rec.frag: a fragment record must be a regular file" "a directory" -- replay rec.frag --out out
+  expect_user_error out "--diff-scale nan: must be a finite number" -- compare --a paper --b paper --diff-scale nan --out out
+  ;;
 *)
   fail "unknown test"
   ;;

@@ -149,6 +149,7 @@ TEST_CASE("compare: bad input exits 2 with a clear message and writes nothing", 
         {"--a paper --b " + (dir / "bad.toml"), "bad.toml:3"},
         {"--a paper --b " + (dir / "wide.toml"), "the frames must have the same size"},
         {"--a paper --b paper --scene nosuch", "nosuch"},
+        {"--a paper --b paper --diff-scale nan", "--diff-scale nan: must be a finite number"},
     };
     int k = 0;
     for (const auto& [args, message] : cases) {
