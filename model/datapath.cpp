@@ -19,6 +19,16 @@ op_counts& op_counts::operator+=(const op_counts& o) {
     return *this;
 }
 
+op_counts op_counts::times(uint64_t n) const {
+    op_counts r;
+    r.multiplies = multiplies * n;
+    r.adds = adds * n;
+    r.divides = divides * n;
+    r.square_roots = square_roots * n;
+    for (int i = 0; i < table_count; ++i) r.table_reads[i] = table_reads[i] * n;
+    return r;
+}
+
 bool op_counts::operator==(const op_counts& o) const {
     return multiplies == o.multiplies && adds == o.adds && divides == o.divides &&
            square_roots == o.square_roots && table_reads == o.table_reads;

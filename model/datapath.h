@@ -36,6 +36,7 @@ struct op_counts {
 
     uint64_t table_accesses() const;
     op_counts& operator+=(const op_counts& o);
+    op_counts times(uint64_t n) const;  // n calls of a path
     bool operator==(const op_counts& o) const;
 };
 

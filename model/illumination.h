@@ -49,6 +49,13 @@ public:
         record(accumulate_path_);
         return r;
     }
+    // Counts calls that were computed elsewhere on this one's behalf (by the threads that shade
+    // ahead, model/render/block_shading.h): `shades` shade() calls with or without H and
+    // `accumulates` accumulate_light() calls.
+    void count_calls(bool with_h, uint64_t shades, uint64_t accumulates) {
+        record(shade_path_counts(with_h).times(shades));
+        record(accumulate_path_.times(accumulates));
+    }
     // The same results, counting each operation as it is performed into `each` (counts() is
     // left alone): what the path tables are checked against (tests/core/test_counts.cpp).
     shade_result shade_counting_each_op(const polar& l, const polar* h, const polar& n, op_counts& each) {

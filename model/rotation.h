@@ -34,6 +34,13 @@ public:
         record_table_accesses(tables_, path_counts_);
         return r;
     }
+    // Counts `calls` rotations that were computed elsewhere on this one's behalf (by the threads
+    // that shade ahead, model/render/block_shading.h): the counts of as many rotate() calls.
+    void count_calls(uint64_t calls) {
+        const op_counts c = path_counts_.times(calls);
+        counts_ += c;
+        record_table_accesses(tables_, c);
+    }
     // The same result, counting each operation as it is performed into `each` (counts() is
     // left alone): what the path table is checked against (tests/core/test_counts.cpp).
     polar rotate_counting_each_op(const polar& a, const polar& n, const polar* tangent, op_counts& each) {

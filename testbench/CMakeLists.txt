@@ -33,13 +33,10 @@ add_executable(bumpsim
   compare_command.cpp    # bumpsim compare (docs/compare.md)
   replay_command.cpp     # bumpsim replay (docs/replay.md)
   sweep_command.cpp      # bumpsim sweep, sweep-merge (docs/sweeps.md)
+  bench_command.cpp      # bumpsim bench (speed), on demand
   sc_main_stub.cpp
 )
 set_target_properties(bumpsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(bumpsim PRIVATE bumpsim_run bumpsim_unit bumpsim_sweep bumpsim_tables
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-# bumpsim_bench: SystemC pipeline vs bare loop, fragments/s (on demand, not a test).
-add_executable(bumpsim_bench bench_pipeline.cpp sc_main_stub.cpp)
-set_target_properties(bumpsim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(bumpsim_bench PRIVATE bumpsim_run)

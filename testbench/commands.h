@@ -20,7 +20,8 @@ void add_sweep_merge_command(CLI::App& app, command_runner& run);  // join a swe
 void add_run_command(CLI::App& app, command_runner& run);     // one frame, SystemC pipeline
 void add_config_command(CLI::App& app, command_runner& run);  // config --dump of `run`
 void add_replay_command(CLI::App& app, command_runner& run);  // a recorded fragment stream again
-void add_compare_command(CLI::App& app, command_runner& run);  // two configurations, one scene
+void add_compare_command(CLI::App& app, command_runner& run);
+void add_bench_command(CLI::App& app, command_runner& run);    // speed benchmarks, on demand  // two configurations, one scene
 
 // What `bumpsim` with no subcommand runs: the main job on its built-in default.
 int run_default_job();

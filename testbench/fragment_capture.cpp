@@ -50,7 +50,7 @@ fragment_capture::fragment_capture(const fragment_capture_options& o, const scen
 std::unique_ptr<pipeline> fragment_capture::make_pipeline(const scene_data& scene, const pipeline_config& config,
                                                           std::unique_ptr<fragment_source> source) {
     if (record_) {
-        if (!source) source = std::make_unique<raster_core_source>(scene, config.frame.raster);
+        if (!source) source = make_fragment_source(scene, config);
         source = std::make_unique<recording_source>(std::move(source), *record_);
     }
     auto p = std::make_unique<pipeline>("pipeline", scene, config, std::move(source));

@@ -57,6 +57,8 @@ void add_host_stats(pipeline& p, double elaboration, double seconds) {
                   "host time to build the pipeline (tables, maps, binning); not deterministic");
     host.add_real("fragments_per_second", [seconds, shaded] { return seconds > 0 ? shaded / seconds : 0.0; },
                   "fragments/s", "fragments.shaded / host.seconds; not deterministic");
+    host.add("threads", "threads", "host threads that shaded ahead of the timing simulation (host.threads; 1 = none)",
+             [threads = p.host_threads()] { return stat_value::of(static_cast<uint64_t>(threads)); });
 }
 
 std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <string>
+#include <thread>
 
 namespace bumpsim {
 
@@ -69,6 +70,11 @@ void declare_pipeline_parameters(parameters& p) {
     p.declare_int("sim.quantum", static_cast<int64_t>(d.quantum_cycles), "cycles",
                   "temporal-decoupling quantum of the rasterizer (tlm_quantumkeeper): affects host speed only, not results",
                   1, 1000000000);
+
+    p.declare_int("host.threads", 0, "threads",
+                  "host threads that rasterize and shade ahead of the timing simulation; 1 = none, the "
+                  "units compute as batches pass; 0 = one per core. Changes only the host time: not in "
+                  "report.json's configuration, reported as host.threads", 0, 256);
 
     p.declare_int("frame.width", s.width, "pixels", "frame width", 1, 4096);
     p.declare_int("frame.height", s.height, "pixels", "frame height", 1, 4096);
@@ -148,6 +154,8 @@ pipeline_config pipeline_config_from(const parameters& p) {
         hops[i]->depth = static_cast<uint32_t>(p.get_int(std::string("hop.") + hop_names[i] + ".depth"));
     }
     c.quantum_cycles = static_cast<cycle_count>(p.get_int("sim.quantum"));
+    c.threads = static_cast<int>(p.get_int("host.threads"));
+    if (c.threads == 0) c.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     raster_options& r = c.frame.raster;
     const std::string batch = p.get_string("raster.batch");

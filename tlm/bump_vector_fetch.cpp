@@ -54,15 +54,16 @@ cycle_count bump_vector_fetch::process(fragment_batch& batch, const stage_slot& 
     const uint8_t* texel_ptrs[4] = {texels_[0], texels_[1], texels_[2], texels_[3]};
     for (fragment& f : batch.fragments) {
         const scene_object& o = objects_[f.object];
-        f.base_color = o.color;
+        if (!batch.shaded_ahead) f.base_color = o.color;
         if (o.bump_map < 0 && o.color_texture < 0) continue;
         const cycle_count at = stage_.issue(slot, item++);
         if (o.bump_map >= 0) {
             const mapped_texture& m = bump_maps_[o.bump_map];
             const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
             ready = std::max(ready, read_taps(bump_, m, taps, at));
-            f.n_perturbed = bump_vector_in_reference_frame(filter_normal(m.format, texel_ptrs, taps), f,
-                                                           twist_correction_);
+            if (!batch.shaded_ahead)
+                f.n_perturbed = bump_vector_in_reference_frame(filter_normal(m.format, texel_ptrs, taps), f,
+                                                               twist_correction_);
             ++bump_samples_;
             if (twist_correction_) ++twist_adds_;
         }
@@ -70,7 +71,7 @@ cycle_count bump_vector_fetch::process(fragment_batch& batch, const stage_slot& 
             const mapped_texture& m = color_maps_[o.color_texture];
             const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
             ready = std::max(ready, read_taps(color_, m, taps, at));
-            f.base_color = filter_color(texel_ptrs, taps);
+            if (!batch.shaded_ahead) f.base_color = filter_color(texel_ptrs, taps);
             ++color_samples_;
         }
     }

@@ -28,6 +28,9 @@ struct fragment_batch {
     raster_block region;  // its pixels
     std::vector<fragment> fragments;
     uint64_t completed = 0;  // cycle its last pixel write completed (set by the IU)
+    // The fragments arrive shaded (threads ran the functional work ahead, model/render/
+    // block_shading.h): the units only time and count them.
+    bool shaded_ahead = false;
 };
 
 // The fragment-batch protocol: the generic payload and phases, but a type of its own.

@@ -20,7 +20,13 @@ uint64_t illumination_unit::work_items(const fragment_batch& batch) const {
 }
 
 cycle_count illumination_unit::process(fragment_batch& batch, const stage_slot&) {
-    for (fragment& f : batch.fragments) illuminate_fragment(illumination_.for_object(f.object), f);
+    for (fragment& f : batch.fragments) {
+        illumination_algorithm& a = illumination_.for_object(f.object);
+        if (batch.shaded_ahead)
+            count_illumination(a, f);
+        else
+            illuminate_fragment(a, f);
+    }
     if (tap) tap->shaded(batch);  // fragment tap (traces/fragment_tap.h)
     return 0;
 }

@@ -32,6 +32,11 @@ void place(std::vector<encoded_texture> maps, std::vector<uint8_t>& image, std::
 
 }  // namespace
 
+std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config) {
+    if (config.threads <= 1) return std::make_unique<raster_core_source>(scene, config.frame.raster);
+    return std::make_unique<shading_ahead>(scene, config.frame, config.threads);
+}
+
 pipeline::memory_images pipeline::lay_out(const scene_data& scene, const texture_options& options) {
     frame_textures encoded = encode_textures(scene, options);
     memory_images m;
@@ -51,14 +56,16 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
                   static_cast<byte_count>(scene.width) * scene.height * 4),
       depth_buffer("depth_buffer", clock_, config.depth_buffer,
                    static_cast<byte_count>(scene.width) * scene.height * depth_word_bytes, 0xff),
-      raster("raster", clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster, std::move(source)),
+      raster("raster", clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster,
+             source ? std::move(source) : make_fragment_source(scene, config)),
       bvf("bvf", clock_, config.bvf, config.latency_of(config.bvf_vru), config.frame.texture, config.cache,
           scene.objects, images_.bump_maps, images_.color_maps, config.raster_bvf.depth),
       vru("vru", clock_, config.vru, config.latency_of(config.vru_iu), config.frame.shading.rotation,
           config.frame.shading.numeric, config.bvf_vru.depth),
       iu("iu", clock_, config.iu, scene, config.frame.shading, config.vru_iu.depth),
       width_(scene.width),
-      height_(scene.height) {
+      height_(scene.height),
+      host_threads_(raster.source_shades_ahead() ? config.threads : 1) {
     bvf_memory.contents() = std::move(images_.bvf);
     texture_memory.contents() = std::move(images_.texture);
     framebuffer.contents() = cleared_framebuffer(scene);

@@ -42,6 +42,8 @@ public:
     int width() const { return width_; }
     const clock_domain& clock() const { return clock_; }
     int height() const { return height_; }
+    // Host threads that shade ahead of the timing simulation (1: none; config.threads).
+    int host_threads() const { return host_threads_; }
 
     stat_group& stats() { return stats_; }
     const stat_group& stats() const { return stats_; }
@@ -77,8 +79,13 @@ private:
     void register_stats(const pipeline_config& config);
 
     int width_, height_;
+    int host_threads_;
     stat_group stats_;
 };
+
+// The fragment source of a pipeline given none: the raster core, or with config.threads > 1 the
+// threads that rasterize and shade ahead (model/render/block_shading.h).
+std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config);
 
 // Run the simulation until every pipeline built so far has finished its frame.
 void simulate();

@@ -22,6 +22,10 @@ struct pipeline_config {
     hop raster_bvf, bvf_vru, vru_iu;
     cycle_count latency_of(const hop& h) const { return h.latency < 0 ? hop_latency : static_cast<cycle_count>(h.latency); }
     cycle_count quantum_cycles = 10000;
+    // Host threads for the functional work: 1 = the units compute as the batches pass; more =
+    // that many threads rasterize and shade ahead of the timing simulation (model/render/
+    // block_shading.h). Changes no result, only the host time.
+    int threads = 1;
 
     frame_options frame;  // rasterizer, texture formats and sampling, algorithms and numerics
     cache_config cache;   // one per texel stream (bump vectors, color)

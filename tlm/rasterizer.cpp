@@ -50,6 +50,7 @@ void rasterizer::run() {
         fragment_batch& batch = batch_of(payload);
         batch.block = b;
         batch.region = blk;
+        batch.shaded_ahead = source_->shades_ahead();
         const block_result r = source_->process_block(b, block_depth_.data(), batch.fragments);
         const stage_slot slot = stage_.occupy(t, r.depth_tests);
         if (r.depth_updates) frame_end_ = std::max(frame_end_, transfer_depth(blk, true, slot.finish));

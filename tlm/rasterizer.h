@@ -54,6 +54,7 @@ public:
     uint64_t block_total() const { return block_total_; }
     // The frame's raster counts (final after the simulation).
     const raster_counts& counts() const { return source_->counts(); }
+    bool source_shades_ahead() const { return source_->shades_ahead(); }
     const pipeline_stage& stage() const { return stage_; }
     size_t payloads_allocated() const { return pool_.allocated(); }
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;

@@ -20,7 +20,10 @@ uint64_t vector_rotation_unit::work_items(const fragment_batch& batch) const {
 
 cycle_count vector_rotation_unit::process(fragment_batch& batch, const stage_slot&) {
     for (fragment& f : batch.fragments) {
-        rotate_fragment(*rotation_, f);
+        if (batch.shaded_ahead)
+            count_rotations(*rotation_, f);
+        else
+            rotate_fragment(*rotation_, f);
         light_rotations_ += f.light_count;
         if (f.specular) half_rotations_ += f.light_count;
     }

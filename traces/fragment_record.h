@@ -72,6 +72,7 @@ public:
     bool next_block(int& index, raster_block& region) override { return inner_->next_block(index, region); }
     block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) override;
     const raster_counts& counts() const override { return inner_->counts(); }
+    bool shades_ahead() const override { return inner_->shades_ahead(); }
 
 private:
     std::unique_ptr<fragment_source> inner_;

@@ -4,6 +4,8 @@ add_library(bumpsim_render STATIC
   raster.cpp
   texture.cpp
   shading.cpp
+  block_shading.cpp      # sampling, rotation, illumination of a batch; the threads that shade ahead
   reference_loop.cpp
 )
-target_link_libraries(bumpsim_render PUBLIC bumpsim_model)
+find_package(Threads REQUIRED)
+target_link_libraries(bumpsim_render PUBLIC bumpsim_model Threads::Threads)

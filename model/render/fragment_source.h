@@ -27,6 +27,9 @@ public:
     // The frame's raster counts; final once next_block has returned false. The reference
     // stays valid for the source's lifetime (the statistics tree points at it).
     virtual const raster_counts& counts() const = 0;
+    // Whether the fragments come with N', the base color, L', H' and the pixel already computed
+    // (model/render/block_shading.h): the later units then only time and count them.
+    virtual bool shades_ahead() const { return false; }
 };
 
 // The raster core as a fragment source: blocks without triangles are skipped.

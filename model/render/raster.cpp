@@ -242,10 +242,15 @@ raster_block raster_core::block(int index) const {
 }
 
 block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out) {
+    return process_block(index, depth, out, winner_, counts_);
+}
+
+block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out,
+                                        std::vector<int32_t>& winner, raster_counts& counts) const {
     const raster_block blk = block(index);
     const int sp = options_.subpixel_bits;
     const int64_t half = int64_t{1} << (sp - 1);
-    std::fill(winner_.begin(), winner_.begin() + blk.width * blk.height, -1);
+    winner.assign(static_cast<size_t>(blk.width) * blk.height, -1);
     block_result r;
 
     auto edges = [&](const setup& s, int x, int y, int64_t (&e)[3]) {
@@ -270,13 +275,13 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
                 double w[3];
                 s.screen_weights(e, w);
                 const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
-                if (!(d >= 0.0 && d <= 1.0)) { ++counts_.depth_clipped; continue; }
+                if (!(d >= 0.0 && d <= 1.0)) { ++counts.depth_clipped; continue; }
                 ++r.depth_tests;
                 const uint32_t q = quantize_depth(d);
                 const int i = (y - blk.y0) * blk.width + (x - blk.x0);
                 if (q < depth[i]) {
                     depth[i] = q;
-                    winner_[i] = static_cast<int32_t>(bins_[k]);
+                    winner[i] = static_cast<int32_t>(bins_[k]);
                     ++r.depth_updates;
                 }
             }
@@ -287,8 +292,8 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
     for (int y = blk.y0; y < blk.y0 + blk.height; ++y)
         for (int x = blk.x0; x < blk.x0 + blk.width; ++x) {
             const int i = (y - blk.y0) * blk.width + (x - blk.x0);
-            if (winner_[i] < 0) continue;
-            const setup& s = setups_[winner_[i]];
+            if (winner[i] < 0) continue;
+            const setup& s = setups_[winner[i]];
             int64_t e[3];
             edges(s, x, y, e);
             double w[3];
@@ -313,16 +318,16 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
                 f.l[k] = s.l[k].at(p, mode);
                 if (s.specular) f.h[k] = s.h[k].at(p, mode);
             }
-            counts_.l_interpolations += s.light_count;
-            if (s.specular) counts_.h_interpolations += s.light_count;
+            counts.l_interpolations += s.light_count;
+            if (s.specular) counts.h_interpolations += s.light_count;
             f.twist = wrap_phi(p[0] * s.twist[0] + p[1] * s.twist[1] + p[2] * s.twist[2]);
             f.handedness = s.handedness;
             out.push_back(f);
             ++r.shaded;
         }
-    counts_.depth_tests += r.depth_tests;
-    counts_.depth_updates += r.depth_updates;
-    counts_.fragments_shaded += r.shaded;
+    counts.depth_tests += r.depth_tests;
+    counts.depth_updates += r.depth_updates;
+    counts.fragments_shaded += r.shaded;
     return r;
 }
 

@@ -44,6 +44,19 @@ struct raster_counts {
     uint64_t fragments_shaded = 0;   // visible fragments emitted
     uint64_t l_interpolations = 0;   // light vectors interpolated (lights x fragments)
     uint64_t h_interpolations = 0;   // half vectors interpolated (0 for objects with ks = 0)
+
+    raster_counts& operator+=(const raster_counts& o) {
+        triangles += o.triangles;
+        triangles_culled += o.triangles_culled;
+        triangles_dropped += o.triangles_dropped;
+        depth_clipped += o.depth_clipped;
+        depth_tests += o.depth_tests;
+        depth_updates += o.depth_updates;
+        fragments_shaded += o.fragments_shaded;
+        l_interpolations += o.l_interpolations;
+        h_interpolations += o.h_interpolations;
+        return *this;
+    }
 };
 
 struct raster_block {
@@ -77,6 +90,10 @@ public:
     // block.width per row; read and updated), then append its visible fragments to `out` in
     // row-major order.
     block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out);
+    // The same, with the caller's scratch (`winner`: one word per block pixel) and counts: the
+    // core is not changed, so that threads may process different blocks at once.
+    block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out,
+                               std::vector<int32_t>& winner, raster_counts& counts) const;
 
     const raster_counts& counts() const { return counts_; }
 

@@ -29,6 +29,12 @@ void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
     f.pixel = modulate(f.base_color, intensity);
 }
 
+void count_rotations(rotation_algorithm& rotation, const fragment& f) { rotation.count_calls(rotations_of(f)); }
+
+void count_illumination(illumination_algorithm& illumination, const fragment& f) {
+    illumination.count_calls(f.specular, f.light_count, f.light_count - 1u);
+}
+
 uint64_t rotations_of(const fragment& f) { return static_cast<uint64_t>(f.light_count) * (f.specular ? 2 : 1); }
 
 illumination_bank::illumination_bank(const scene_data& scene, const shading_options& options) {

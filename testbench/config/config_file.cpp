@@ -184,7 +184,7 @@ std::string parameters::to_toml(bool only_set) const {
     out += "# Load it with `--config FILE`; `--set key=value` overrides single values.\n";
     std::string group = "\n";  // no group yet (a key never contains a newline)
     for (const parameter* p : ordered()) {
-        if (only_set && p->source == "default") continue;
+        if (only_set && (p->source == "default" || is_host_setting(p->key))) continue;
         const auto dot = p->key.find('.');
         const std::string key_group = dot == std::string::npos ? "" : p->key.substr(0, dot);
         if (key_group != group) {

@@ -412,9 +412,12 @@ std::vector<const parameter*> parameters::ordered() const {
     return out;
 }
 
+bool is_host_setting(const std::string& key) { return key.rfind("host.", 0) == 0; }
+
 nlohmann::json parameters::effective_json() const {
     nlohmann::json out = nlohmann::json::object();
     for (const parameter* p : ordered()) {
+        if (is_host_setting(p->key)) continue;
         std::string pointer = "/" + p->key;
         std::replace(pointer.begin(), pointer.end(), '.', '/');
         std::visit([&](const auto& v) { out[nlohmann::json::json_pointer(pointer)] = v; },

@@ -65,6 +65,9 @@ struct parameter {
     std::vector<std::string> choices;
 };
 
+// Keys under "host." (host.threads): how the model runs on the host, never what it computes.
+bool is_host_setting(const std::string& key);
+
 class parameters {
 public:
     // Declarations (model_bug on a duplicate key, a key that is a table of another key,
@@ -99,7 +102,8 @@ public:
     // first key segment (groups in order of first declaration), declaration order within.
     std::vector<const parameter*> ordered() const;
 
-    // {"vru": {"latency": 4, ...}, ...}: values only, nested by the dots of the keys.
+    // {"vru": {"latency": 4, ...}, ...}: values only, nested by the dots of the keys; without
+    // the host settings (is_host_setting), which change how fast a result comes, not the result.
     nlohmann::json effective_json() const;
     // One line per parameter, in presentation order, a blank line between groups:
     //   key = value  # unit; description; range or choices; source
@@ -108,7 +112,8 @@ public:
     // The effective configuration as a TOML file that load_file accepts, each key preceded by
     // a comment with its description, unit and constraints. Deterministic; reals round trip.
     // `only_set`: only the parameters a file or --set gave a value (loading the result gives
-    // the same values and the same set/default distinction, which scenes depend on).
+    // the same values and the same set/default distinction, which scenes depend on), less the
+    // host settings (what a fragment record keeps: how the model computes, not how fast).
     std::string to_toml(bool only_set = false) const;
 
 private:

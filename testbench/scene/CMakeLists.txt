@@ -3,6 +3,7 @@
 # maps from them, the world map, image comparison.
 find_package(tinyobjloader REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(PNG REQUIRED)
 # The built-in scenes are the files scenes/builtin/*.toml, embedded as raw strings in a
 # generated builtin_scenes.cpp (regenerated when a file changes or one is added).
 file(GLOB builtin_scene_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/builtin/*.toml)
@@ -27,11 +28,12 @@ add_library(bumpsim_scene STATIC
   world_map.cpp          # Fig. 15's Earth image or its stand-in
   image_compare.cpp      # PSNR, errors, false-colour difference, montage
   image_codec.cpp        # loads libbumpsim_oiio.so on first use (dlopen)
+  png_writer.cpp         # PNG out through libpng: frame.png without OpenImageIO
 )
 target_include_directories(bumpsim_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_scene
   PUBLIC bumpsim_surface bumpsim_render bumpsim_config nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
+  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tomlplusplus::tomlplusplus PNG::PNG ${CMAKE_DL_LIBS})
 # OpenImageIO only in this module, loaded on first image use: a process that touches no image
 # file never loads OIIO's ~266 shared libraries (testbench/scene/image_codec.h). Built beside bumpsim.
 add_library(bumpsim_oiio MODULE image_codec_oiio.cpp)

@@ -1,6 +1,7 @@
 #include "testbench/scene/image_files.h"
 
 #include "testbench/scene/image_codec.h"
+#include "testbench/scene/png_writer.h"
 #include "model/errors.h"
 #include "testbench/config/atomic_file.h"
 
@@ -8,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -25,6 +27,12 @@ std::string extension_of(const std::string& path) {
     const size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
     if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
     return path.substr(dot + 1);
+}
+
+bool has_png_extension(const std::string& path) {
+    std::string ext = extension_of(path);
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == "png";
 }
 
 // A fresh, empty file beside `path` that keeps its extension (OIIO picks the format by name).
@@ -82,9 +90,10 @@ void write_image_file(const std::string& path, const image8& image) {
     if (image.empty() || image.channels > 4 ||
         image.values.size() != size_t(image.width) * image.height * image.channels)
         throw user_error(path + ": nothing to write (empty or malformed image)");
-    const image_codec& codec = image_codec_module();  // loaded before the temporary is made
+    const bool png = has_png_extension(path);
+    const image_codec* codec = png ? nullptr : &image_codec_module();  // loaded before the temporary is made
     const std::string temp = temp_name_beside(path);
-    const std::string why = codec.write(temp, image);
+    const std::string why = png ? write_png(temp, image) : codec->write(temp, image);
     if (!why.empty()) {
         std::remove(temp.c_str());
         throw user_error(path + ": cannot write image: " + why);

@@ -59,6 +59,8 @@ std::vector<std::string> worker_argv(const std::string& worker, const run_settin
     std::vector<std::string> argv = {worker, "run"};
     if (!run.scene.empty()) argv.insert(argv.end(), {"--scene", run.scene});
     if (!run.base_path.empty()) argv.insert(argv.end(), {"--config", run.base_path});
+    // The sweep keeps every core busy with points: one thread per point, unless the spec says.
+    argv.insert(argv.end(), {"--set", "host.threads=1"});
     for (const auto& [key, value] : run.sets)
         argv.insert(argv.end(), {"--set", key + "=" + value_text(value)});
     argv.insert(argv.end(), {"--out", dir});

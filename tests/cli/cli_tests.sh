@@ -318,6 +318,30 @@ replay_traces)
     fail "replay with a slower memory failed"
   cmp -s run/stl/bvf.stl slow/stl/bvf.stl && fail "a 200-cycle BVF memory left the BVF trace's cycles unchanged"
   ;;
+threads_same_outputs)
+  # host.threads changes only how fast: 1, 2 and 7 threads give the same image, the same report
+  # less its host section, and the same traces byte for byte (model/render/block_shading.h).
+  for scene in fig11a fig11b fig12a fig12b fig13 fig14 fig15; do
+    for t in 1 2 7; do
+      d=$scene.t$t; mkdir $d
+      "$bumpsim" run --scene $scene --set frame.width=96 --set frame.height=80 --set host.threads=$t --out $d \
+        --vcd $d/trace.vcd --perfetto $d/trace.json --stl $d/stl --fragments-csv $d/fragments.csv \
+        --record-fragments $d/frame.frag >/dev/null || fail "run $scene with $t threads failed"
+      /usr/bin/python3 -c 'import json, sys
+r = json.load(open(sys.argv[1])); h = r.pop("host")
+assert h["threads"] == int(sys.argv[2]), h["threads"]
+json.dump(r, open(sys.argv[1] + ".less_host", "w"), sort_keys=True)' $d/report.json $t ||
+        fail "$d/report.json: no host section or host.threads is not $t"
+    done
+    [ "$(wc -l < $scene.t1/fragments.csv)" -gt 100 ] || fail "$scene: almost no fragments"
+    for t in 2 7; do
+      for f in frame.png report.json.less_host trace.vcd trace.json fragments.csv frame.frag \
+               stl/bvf.stl stl/texture.stl stl/framebuffer.stl stl/depth.stl; do
+        cmp -s $scene.t1/$f $scene.t$t/$f || fail "$scene: $f differs between 1 and $t threads"
+      done
+    done
+  done
+  ;;
 output_paths_are_safe)
   # An output path is never replaced by something else: a symlink keeps pointing at its file,
   # which gets the content; a device is written through; a folder is refused; two outputs on one
@@ -366,17 +390,23 @@ interrupted_run_leaves_nothing)
     fail "a private VCD folder was left in ${TMPDIR:-/tmp}"
   ;;
 image_module_on_demand)
-  # OpenImageIO (~266 shared libraries) is in libbumpsim_oiio.so, loaded on the first image.
+  # OpenImageIO (~266 shared libraries) is in libbumpsim_oiio.so, loaded on the first image read,
+  # comparison or non-PNG write.
   ldd "$bumpsim" > ldd.txt || fail "ldd failed"
   grep -q OpenImageIO ldd.txt && fail "bumpsim links OpenImageIO at start: $(grep OpenImageIO ldd.txt)"
   LD_DEBUG=files "$bumpsim" --help > help.txt 2> ld_help.txt || fail "--help failed"
   grep -q 'libOpenImageIO\|libbumpsim_oiio' ld_help.txt && fail "--help loaded the image module"
   LD_DEBUG=files "$bumpsim" tables --index-bits 8 --out tables > /dev/null 2> ld_tables.txt || fail "tables failed"
   grep -q 'libbumpsim_oiio' ld_tables.txt && fail "tables loaded the image module"
+  # frame.png is written through libpng (testbench/scene/png_writer.h): a run loads no image module
   LD_DEBUG=files "$bumpsim" run --set frame.width=16 --set frame.height=16 --out out > /dev/null 2> ld_run.txt ||
     fail "run failed"
-  grep -q 'libbumpsim_oiio' ld_run.txt || fail "run wrote frame.png without loading the image module"
+  grep -q 'libbumpsim_oiio' ld_run.txt && fail "run loaded the image module to write frame.png"
   [ "$(head -c 4 out/frame.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "out/frame.png is not a PNG"
+  # comparing images does load it, on first use
+  LD_DEBUG=files "$bumpsim" compare --a paper --b kim --set frame.width=16 --set frame.height=16 --out cmp \
+    > /dev/null 2> ld_compare.txt || fail "compare failed"
+  grep -q 'libbumpsim_oiio' ld_compare.txt || fail "compare compared images without the image module"
   ;;
 progress_terminal_only)
   # A frame of a few seconds (about 4 s on a quiet 2-core machine; progress shows after 1 s):

@@ -49,7 +49,9 @@ def frame_case(bumpsim, scene, preset, bits, mode):
              "--set", "frame.width=128", "--set", "frame.height=128", "--out", "o"], tmp)
         with open(os.path.join(tmp, "o", "report.json")) as f:
             report = json.load(f)
-        report.pop("host", None)
+        report.pop("host", None)  # and the legend of its fields: how fast, not what
+        for k in [k for k in report.get("legend", {}) if k.startswith("host.")]:
+            del report["legend"][k]
         stripped = json.dumps(report, sort_keys=True, separators=(",", ":"))
         key = "run %s %s %d %s" % (scene, preset, bits, mode)
         return [(key + " frame.png", sha256_file(os.path.join(tmp, "o", "frame.png"))),

@@ -1,0 +1,176 @@
+#include "model/render/block_shading.h"
+
+#include "model/errors.h"
+
+#include <algorithm>
+
+namespace bumpsim {
+
+namespace {
+
+// Blocks per range: enough work per hand-over that the threads rarely meet at the lock (the
+// default block is 2 x 2 pixels), few enough that the first range is ready soon.
+constexpr int64_t blocks_per_range = 512;
+// Ranges in flight per worker: how far ahead the workers may run.
+constexpr int ranges_per_worker = 4;
+
+}  // namespace
+
+frame_textures encode_textures(const scene_data& scene, const texture_options& options) {
+    frame_textures t;
+    for (const normal_map& m : scene.bump_maps) t.bump_maps.push_back(encode_normal_map(m, options));
+    for (const color_map& m : scene.color_maps) t.color_maps.push_back(encode_color_map(m, options));
+    return t;
+}
+
+block_shader::block_shader(const scene_data& scene, const frame_options& options)
+    : objects_(scene.objects),
+      sampling_(options.texture.sampling),
+      twist_correction_(options.texture.twist_correction),
+      rotation_(make_rotation(options.shading.rotation, options.shading.numeric)),
+      illumination_(scene, options.shading) {}
+
+void block_shader::shade(const frame_textures& maps, std::vector<fragment>& batch) {
+    for (fragment& f : batch) {
+        const scene_object& obj = objects_[f.object];
+        if (obj.bump_map >= 0) {
+            f.n_perturbed = bump_vector_in_reference_frame(
+                sample_normal(maps.bump_maps[obj.bump_map], f.u, f.v, sampling_), f, twist_correction_);
+            ++bump_samples_;
+        }
+        if (obj.color_texture >= 0) {
+            f.base_color = sample_color(maps.color_maps[obj.color_texture], f.u, f.v, sampling_);
+            ++color_samples_;
+        } else {
+            f.base_color = obj.color;
+        }
+        rotate_fragment(*rotation_, f);
+        illuminate_fragment(illumination_.for_object(f.object), f);
+    }
+}
+
+shading_ahead::shading_ahead(const scene_data& scene, const frame_options& options, int threads)
+    : core_(scene, options.raster), maps_(encode_textures(scene, options.texture)), counts_(core_.counts()) {
+    if (threads < 1) throw model_bug("shading_ahead: fewer than one thread");
+    shaders_.reserve(threads);
+    for (int t = 0; t < threads; ++t) shaders_.emplace_back(scene, options);
+    range_count_ = (core_.block_count() + blocks_per_range - 1) / blocks_per_range;
+    slots_.resize(static_cast<size_t>(threads) * ranges_per_worker);
+    workers_.reserve(threads);
+    for (block_shader& shader : shaders_) workers_.emplace_back([this, &shader] { work(shader); });
+}
+
+shading_ahead::~shading_ahead() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stopping_ = true;
+    }
+    free_.notify_all();
+    for (std::thread& w : workers_) w.join();
+}
+
+void shading_ahead::shade_range(block_shader& shader, std::vector<int32_t>& winner, int64_t number,
+                                range& r) const {
+    r.blocks.clear();
+    r.fragments.clear();
+    r.depth.clear();
+    r.counts = {};
+    const int begin = static_cast<int>(number * blocks_per_range);
+    const int end = static_cast<int>(std::min<int64_t>(begin + blocks_per_range, core_.block_count()));
+    for (int b = begin; b < end; ++b) {
+        if (!core_.block_has_triangles(b)) continue;
+        const raster_block blk = core_.block(b);
+        block_out out{b, {}, static_cast<uint32_t>(r.fragments.size()), static_cast<uint32_t>(r.depth.size())};
+        r.depth.resize(r.depth.size() + static_cast<size_t>(blk.width) * blk.height, depth_clear);
+        out.result = core_.process_block(b, r.depth.data() + out.first_depth, r.fragments, winner, r.counts);
+        r.blocks.push_back(out);
+    }
+    // Shaded in one pass over the range's fragments: the same per-fragment text as a block at a time.
+    shader.shade(maps_, r.fragments);
+}
+
+void shading_ahead::work(block_shader& shader) {
+    std::vector<int32_t> winner;
+    for (;;) {
+        int64_t number;
+        range* slot;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            free_.wait(lock, [this] {
+                return stopping_ || next_to_start_ >= range_count_ ||
+                       next_to_start_ < consumed_ + static_cast<int64_t>(slots_.size());
+            });
+            if (stopping_ || next_to_start_ >= range_count_) return;
+            number = next_to_start_++;
+            slot = &slots_[static_cast<size_t>(number % static_cast<int64_t>(slots_.size()))];
+            slot->number = number;
+            slot->ready = false;
+        }
+        try {
+            shade_range(shader, winner, number, *slot);
+        } catch (...) {
+            slot->error = std::current_exception();
+        }
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            slot->ready = true;
+        }
+        ready_.notify_all();
+    }
+}
+
+shading_ahead::range& shading_ahead::wait_for(int64_t number) {
+    range& slot = slots_[static_cast<size_t>(number % static_cast<int64_t>(slots_.size()))];
+    std::unique_lock<std::mutex> lock(mutex_);
+    ready_.wait(lock, [&] { return slot.number == number && slot.ready; });
+    if (slot.error) std::rethrow_exception(slot.error);
+    return slot;
+}
+
+bool shading_ahead::next_block(int& index, raster_block& region) {
+    for (;;) {
+        if (current_range_ >= 0) {
+            range& r = slots_[static_cast<size_t>(current_range_ % static_cast<int64_t>(slots_.size()))];
+            if (current_block_ < r.blocks.size()) {
+                index = r.blocks[current_block_].index;
+                region = core_.block(index);
+                return true;
+            }
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                consumed_ = current_range_ + 1;
+            }
+            free_.notify_all();
+        }
+        if (current_range_ + 1 >= range_count_) return false;
+        wait_for(++current_range_);
+        current_block_ = 0;
+    }
+}
+
+block_result shading_ahead::process_block(int index, uint32_t* depth, std::vector<fragment>& out) {
+    range& r = slots_[static_cast<size_t>(current_range_ % static_cast<int64_t>(slots_.size()))];
+    if (current_range_ < 0 || current_block_ >= r.blocks.size() || r.blocks[current_block_].index != index)
+        throw model_bug("shading_ahead: blocks taken out of order");
+    const block_out& b = r.blocks[current_block_];
+    const raster_block blk = core_.block(index);
+    const size_t words = static_cast<size_t>(blk.width) * blk.height;
+    if (std::any_of(depth, depth + words, [](uint32_t d) { return d != depth_clear; }))
+        throw model_bug("shading_ahead: the depth buffer was not clear (one frame per pipeline)");
+    std::copy_n(r.depth.begin() + b.first_depth, words, depth);
+    const size_t last = current_block_ + 1 < r.blocks.size() ? r.blocks[current_block_ + 1].first_fragment
+                                                              : r.fragments.size();
+    out.insert(out.end(), r.fragments.begin() + b.first_fragment, r.fragments.begin() + last);
+    counts_.depth_tests += b.result.depth_tests;
+    counts_.depth_updates += b.result.depth_updates;
+    counts_.fragments_shaded += b.result.shaded;
+    if (current_block_ + 1 == r.blocks.size()) {  // the range's other counts, once it is taken whole
+        raster_counts rest = r.counts;
+        rest.depth_tests = rest.depth_updates = rest.fragments_shaded = 0;
+        counts_ += rest;
+    }
+    ++current_block_;
+    return b.result;
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,118 @@
+// The functional work after the rasterizer, per batch of fragments: bump vector and color
+// sampling, rotation, illumination. One text for the plain loop (model/render/reference_loop.h)
+// and for the threads that shade ahead of the SystemC timing simulation (shading_ahead below).
+#pragma once
+
+#include "model/render/fragment_source.h"
+#include "model/render/raster.h"
+#include "model/render/scene_data.h"
+#include "model/render/shading.h"
+#include "model/render/texture.h"
+
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace bumpsim {
+
+struct frame_options {
+    raster_options raster;
+    texture_options texture;
+    shading_options shading;
+};
+
+// The scene's maps encoded in the configured formats and layout: what the memories hold.
+struct frame_textures {
+    std::vector<encoded_texture> bump_maps;
+    std::vector<encoded_texture> color_maps;
+};
+frame_textures encode_textures(const scene_data& scene, const texture_options& options);
+
+// One thread's algorithms (each owns its tables and counts, so shaders never share state). Keeps
+// no reference to the scene.
+class block_shader {
+public:
+    block_shader(const scene_data& scene, const frame_options& options);
+
+    // Fills in N', the base color, L', H' and the pixel of every fragment of `batch`.
+    void shade(const frame_textures& maps, std::vector<fragment>& batch);
+
+    const rotation_algorithm& rotation() const { return *rotation_; }
+    const illumination_bank& illumination() const { return illumination_; }
+    uint64_t bump_samples() const { return bump_samples_; }
+    uint64_t color_samples() const { return color_samples_; }
+
+private:
+    std::vector<scene_object> objects_;
+    sampling_mode sampling_;
+    bool twist_correction_;
+    std::unique_ptr<rotation_algorithm> rotation_;
+    illumination_bank illumination_;
+    uint64_t bump_samples_ = 0, color_samples_ = 0;
+};
+
+// The rasterizer's fragments, already shaded: `threads` worker threads rasterize and shade
+// ranges of blocks ahead of the consumer (the SystemC rasterizer), which takes them in block
+// order. What each block yields does not depend on which thread made it or when, so images,
+// counts and traces are the same for any thread count. Workers stay at most a few ranges
+// ahead, so memory does not grow with the frame. Assumes one frame from a cleared depth buffer
+// (checked: each block's depth words must be depth_clear when the consumer takes the block).
+class shading_ahead final : public fragment_source {
+public:
+    shading_ahead(const scene_data& scene, const frame_options& options, int threads);
+    ~shading_ahead() override;
+    shading_ahead(const shading_ahead&) = delete;
+    shading_ahead& operator=(const shading_ahead&) = delete;
+
+    bool next_block(int& index, raster_block& region) override;
+    block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) override;
+    const raster_counts& counts() const override { return counts_; }
+    bool shades_ahead() const override { return true; }
+
+    int threads() const { return static_cast<int>(workers_.size()); }
+
+private:
+    struct block_out {
+        int index;
+        block_result result;
+        uint32_t first_fragment;  // into range::fragments
+        uint32_t first_depth;     // into range::depth
+    };
+    struct range {  // the blocks [begin, end) of the frame, shaded by one worker
+        int64_t number = -1;  // which range the slot holds; -1: none yet
+        bool ready = false;
+        std::vector<block_out> blocks;  // those with triangles, in order
+        std::vector<fragment> fragments;
+        std::vector<uint32_t> depth;
+        raster_counts counts;
+        std::exception_ptr error;
+    };
+
+    void work(block_shader& shader);
+    void shade_range(block_shader& shader, std::vector<int32_t>& winner, int64_t number, range& r) const;
+    range& wait_for(int64_t number);
+
+    raster_core core_;
+    frame_textures maps_;
+    std::vector<block_shader> shaders_;  // one per worker
+    int64_t range_count_ = 0;
+    raster_counts counts_;  // the setup's, then each block's as the consumer takes it
+
+    std::mutex mutex_;
+    std::condition_variable ready_, free_;
+    std::vector<range> slots_;  // range n lives in slots_[n % slots_.size()]
+    int64_t next_to_start_ = 0;  // the next range a worker takes
+    int64_t consumed_ = 0;       // ranges the consumer has finished with
+    bool stopping_ = false;
+    std::vector<std::thread> workers_;
+
+    // consumer position
+    int64_t current_range_ = -1;
+    size_t current_block_ = 0;
+};
+
+}  // namespace bumpsim

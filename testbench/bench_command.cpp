@@ -1,0 +1,282 @@
+// `bumpsim bench`: how fast the model is, measured on demand (never in a test: timings are not
+// deterministic). `bumpsim bench speed` (the default) prints, in one run:
+//   - the bare loop of the numeric core (model/render/reference_loop.h) per preset, float and
+//     bit-accurate, in this process, on the bench frame;
+//   - the SystemC pipeline on the same frame with 1 host thread and with one per core, and its
+//     ratio to the bare loop (each a `bumpsim run` process of its own: SystemC elaborates once
+//     per process);
+//   - the pipeline's fragment rate at 256^2, 1024^2 and 4096^2 and its peak memory at each;
+//   - sweep points per second (100 points of 256 x 256, `bumpsim sweep`);
+//   - the start-up time of one process (`bumpsim --help`).
+// Rates compare within one run (the machine may be shared); `--json FILE` writes them all.
+#include "testbench/commands.h"
+#include "model/errors.h"
+#include "model/render/reference_loop.h"
+#include "testbench/config/atomic_file.h"
+#include "testbench/config/presets.h"
+#include "testbench/pipeline_parameters.h"
+#include "testbench/scene/scene_catalog.h"
+#include "testbench/sweep/sweep_process.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+namespace bumpsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+using steady = std::chrono::steady_clock;
+
+struct speed_options {
+    std::string scene = "plane";
+    int size = 512;          // the bench frame: size x size
+    int loops = 3;           // bare-loop repetitions, the fastest counts
+    std::string sizes = "256,1024,4096";
+    int sweep_points = 100;  // 0: no sweep figure
+    std::string json;
+};
+
+double seconds_since(steady::time_point t0) {
+    return std::chrono::duration<double>(steady::now() - t0).count();
+}
+
+// A scratch folder for the child processes' outputs, removed at the end.
+struct scratch_dir {
+    fs::path path;
+    scratch_dir() {
+        std::string pattern = (fs::temp_directory_path() / "bumpsim-bench-XXXXXX").string();
+        if (!mkdtemp(pattern.data())) throw user_error("bench: cannot create a folder in " + fs::temp_directory_path().string());
+        path = pattern;
+    }
+    ~scratch_dir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
+struct child_run {
+    double wall_seconds = 0;
+    double peak_mib = 0;  // the child's maximum resident set
+};
+
+// Runs this executable with `args` as a new process (posix_spawn: it pays its own start-up and
+// its memory is its own), waits for it, and fails loudly when it fails.
+child_run run_child(const std::vector<std::string>& args, const fs::path& dir, const std::string& what) {
+    std::vector<std::string> argv = {self_executable()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const std::string out = (dir / (what + ".stdout")).string(), err = (dir / (what + ".stderr")).string();
+    const auto t0 = steady::now();
+    const pid_t pid = spawn_process(argv, out, err);
+    int status = 0;
+    rusage usage{};
+    if (wait4(pid, &status, 0, &usage) != pid) throw model_bug("bench: wait4 failed for " + what);
+    child_run r;
+    r.wall_seconds = seconds_since(t0);
+    r.peak_mib = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
+    if (!exited_successfully(status))
+        throw user_error("bench: " + what + " failed (" + describe_status(status) + "): " + file_tail(err));
+    return r;
+}
+
+nlohmann::json read_json(const fs::path& path) {
+    std::ifstream in(path);
+    if (!in) throw model_bug("bench: no " + path.string());
+    return nlohmann::json::parse(in);
+}
+
+parameters bench_parameters(const std::string& preset, bool float_mode, int size) {
+    parameters p;
+    declare_pipeline_parameters(p);
+    apply_preset(p, preset);
+    p.set(std::string("numeric.float_mode=") + (float_mode ? "true" : "false"));
+    p.set("frame.width=" + std::to_string(size));
+    p.set("frame.height=" + std::to_string(size));
+    return p;
+}
+
+struct loop_figure {
+    std::string preset;
+    bool float_mode;
+    uint64_t fragments;
+    double seconds;
+};
+
+loop_figure time_bare_loop(const speed_options& o, const std::string& preset, bool float_mode) {
+    const parameters params = bench_parameters(preset, float_mode, o.size);
+    const pipeline_config config = pipeline_config_from(params);
+    const scene_data scene = resolve_scene(o.scene, params);
+    loop_figure f{preset, float_mode, 0, 1e300};
+    for (int i = 0; i < o.loops; ++i) {
+        const auto t0 = steady::now();
+        const reference_result r = render_reference(scene, config.frame);
+        f.seconds = std::min(f.seconds, seconds_since(t0));
+        f.fragments = r.raster.fragments_shaded;
+    }
+    return f;
+}
+
+struct pipeline_figure {
+    int size, threads;
+    uint64_t fragments;
+    double seconds;  // elaboration + simulation, from the child's report.json
+    double wall_seconds, peak_mib;
+    int resolved_threads;
+};
+
+pipeline_figure time_pipeline(const speed_options& o, int size, int threads, const fs::path& dir) {
+    const std::string name = "run_" + std::to_string(size) + "_t" + std::to_string(threads);
+    const fs::path out = dir / name;
+    const child_run c = run_child({"run", "--scene", o.scene, "--set", "frame.width=" + std::to_string(size),
+                                   "--set", "frame.height=" + std::to_string(size), "--set",
+                                   "host.threads=" + std::to_string(threads), "--out", out.string()},
+                                  dir, name);
+    const nlohmann::json report = read_json(out / "report.json");
+    pipeline_figure f{size, threads, report["fragments"]["shaded"].get<uint64_t>(),
+                      report["host"]["seconds"].get<double>() +
+                          report["host"]["elaboration_seconds"].get<double>(),
+                      c.wall_seconds, c.peak_mib, report["host"]["threads"].get<int>()};
+    fs::remove_all(out);
+    return f;
+}
+
+double rate(uint64_t fragments, double seconds) { return seconds > 0 ? fragments / seconds : 0.0; }
+
+int run_speed_bench(const speed_options& o) {
+    std::vector<int> sizes;
+    {
+        std::stringstream ss(o.sizes);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            char* end = nullptr;
+            const long v = std::strtol(item.c_str(), &end, 10);
+            if (item.empty() || *end || v < 16 || v > 4096)
+                throw user_error("bench: --sizes: '" + item + "' is not a frame size in 16..4096");
+            sizes.push_back(static_cast<int>(v));
+        }
+    }
+    // Checked before anything runs: the scene, and the JSON output's path.
+    (void)resolve_scene(o.scene, bench_parameters("paper", false, o.size));
+    std::unique_ptr<atomic_output_file> json_out;  // created first: a bad path fails before the minutes of timing
+    if (!o.json.empty()) json_out = std::make_unique<atomic_output_file>(o.json);
+    scratch_dir dir;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    nlohmann::ordered_json j;
+    j["scene"] = o.scene;
+    j["frame"] = std::to_string(o.size) + "x" + std::to_string(o.size);
+    j["cores"] = cores;
+
+    std::printf("bumpsim bench speed: scene %s, %d x %d, %u cores\n\n", o.scene.c_str(), o.size, o.size, cores);
+    std::printf("bare loop (this process, one thread, best of %d)\n", o.loops);
+    std::printf("  %-15s %-6s %12s %10s %14s\n", "preset", "mode", "fragments", "seconds", "M fragments/s");
+    double paper_bit_rate = 0;
+    for (const preset& p : presets()) {
+        for (bool float_mode : {true, false}) {
+            const loop_figure f = time_bare_loop(o, p.name, float_mode);
+            const double r = rate(f.fragments, f.seconds);
+            if (p.name == "paper" && !float_mode) paper_bit_rate = r;
+            std::printf("  %-15s %-6s %12llu %10.3f %14.3f\n", p.name.c_str(), float_mode ? "float" : "bit",
+                        static_cast<unsigned long long>(f.fragments), f.seconds, r * 1e-6);
+            std::fflush(stdout);
+            j["bare_loop"].push_back({{"preset", p.name}, {"mode", float_mode ? "float" : "bit"},
+                                      {"fragments", f.fragments}, {"seconds", f.seconds},
+                                      {"fragments_per_second", r}});
+        }
+    }
+
+    std::printf("\nSystemC pipeline, preset paper, bit-accurate (a `bumpsim run` process each; "
+                "elaboration + simulation)\n");
+    std::printf("  %-11s %8s %12s %10s %14s %10s %10s\n", "frame", "threads", "fragments", "seconds",
+                "M fragments/s", "vs bare", "peak MiB");
+    auto print_pipeline = [&](const pipeline_figure& f) {
+        const double r = rate(f.fragments, f.seconds);
+        const std::string frame = std::to_string(f.size) + "x" + std::to_string(f.size);
+        std::printf("  %-11s %8d %12llu %10.3f %14.3f %10.3f %10.1f\n", frame.c_str(), f.resolved_threads,
+                    static_cast<unsigned long long>(f.fragments), f.seconds, r * 1e-6,
+                    f.size == o.size && paper_bit_rate > 0 ? r / paper_bit_rate : 0.0, f.peak_mib);
+        std::fflush(stdout);
+        j["pipeline"].push_back({{"frame", frame}, {"threads", f.resolved_threads}, {"fragments", f.fragments},
+                                 {"seconds", f.seconds}, {"fragments_per_second", r},
+                                 {"wall_seconds", f.wall_seconds}, {"peak_mib", f.peak_mib}});
+        return r;
+    };
+    const double one = print_pipeline(time_pipeline(o, o.size, 1, dir.path));
+    const double all = print_pipeline(time_pipeline(o, o.size, 0, dir.path));
+    std::printf("  ratios: 1 thread / bare loop %.3f; %u threads / 1 thread %.3f\n", one / paper_bit_rate,
+                cores, all / one);
+    j["ratios"] = {{"pipeline_1_thread_over_bare_loop", one / paper_bit_rate},
+                   {"pipeline_all_cores_over_1_thread", all / one}};
+
+    std::printf("\nfragment rate against frame size (all cores)\n");
+    double lo = 1e300, hi = 0;
+    for (int size : sizes) {
+        const double r = print_pipeline(time_pipeline(o, size, 0, dir.path));
+        lo = std::min(lo, r);
+        hi = std::max(hi, r);
+    }
+    std::printf("  fastest / slowest rate: %.3f\n", lo > 0 ? hi / lo : 0.0);
+    j["size_flatness"] = lo > 0 ? hi / lo : 0.0;
+
+    if (o.sweep_points > 0) {
+        const fs::path spec = dir.path / "sweep.toml";
+        std::ofstream(spec) << "scene = \"" << o.scene << "\"\n[set]\n\"frame.width\" = 256\n\"frame.height\" = 256\n"
+                            << "[grid]\n\"vru.latency\" = { from = 1, to = " << o.sweep_points << ", step = 1 }\n";
+        const child_run c = run_child({"sweep", spec.string(), "--out", (dir.path / "sweep").string()}, dir.path, "sweep");
+        const double pps = o.sweep_points / c.wall_seconds;
+        std::printf("\nsweep: %d points of 256 x 256 in %.2f s: %.2f points/s (workers: one per core)\n",
+                    o.sweep_points, c.wall_seconds, pps);
+        j["sweep"] = {{"points", o.sweep_points}, {"seconds", c.wall_seconds}, {"points_per_second", pps}};
+    }
+
+    std::vector<double> starts;
+    for (int i = 0; i < 5; ++i) starts.push_back(run_child({"--help"}, dir.path, "help").wall_seconds);
+    std::sort(starts.begin(), starts.end());
+    std::printf("start-up: `bumpsim --help` %.3f s (median of 5; min %.3f)\n", starts[2], starts[0]);
+    j["startup_seconds"] = {{"median", starts[2]}, {"min", starts[0]}};
+
+    if (json_out) {
+        json_out->stream() << j.dump(2) << "\n";
+        json_out->commit();
+    }
+    return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, command_runner& run) {
+    CLI::App* bench = app.add_subcommand(
+        "bench", "Benchmarks, run on demand (timings vary with the machine's load): `bench speed` (the "
+                 "default) times the bare loop and the SystemC pipeline");
+    bench->require_subcommand(0, 1);
+    auto o = std::make_shared<speed_options>();
+    CLI::App* speed = bench->add_subcommand(
+        "speed", "Fragment rates: bare loop per preset (float, bit-accurate), the pipeline with 1 thread and all "
+                 "cores, against frame size, peak memory, sweep points/s, start-up");
+    for (CLI::App* cmd : {bench, speed}) {
+        cmd->add_option("--scene", o->scene, "built-in scene or scene file")->capture_default_str();
+        cmd->add_option("--size", o->size, "bench frame: SIZE x SIZE pixels")->check(CLI::Range(16, 4096))->capture_default_str();
+        cmd->add_option("--loops", o->loops, "bare-loop repetitions (the fastest counts)")->check(CLI::Range(1, 100))->capture_default_str();
+        cmd->add_option("--sizes", o->sizes, "frame sizes of the rate-against-size rows, comma-separated")->capture_default_str();
+        cmd->add_option("--sweep-points", o->sweep_points, "points of the sweep figure (0: none)")->check(CLI::Range(0, 10000))->capture_default_str();
+        cmd->add_option("--json", o->json, "also write every figure as JSON to FILE")->type_name("FILE");
+    }
+    bench->callback([&run, o, bench] {
+        if (bench->get_subcommands().empty()) run = [o] { return run_speed_bench(*o); };
+    });
+    speed->callback([&run, o] { run = [o] { return run_speed_bench(*o); }; });
+}
+
+}  // namespace bumpsim
