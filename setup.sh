@@ -11,7 +11,7 @@ packages=(
   libsystemc-dev libglm-dev libopenimageio-dev catch2
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib python3-numpy
-  libtinyobjloader-dev libtinygltf-dev xplanet-images
+  libtinyobjloader-dev libtinygltf-dev libpng-dev xplanet-images
   slurm-wlm munge hyperfine  # the Slurm job-array test (tests/sweep); start-up timings (README)
 )
 
