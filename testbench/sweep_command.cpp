@@ -2,12 +2,14 @@
 // Exit status: 0 when every point is ok (and every plot drawn), 1 when some point is an error
 // row or a plot failed (the results are written all the same), 2 for bad input.
 #include "testbench/commands.h"
+#include "testbench/pipeline_parameters.h"
 #include "testbench/sweep/sweep_merge.h"
 #include "testbench/sweep/sweep_plot.h"
 #include "testbench/sweep/sweep_run.h"
 
 #include <iostream>
 #include <memory>
+#include <set>
 
 namespace bumpsim {
 namespace {
@@ -34,7 +36,40 @@ int finish(std::size_t errors, bool plot, const std::vector<plot_request>& plots
     return errors || failed_plots ? 1 : 0;
 }
 
+// Every key and value a point gives `bumpsim run`, against its parameters (the base file loaded
+// first), before the sweep makes or runs anything: a typo is one message, not an error row per
+// point. Each distinct setting is tried once, on top of the base.
+void check_spec_parameters(const sweep_spec& spec) {
+    parameters base;
+    declare_pipeline_parameters(base);
+    if (!spec.base_path.empty()) {
+        try {
+            base.load_file(spec.base_path);
+        } catch (const user_error& e) {
+            throw user_error(spec.path + ": base: " + e.what());
+        }
+    }
+    std::set<std::string> tried;
+    auto check = [&](const run_settings& run) {
+        for (const auto& [key, value] : run.sets) {
+            const std::string assignment = key + "=" + value_text(value);
+            if (!tried.insert(assignment).second) continue;
+            parameters p = base;
+            try {
+                p.set(assignment);
+            } catch (const user_error& e) {
+                throw user_error(spec.path + ": " + e.what());
+            }
+        }
+    };
+    for (const sweep_point& point : spec.points) {
+        check(point.run);
+        if (spec.has_reference) check(point.reference);
+    }
+}
+
 int run_sweep_command(sweep_cli& cli) {
+    if (cli.options.worker.empty()) cli.options.check_spec = check_spec_parameters;
     if (!cli.shard_text.empty()) cli.options.part = parse_shard(cli.shard_text);
     const sweep_summary s = run_sweep(cli.options);
     std::cout << "sweep: " << s.points << " points";
@@ -69,6 +104,11 @@ void add_sweep_command(CLI::App& app, command_runner& run) {
                     "run only the points with index % N == i (i is 0-based: 0 <= i < N); join "
                     "the shards' outputs with sweep-merge")
         ->type_name("i/N");
+    cmd->add_option("--timeout", cli->options.timeout_seconds,
+                    "seconds a point may run before its worker is killed and the point is an error "
+                    "row (default 0: no limit)")
+        ->check(CLI::Range(0.0, 1e7))
+        ->type_name("SECONDS");
     cmd->add_flag("--plot", cli->plot, "draw the spec's [[plot]] tables after the sweep");
     cmd->add_option("--worker", cli->options.worker,
                     "executable run as `WORKER run ...` for each point (default: this bumpsim)")

@@ -47,8 +47,12 @@ struct interrupt_slot {
     char path[PATH_MAX];
 };
 std::array<interrupt_slot, interrupt_slots> interrupt_paths;
+// The child processes terminated on an interrupt (sweep workers); 0 = a free slot.
+std::array<std::atomic<pid_t>, interrupt_slots> interrupt_children{};
 
 void remove_interrupted(int sig) {
+    for (auto& c : interrupt_children)
+        if (const pid_t pid = c.load(); pid > 0) ::kill(pid, SIGTERM);
     for (auto& s : interrupt_paths)
         if (s.state.load() == 2) ::unlink(s.path);
     for (auto& s : interrupt_paths)
@@ -93,6 +97,27 @@ removed_on_interrupt::removed_on_interrupt(const std::string& path) {
 void removed_on_interrupt::release() {
     if (slot_ >= 0) interrupt_paths[slot_].state.store(0);
     slot_ = -1;
+}
+
+terminated_on_interrupt::terminated_on_interrupt(pid_t pid) {
+    install_interrupt_handlers();
+    for (int i = 0; i < interrupt_slots; ++i) {
+        pid_t expected = 0;
+        if (interrupt_children[i].compare_exchange_strong(expected, pid)) {
+            slot_ = i;
+            return;
+        }
+    }
+}
+
+void terminated_on_interrupt::release() {
+    if (slot_ >= 0) interrupt_children[slot_].store(0);
+    slot_ = -1;
+}
+
+void forget_interrupt_cleanup() {
+    for (auto& s : interrupt_paths) s.state.store(0);
+    for (auto& c : interrupt_children) c.store(0);
 }
 
 void require_input_file(const std::string& path, const std::string& what) {

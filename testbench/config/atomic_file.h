@@ -7,6 +7,8 @@
 // a pipe) is written through directly; a directory, a socket or a dangling symlink is refused.
 #pragma once
 
+#include <sys/types.h>
+
 #include <fstream>
 #include <memory>
 #include <string>
@@ -50,6 +52,24 @@ public:
 private:
     int slot_ = -1;  // -1: not registered (the table was full, or released)
 };
+
+// A child process sent SIGTERM if this process is interrupted (same signals and handler as
+// removed_on_interrupt) while this object lives: a sweep's workers end with the sweep.
+class terminated_on_interrupt {
+public:
+    explicit terminated_on_interrupt(pid_t pid);
+    ~terminated_on_interrupt() { release(); }
+    terminated_on_interrupt(const terminated_on_interrupt&) = delete;
+    terminated_on_interrupt& operator=(const terminated_on_interrupt&) = delete;
+    void release();
+
+private:
+    int slot_ = -1;
+};
+
+// In a child forked from a process that registered paths or children: they are the parent's,
+// not to be touched on the child's interrupt.
+void forget_interrupt_cleanup();
 
 // An input file the user named: throws user_error "PATH: no such file", "PATH: is a directory,
 // not a WHAT" or "PATH: is not a regular file" before anything reads it.

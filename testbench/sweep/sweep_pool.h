@@ -23,8 +23,11 @@ struct job_result {
 // 0 and leaves a complete DIR/report.json. A job that fails (or cannot start) does not stop
 // the others. `show_progress`: a single updating line "runs done/total, rate, ETA" on stderr
 // when stderr is a terminal; nothing otherwise. `fork_workers`: start each job with start_worker
-// (forked when it is this executable, sweep_process.h), else with spawn_process.
+// (forked when it is this executable, sweep_process.h), else with spawn_process. Each job's
+// folder is made when it starts. `timeout_seconds` > 0: a worker running longer is killed and
+// its job is an error row. The running workers are sent SIGTERM if the sweep is interrupted.
 std::map<std::string, job_result> run_jobs(const std::vector<worker_job>& jobs, unsigned parallel,
-                                           bool show_progress, bool fork_workers = true);
+                                           bool show_progress, bool fork_workers = true,
+                                           double timeout_seconds = 0);
 
 }  // namespace bumpsim

@@ -1,5 +1,7 @@
 #include "testbench/sweep/sweep_process.h"
 
+#include "testbench/config/atomic_file.h"
+
 #include "model/errors.h"
 
 #include <fcntl.h>
@@ -49,6 +51,7 @@ pid_t fork_process(const std::vector<std::string>& argv, const std::string& stdo
     if (pid < 0) throw user_error(argv[0] + ": cannot fork a worker: " + std::strerror(errno));
     if (pid > 0) return pid;
     // The child: the streams of an executed worker, then its main().
+    forget_interrupt_cleanup();
     const int flags = O_WRONLY | O_CREAT | O_TRUNC;
     redirect(STDIN_FILENO, "/dev/null", O_RDONLY);
     redirect(STDOUT_FILENO, stdout_path.c_str(), flags);
@@ -113,6 +116,17 @@ finished_process wait_for_child() {
         int status = 0;
         const pid_t pid = ::waitpid(-1, &status, 0);
         if (pid > 0) return {pid, status};
+        if (errno != EINTR)
+            throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    }
+}
+
+std::optional<finished_process> poll_for_child() {
+    for (;;) {
+        int status = 0;
+        const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+        if (pid > 0) return finished_process{pid, status};
+        if (pid == 0) return std::nullopt;
         if (errno != EINTR)
             throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
     }

@@ -7,6 +7,7 @@
 #include <sys/types.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct finished_process {
 };
 // Blocks until a child of this process ends.
 finished_process wait_for_child();
+// A child that has ended, if one has; never blocks.
+std::optional<finished_process> poll_for_child();
 // Runs one process to its end (the plot script); returns the wait status.
 int run_process(const std::vector<std::string>& argv, const std::string& stdout_path,
                 const std::string& stderr_path);

@@ -160,6 +160,7 @@ std::vector<plot_request> plots_of_manifest(const nlohmann::ordered_json& manife
 
 sweep_summary run_sweep(const sweep_options& options) {
     const sweep_spec spec = load_sweep_spec(options.spec_path);
+    if (options.check_spec) options.check_spec(spec);
     const std::string worker = options.worker.empty() ? self_executable() : options.worker;
     if (::access(worker.c_str(), X_OK) != 0)
         throw user_error("--worker " + worker + ": not an executable file");
@@ -180,8 +181,6 @@ sweep_summary run_sweep(const sweep_options& options) {
             ++summary.reused;
             return;
         }
-        fs::create_directories(dir, ec);
-        if (ec) throw user_error(dir + ": cannot create: " + ec.message());
         jobs.push_back({id, worker_argv(worker, run, dir), dir});
     };
     for (const sweep_point& p : spec.points) {
@@ -192,7 +191,7 @@ sweep_summary run_sweep(const sweep_options& options) {
     }
     const unsigned cores = std::thread::hardware_concurrency();
     const unsigned parallel = options.jobs ? options.jobs : (cores ? cores : 1);
-    const auto ran = run_jobs(jobs, parallel, options.progress, options.fork_workers);
+    const auto ran = run_jobs(jobs, parallel, options.progress, options.fork_workers, options.timeout_seconds);
     summary.spawned = jobs.size();
 
     std::vector<sweep_row> rows;

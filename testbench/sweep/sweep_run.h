@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct sweep_options {
     // Workers that are this bumpsim are forked from the sweep process (no new exec, the
     // libraries loaded once); false: each is a new process (--spawn-workers).
     bool fork_workers = true;
+    double timeout_seconds = 0;  // per point; 0 = none
+    // Checks the loaded spec before anything is made or run (the `bumpsim` executable checks
+    // every key and value against its parameters); throws user_error. Empty: no check.
+    std::function<void(const sweep_spec&)> check_spec;
 };
 
 struct sweep_summary {

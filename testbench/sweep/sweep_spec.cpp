@@ -207,6 +207,15 @@ private:
 
 const std::set<std::string> top_level_keys = {"scene", "base",      "set", "grid",
                                               "point", "reference", "plot"};
+}  // namespace
+
+const std::vector<std::string>& plot_preset_names() {
+    static const std::vector<std::string> names = {"throughput", "bandwidth", "image-error"};
+    return names;
+}
+
+namespace {
+
 const std::set<std::string> plot_keys = {"x", "y", "y2", "group", "preset", "title", "file"};
 
 // [[plot]] tables: their columns must be result columns of this spec.
@@ -235,6 +244,14 @@ std::vector<plot_request> read_plots(const spec_reader& in, const toml::node& no
                         "\"" + value + "\" is not a result column (a swept key, a figure" +
                             (spec.has_reference ? ", psnr_db, max_error" : "") +
                             " or host.seconds)");
+            if (key == "preset") {
+                const auto& names = plot_preset_names();
+                if (std::find(names.begin(), names.end(), value) == names.end()) {
+                    std::string list;
+                    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+                    in.fail(key_at, what + " preset", "unknown plot preset '" + value + "' (" + list + ")");
+                }
+            }
             if (key == "file") {
                 const fs::path file(value);
                 if (value.empty() || file.is_absolute() || value.find("..") != std::string::npos ||

@@ -97,6 +97,10 @@ struct sweep_spec {
     std::vector<plot_request> plots;
 };
 
+// The [[plot]] presets traces/analysis/plot_sweep.py draws (its PRESETS; tests/sweep checks that
+// the two lists agree).
+const std::vector<std::string>& plot_preset_names();
+
 // Reads and expands a spec file. Throws user_error naming the file, line, column and key.
 sweep_spec load_sweep_spec(const std::string& path);
 // The same from text; `path` names the file in messages and anchors a relative `base`.

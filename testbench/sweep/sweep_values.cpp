@@ -107,10 +107,13 @@ std::vector<parameter_value> range_values(const parameter_value& from, const par
             const int64_t a = std::get<int64_t>(from), b = std::get<int64_t>(to),
                           s = std::get<int64_t>(*step);
             if (s == 0) no_values(what, "step = 0 gives no end");
-            if ((b - a) / s < 0)
+            const __int128 steps = (static_cast<__int128>(b) - a) / s;  // b - a may not fit in 64 bits
+            if (steps < 0)
                 no_values(what, span_text + " by " + value_text(*step) +
                                     " gives no values (wrong sign of step?)");
-            const uint64_t n = static_cast<uint64_t>((b - a) / s) + 1;
+            if (steps + 1 > static_cast<__int128>(max_values_per_key))
+                no_values(what, "the range has more than " + std::to_string(max_values_per_key) + " values");
+            const uint64_t n = static_cast<uint64_t>(steps) + 1;
             if (n > max_values_per_key)
                 no_values(what, "the range has " + std::to_string(n) + " values, more than " +
                                     std::to_string(max_values_per_key));
@@ -144,10 +147,11 @@ std::vector<parameter_value> range_values(const parameter_value& from, const par
         if (f != t) no_values(what, "count = 1 with from != to: which one? (use a list)");
         return {from};
     }
-    if (integers && (std::get<int64_t>(to) - std::get<int64_t>(from)) % (n - 1) == 0) {
+    const __int128 int_span = integers ? static_cast<__int128>(std::get<int64_t>(to)) - std::get<int64_t>(from) : 0;
+    if (integers && int_span % (n - 1) == 0) {
         const int64_t a = std::get<int64_t>(from);
-        const int64_t s = (std::get<int64_t>(to) - a) / (n - 1);
-        for (int64_t i = 0; i < n; ++i) values.emplace_back(a + i * s);
+        const __int128 s = int_span / (n - 1);  // may not fit in 64 bits (n = 2); a + i s always does
+        for (int64_t i = 0; i < n; ++i) values.emplace_back(static_cast<int64_t>(a + i * s));
         return values;
     }
     const double scale = std::max(std::fabs(f), std::fabs(t));
