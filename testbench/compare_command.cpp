@@ -10,6 +10,7 @@
 #include "testbench/scene/image_compare.h"
 #include "testbench/scene/image_files.h"
 #include "testbench/pipeline_parameters.h"
+#include "testbench/report.h"
 #include "testbench/config/presets.h"
 #include "testbench/scene/scene_catalog.h"
 #include "tlm/pipeline.h"
@@ -124,13 +125,7 @@ nlohmann::ordered_json side_json(const side& s, const pipeline& p) {
     }
     j["image"] = s.name + ".png";
     j["report"] = s.name + "_report.json";
-    for (const char* path : headline) {
-        const stat_value v = p.stats().value(path);
-        if (v.integral)
-            j[path] = v.count;
-        else
-            j[path] = v.real;
-    }
+    for (const char* path : headline) j[path] = stat_json(p.stats().value(path));
     return j;
 }
 

@@ -51,12 +51,13 @@ image8 rgb_image(const pipeline& p) {
 void add_host_stats(pipeline& p, double elaboration, double seconds) {
     const uint64_t shaded = p.stats().value("fragments.shaded").count;
     stat_group& host = p.stats().group("host");
-    host.add_real("seconds", [seconds] { return seconds; }, "s",
-                  "host wall-clock time of the simulation (sc_start); not deterministic");
-    host.add_real("elaboration_seconds", [elaboration] { return elaboration; }, "s",
-                  "host time to build the pipeline (tables, maps, binning); not deterministic");
-    host.add_real("fragments_per_second", [seconds, shaded] { return seconds > 0 ? shaded / seconds : 0.0; },
-                  "fragments/s", "fragments.shaded / host.seconds; not deterministic");
+    host.add("seconds", stat_unit::seconds, "host wall-clock time of the simulation (sc_start); not deterministic",
+             [seconds] { return seconds; });
+    host.add("elaboration_seconds", stat_unit::seconds,
+             "host time to build the pipeline (tables, maps, binning); not deterministic",
+             [elaboration] { return elaboration; });
+    host.add("fragments_per_second", stat_unit::fragments_per_second, "fragments.shaded / host.seconds; not deterministic",
+             [seconds, shaded] { return seconds > 0 ? shaded / seconds : 0.0; });
 }
 
 std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,

@@ -7,15 +7,15 @@
 
 namespace bumpsim {
 
-namespace {
-
-nlohmann::ordered_json json_of(const stat_value& v) {
+nlohmann::ordered_json stat_json(const stat_value& v) {
     if (v.integral) return v.count;
     return std::isfinite(v.real) ? nlohmann::ordered_json(v.real) : nlohmann::ordered_json(nullptr);
 }
 
+namespace {
+
 void put_group(nlohmann::ordered_json& out, const stat_group& g) {
-    for (const auto& e : g.entries()) out[e.name] = json_of(e.value());
+    for (const auto& e : g.entries()) out[e.name] = stat_json(e.value());
     for (const auto& c : g.children()) put_group(out[c->name()], *c);
 }
 
@@ -47,7 +47,7 @@ nlohmann::ordered_json report_json(const stat_group& stats, const std::string& s
     j["configuration"] = configuration;
     nlohmann::ordered_json& legend = j["legend"];
     stats.walk([&](const std::string& path, const stat_group::entry& e) {
-        legend[path] = {{"unit", e.unit}, {"description", e.description}};
+        legend[path] = {{"unit", unit_text(e.unit)}, {"description", e.description}};
     });
     return j;
 }
@@ -65,7 +65,7 @@ void print_summary(std::ostream& out, const stat_group& stats, const std::string
         if (top != group && !group.empty()) out << "\n";
         group = top;
         out << "  " << std::left << std::setw(static_cast<int>(width)) << path << "  " << std::right
-            << std::setw(14) << text_of(e.value()) << "  " << e.unit << "\n";
+            << std::setw(14) << text_of(e.value()) << "  " << unit_text(e.unit) << "\n";
     });
 }
 

@@ -12,6 +12,9 @@
 
 namespace bumpsim {
 
+// A statistic's value in JSON: an integer, a real, or null for a non-finite real (never NaN).
+nlohmann::ordered_json stat_json(const stat_value& v);
+
 // {"scene": ..., <every statistic, nested>, "configuration": ..., "legend": {path: {unit, description}}}
 nlohmann::ordered_json report_json(const stat_group& stats, const std::string& scene,
                                    const nlohmann::json& configuration);

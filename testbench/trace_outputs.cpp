@@ -65,12 +65,7 @@ frame_traces::frame_traces(const trace_options& o, trace_header header) : option
         vcd_scratch_file_guard_ = std::make_unique<removed_on_interrupt>(vcd_scratch_ + "/trace.vcd");
     }
     if (!o.perfetto.empty()) perfetto_file_ = std::make_unique<atomic_output_file>(o.perfetto);
-    if (!o.stl.empty()) {
-        make_output_dir(o.stl, "--stl");
-        for (int m = 0; m < trace_memory_count; ++m)
-            stl_files_.push_back(std::make_unique<atomic_output_file>(
-                o.stl + "/" + trace_memory_name(static_cast<trace_memory>(m)) + ".stl"));
-    }
+    if (!o.stl.empty()) make_output_dir(o.stl, "--stl");
 }
 
 frame_traces::~frame_traces() {
@@ -87,7 +82,10 @@ void frame_traces::attach(pipeline& p) {
         vcd_ = std::make_unique<vcd_tap>("trace_vcd", p.clock(), vcd_scratch_ + "/trace", vcd_comments(header_));
         fanout_.add(vcd_.get());
     }
-    if (perfetto_file_ || !stl_files_.empty()) fanout_.add(&recorder_);
+    if (!options_.stl.empty())
+        for (const std::string& m : p.trace_sources().memories)
+            stl_files_.push_back(std::make_unique<atomic_output_file>(options_.stl + "/" + m + ".stl"));
+    if (perfetto_file_ || !options_.stl.empty()) fanout_.add(&recorder_);
     p.attach(&fanout_);
 }
 
@@ -102,7 +100,7 @@ void frame_traces::write() {
         perfetto_file_->commit();
     }
     for (int m = 0; m < static_cast<int>(stl_files_.size()); ++m) {
-        write_stl(stl_files_[m]->stream(), recorder_, static_cast<trace_memory>(m), header_);
+        write_stl(stl_files_[m]->stream(), recorder_, m, header_);
         stl_files_[m]->commit();
     }
 }

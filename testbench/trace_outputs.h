@@ -2,7 +2,7 @@
 // All off by default; then no tap is attached and the model pays a null-pointer test per event.
 //
 //   frame_traces traces(options, header);  // before the pipeline: checks and reserves the files
-//   traces.attach(*pipeline);              // before simulate()
+//   traces.attach(*pipeline);              // before simulate(); reserves the .stl files
 //   simulate();
 //   traces.write();                        // after a successful frame: every file at once
 //
@@ -56,7 +56,7 @@ private:
     trace_options options_;
     trace_header header_;
     std::unique_ptr<atomic_output_file> vcd_file_, perfetto_file_;
-    std::vector<std::unique_ptr<atomic_output_file>> stl_files_;  // one per memory, in trace_memory order
+    std::vector<std::unique_ptr<atomic_output_file>> stl_files_;  // one per memory, in trace_sources order
     std::string vcd_scratch_;  // private directory SystemC writes the VCD into ("" when none)
     std::unique_ptr<removed_on_interrupt> vcd_scratch_guard_, vcd_scratch_file_guard_;
     trace_recorder recorder_;

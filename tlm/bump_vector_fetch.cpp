@@ -83,13 +83,13 @@ cycle_count bump_vector_fetch::deliver(tlm::tlm_generic_payload& payload, fragme
 }
 
 void bump_vector_fetch::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
-    pipeline_unit::register_stats(g, frame_cycles, "fetching fragments");
-    g.add_counter("bump_samples", &bump_samples_, "samples", "bump vector samples (N' fetched)");
-    g.add_counter("color_samples", &color_samples_, "samples", "color texture samples");
-    g.add_counter("twist_adds", &twist_adds_, "adds",
-                  "E7 twist corrections (one phi adder per bump sample; 0 with bvf.twist_correction off)");
-    g.add_counter("bump_texel_reads", &bump_.texel_reads(), "texels", "bump vector texels read (taps)");
-    g.add_counter("color_texel_reads", &color_.texel_reads(), "texels", "color texels read (taps)");
+    register_unit_stats(g, frame_cycles, stat_unit::fetching_fragments);
+    g.add("bump_samples", stat_unit::samples, "bump vector samples (N' fetched)", &bump_samples_);
+    g.add("color_samples", stat_unit::samples, "color texture samples", &color_samples_);
+    g.add("twist_adds", stat_unit::adds,
+          "E7 twist corrections (one phi adder per bump sample; 0 with bvf.twist_correction off)", &twist_adds_);
+    g.add("bump_texel_reads", stat_unit::texels, "bump vector texels read (taps)", &bump_.texel_reads());
+    g.add("color_texel_reads", stat_unit::texels, "color texels read (taps)", &color_.texel_reads());
 }
 
 }  // namespace bumpsim

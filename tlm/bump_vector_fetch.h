@@ -37,7 +37,7 @@ public:
     const texel_stream& color_stream() const { return color_; }
     uint64_t bump_samples() const { return bump_samples_; }
     uint64_t color_samples() const { return color_samples_; }
-    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const override;
 
 private:
     uint64_t work_items(const fragment_batch& batch) const override;

@@ -46,8 +46,8 @@ cycle_count illumination_unit::deliver(tlm::tlm_generic_payload&, fragment_batch
 }
 
 void illumination_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
-    pipeline_unit::register_stats(g, frame_cycles, "fragments");
-    g.add_counter("pixels_written", &pixels_written_, "pixels", "RGBA8 pixels written to the framebuffer");
+    register_unit_stats(g, frame_cycles, stat_unit::fragments);
+    g.add("pixels_written", stat_unit::pixels, "RGBA8 pixels written to the framebuffer", &pixels_written_);
 }
 
 }  // namespace bumpsim

@@ -27,7 +27,7 @@ public:
     const illumination_bank& algorithms() const { return illumination_; }
     // The cycle the last pixel write completed.
     cycle_count last_write() const { return last_write_; }
-    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const override;
 
     // Fragment tap (bumpsim run --fragments-csv, traces/fragment_tap.h): sees every shaded batch;
     // null = off.

@@ -47,38 +47,36 @@ void memory::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
 }
 
 void memory::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
-    g.add_counter("bytes_read", &bytes_read_, "bytes", "bytes read from this memory");
-    g.add_counter("bytes_written", &bytes_written_, "bytes", "bytes written to this memory");
-    g.add_counter("reads", &reads_, "transactions", "read transactions");
-    g.add_counter("writes", &writes_, "transactions", "write transactions");
-    g.add_real("busy_cycles", [this] { return channel_.busy_cycles(); }, "cycles",
-               "cycles the port spent transferring data (bytes / bytes per cycle)");
-    g.add_real("utilization", [this, frame_cycles] {
-        const cycle_count c = frame_cycles();
-        return c ? channel_.busy_cycles() / c : 0.0;
-    }, "fraction", "busy_cycles / frame.cycles: the share of the port's bandwidth used");
-    g.add("max_outstanding", "requests", "requests in flight at most (memory.<m>.max_outstanding; 0 = unbounded)",
-          [this] { return stat_value::of(channel_.max_outstanding()); });
+    g.add("bytes_read", stat_unit::bytes, "bytes read from this memory", &bytes_read_);
+    g.add("bytes_written", stat_unit::bytes, "bytes written to this memory", &bytes_written_);
+    g.add("reads", stat_unit::transactions, "read transactions", &reads_);
+    g.add("writes", stat_unit::transactions, "write transactions", &writes_);
+    add_busy_stats(g, [this] { return channel_.busy_cycles(); }, frame_cycles,
+                   "cycles the port spent transferring data (bytes / bytes per cycle)",
+                   "busy_cycles / frame.cycles: the share of the port's bandwidth used");
+    g.add("max_outstanding", stat_unit::requests,
+          "requests in flight at most (memory.<m>.max_outstanding; 0 = unbounded)",
+          [this] { return channel_.max_outstanding(); });
     stat_group& f = g.group("in_flight");
-    f.add_real("mean", [this, frame_cycles] {
-        const cycle_count c = frame_cycles();
-        return c ? static_cast<double>(channel_.residency_cycles()) / c : 0.0;
-    }, "requests", "time-averaged requests in flight, transfer start to data complete (residency / frame.cycles)");
-    f.add("max", "requests", "most requests in flight seen by a request as its transfer started, itself included",
-          [this] { return stat_value::of(channel_.max_in_flight()); });
-    stat_group& h = f.group("histogram");
-    for (size_t k = 0; k < memory_channel::histogram_buckets; ++k) {
-        const std::string name = k + 1 == memory_channel::histogram_buckets ? std::to_string(k) + "_or_more" : std::to_string(k);
-        h.add(name, "requests", "requests that found " + name + " others in flight as they started",
-              [this, k] { return stat_value::of(channel_.in_flight_histogram()[k]); });
-    }
-    g.add_real("achieved_bytes_per_cycle", [this, frame_cycles] {
-        const cycle_count c = frame_cycles();
-        return c ? static_cast<double>(bytes_read_ + bytes_written_) / c : 0.0;
-    }, "bytes/cycle", "bytes read and written / frame.cycles");
-    g.add_real("mean_queueing_delay", [this] {
-        return channel_.requests() ? static_cast<double>(channel_.queueing_cycles()) / channel_.requests() : 0.0;
-    }, "cycles", "mean cycles a request waited before its transfer started (bandwidth or outstanding limit)");
+    f.add("mean", stat_unit::requests,
+          "time-averaged requests in flight, transfer start to data complete (residency / frame.cycles)",
+          [this, frame_cycles] {
+              return ratio(static_cast<double>(channel_.residency_cycles()), static_cast<double>(frame_cycles()));
+          });
+    f.add("max", stat_unit::requests, "most requests in flight seen by a request as its transfer started, itself included",
+          [this] { return channel_.max_in_flight(); });
+    add_histogram(f.group("histogram"), stat_unit::requests, channel_.in_flight_histogram(),
+                  memory_channel::histogram_buckets,
+                  [](const std::string& bucket) { return "requests that found " + bucket + " others in flight as they started"; });
+    g.add("achieved_bytes_per_cycle", stat_unit::bytes_per_cycle, "bytes read and written / frame.cycles",
+          [this, frame_cycles] {
+              return ratio(static_cast<double>(bytes_read_ + bytes_written_), static_cast<double>(frame_cycles()));
+          });
+    g.add("mean_queueing_delay", stat_unit::cycles,
+          "mean cycles a request waited before its transfer started (bandwidth or outstanding limit)",
+          [this] {
+              return ratio(static_cast<double>(channel_.queueing_cycles()), static_cast<double>(channel_.requests()));
+          });
 }
 
 cycle_count memory_port::read(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,

@@ -3,9 +3,7 @@
 // delay each returns is the time until its data are complete. Byte counters per direction.
 #pragma once
 
-#include "tlm/statistics.h"
-#include "tlm/timing.h"
-#include "traces/trace_tap.h"
+#include "tlm/pipeline_component.h"
 
 #include <systemc>
 #include <tlm>
@@ -23,7 +21,7 @@ struct memory_config {
     uint32_t max_outstanding = 0;  // requests in flight at most (0 = unbounded)
 };
 
-class memory : public sc_core::sc_module {
+class memory : public sc_core::sc_module, public pipeline_component {
 public:
     tlm_utils::simple_target_socket<memory> in;
 
@@ -34,16 +32,17 @@ public:
     std::vector<uint8_t>& contents() { return data_; }
     const std::vector<uint8_t>& contents() const { return data_; }
 
-    // counters: bytes_read, bytes_written, reads, writes, busy_cycles
-    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+    component_kind role() const override { return component_kind::memory; }
+    // bytes and transactions per direction, busy_cycles, utilization, requests in flight
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const override;
     uint64_t bytes_read() const { return bytes_read_; }
     uint64_t bytes_written() const { return bytes_written_; }
     uint64_t reads() const { return reads_; }
     uint64_t writes() const { return writes_; }
-    // Report every request to `tap` (nullptr: none) as memory `id`; before sc_start() (docs/traces.md).
-    void trace_to(trace_tap* tap, trace_memory id) {
+    // Report every request to `tap` (nullptr: none) as memory `source`; before sc_start() (docs/traces.md).
+    void trace_to(trace_tap* tap, uint8_t source) override {
         tap_ = tap;
-        tap_id_ = id;
+        tap_id_ = source;
     }
 
 private:
@@ -54,7 +53,7 @@ private:
     std::vector<uint8_t> data_;
     uint64_t bytes_read_ = 0, bytes_written_ = 0, reads_ = 0, writes_ = 0;
     trace_tap* tap_ = nullptr;
-    trace_memory tap_id_ = trace_memory::bvf;
+    uint8_t tap_id_ = 0;
 };
 
 // One reusable generic payload for an initiator's memory accesses (no allocation per access).

@@ -45,13 +45,8 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
     : sc_module(name),
       clock_(config.clock_mhz),
       images_(lay_out(scene, config.frame.texture)),
-      bvf_memory("bvf_memory", clock_, config.bvf_memory, images_.bvf.size()),
-      texture_memory("texture_memory", clock_, config.texture_memory, images_.texture.size()),
-      framebuffer("framebuffer", clock_, config.framebuffer,
-                  static_cast<byte_count>(scene.width) * scene.height * 4),
-      depth_buffer("depth_buffer", clock_, config.depth_buffer,
-                   static_cast<byte_count>(scene.width) * scene.height * depth_word_bytes, 0xff),
-      raster("raster", clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster, std::move(source)),
+      memory("memory", clock_, config, images_.bvf.size(), images_.texture.size(), scene.width, scene.height),
+      raster("rasterizer", clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster, std::move(source)),
       bvf("bvf", clock_, config.bvf, config.latency_of(config.bvf_vru), config.frame.texture, config.cache,
           scene.objects, images_.bump_maps, images_.color_maps, config.raster_bvf.depth),
       vru("vru", clock_, config.vru, config.latency_of(config.vru_iu), config.frame.shading.rotation,
@@ -59,20 +54,50 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
       iu("iu", clock_, config.iu, scene, config.frame.shading, config.vru_iu.depth),
       width_(scene.width),
       height_(scene.height) {
-    bvf_memory.contents() = std::move(images_.bvf);
-    texture_memory.contents() = std::move(images_.texture);
-    framebuffer.contents() = cleared_framebuffer(scene);
+    memory.bvf.contents() = std::move(images_.bvf);
+    memory.texture.contents() = std::move(images_.texture);
+    memory.framebuffer.contents() = cleared_framebuffer(scene);
 
     raster.out.bind(bvf.in);
-    raster.depth.bind(depth_buffer.in);
+    raster.depth.bind(memory.depth.in);
     bvf.out.bind(vru.in);
-    bvf.mem.bind(bvf_memory.in);
-    bvf.tex_mem.bind(texture_memory.in);
+    bvf.mem.bind(memory.bvf.in);
+    bvf.tex_mem.bind(memory.texture.in);
     vru.out.bind(iu.in);
-    iu.mem.bind(framebuffer.in);
+    iu.mem.bind(memory.framebuffer.in);
 
     tlm::tlm_global_quantum::instance().set(clock_.duration(config.quantum_cycles));
+    find_components(*this);
+    for (const component& c : components_) {
+        if (c.module->role() == component_kind::unit)
+            sources_.units.push_back({c.name, c.has_input});
+        else
+            sources_.memories.push_back(c.name);
+    }
     register_stats(config);
+}
+
+pipeline_memories::pipeline_memories(sc_core::sc_module_name name, const clock_domain& clock,
+                                     const pipeline_config& config, byte_count bvf_bytes, byte_count texture_bytes,
+                                     int width, int height)
+    : sc_module(name),
+      bvf("bvf", clock, config.bvf_memory, bvf_bytes),
+      texture("texture", clock, config.texture_memory, texture_bytes),
+      framebuffer("framebuffer", clock, config.framebuffer, static_cast<byte_count>(width) * height * 4),
+      depth("depth", clock, config.depth_buffer, static_cast<byte_count>(width) * height * depth_word_bytes, 0xff) {}
+
+void pipeline::find_components(const sc_core::sc_object& parent) {
+    for (sc_core::sc_object* child : parent.get_child_objects()) {
+        if (auto* c = dynamic_cast<pipeline_component*>(child))
+            components_.push_back({child->basename(), c, dynamic_cast<pipeline_unit*>(child) != nullptr});
+        find_components(*child);
+    }
+}
+
+void pipeline::register_component_stats(stat_group& g, component_kind k) {
+    const auto cycles = [this] { return frame_cycles(); };
+    for (const component& c : components_)
+        if (c.module->role() == k) c.module->register_stats(g.group(c.name), cycles);
 }
 
 std::array<uint64_t, table_count> pipeline::table_accesses() const {
@@ -87,14 +112,10 @@ op_counts pipeline::ops() const {
 }
 
 void pipeline::attach(trace_tap* tap) {
-    raster.trace_to(tap);
-    bvf.trace_to(tap, trace_unit::bvf);
-    vru.trace_to(tap, trace_unit::vru);
-    iu.trace_to(tap, trace_unit::iu);
-    bvf_memory.trace_to(tap, trace_memory::bvf);
-    texture_memory.trace_to(tap, trace_memory::texture);
-    framebuffer.trace_to(tap, trace_memory::framebuffer);
-    depth_buffer.trace_to(tap, trace_memory::depth);
+    if (tap) tap->begin(sources_);
+    uint8_t units = 0, memories = 0;
+    for (const component& c : components_)
+        c.module->trace_to(tap, c.module->role() == component_kind::unit ? units++ : memories++);
 }
 
 void simulate() { sc_core::sc_start(); }

@@ -1,8 +1,11 @@
 // The paper's architecture (Fig. 2 / Fig. 10) as one SystemC module:
 //
-//   rasterizer --out--> bump_vector_fetch --out--> vector_rotation_unit --out--> illumination_unit
-//       |                 |mem      |tex_mem                                          |mem
-//   depth_buffer       bvf_memory  texture_memory                                framebuffer
+//   raster --out--> bvf --out--> vru --out--> iu          (rasterizer, bump_vector_fetch,
+//     |depth        |mem  |tex_mem               |mem    vector_rotation_unit, illumination_unit)
+//   memory.depth  memory.bvf  memory.texture  memory.framebuffer
+//
+// Every module's SystemC name is its one name (tlm/pipeline_component.h): the report's
+// units.raster and memory.depth, the keys raster.* and memory.depth.*, the trace tracks.
 //
 // BVF and VRU are concurrent in the hardware; here they are chained, which gives the same
 // throughput (the bottleneck's) and only a longer fill latency.
@@ -27,6 +30,15 @@
 
 namespace bumpsim {
 
+// The pipeline's memories: the children of one module `memory`, so that a memory can have the
+// name of the unit it serves (memory.bvf, read by the unit bvf).
+class pipeline_memories : public sc_core::sc_module {
+public:
+    pipeline_memories(sc_core::sc_module_name name, const clock_domain& clock, const pipeline_config& config,
+                      byte_count bvf_bytes, byte_count texture_bytes, int width, int height);
+    bumpsim::memory bvf, texture, framebuffer, depth;
+};
+
 class pipeline : public sc_core::sc_module {
 public:
     // `source`: where the rasterizer's fragments come from (model/render/fragment_source.h); null =
@@ -38,7 +50,7 @@ public:
     bool finished() const { return raster.finished(); }
     cycle_count frame_cycles() const { return raster.frame_end(); }
     // The framebuffer's contents (RGBA8, row-major).
-    const std::vector<uint8_t>& image() const { return framebuffer.contents(); }
+    const std::vector<uint8_t>& image() const { return memory.framebuffer.contents(); }
     int width() const { return width_; }
     const clock_domain& clock() const { return clock_; }
     int height() const { return height_; }
@@ -49,8 +61,10 @@ public:
     std::array<uint64_t, table_count> table_accesses() const;
     op_counts ops() const;
     // Report every batch and memory request to `tap` (nullptr: none); before simulate()
-    // (traces/trace_tap.h, docs/traces.md).
+    // (traces/trace_tap.h, docs/traces.md). The tap's begin() is given trace_sources().
     void attach(trace_tap* tap);
+    // The traced units and memories, named and ordered as in the SystemC hierarchy.
+    const bumpsim::trace_sources& trace_sources() const { return sources_; }
 
 private:
     // The maps laid out in the BVF and texture memories.
@@ -64,19 +78,27 @@ private:
     memory_images images_;
 
 public:
-    memory bvf_memory;
-    memory texture_memory;
-    memory framebuffer;
-    memory depth_buffer;
+    pipeline_memories memory;
     rasterizer raster;
     bump_vector_fetch bvf;
     vector_rotation_unit vru;
     illumination_unit iu;
 
 private:
+    struct component {
+        std::string name;  // the SystemC basename
+        pipeline_component* module;
+        bool has_input;    // a unit that takes batches at a socket (not the rasterizer)
+    };
+    // Every pipeline_component below `parent`, depth-first in the order of the hierarchy.
+    void find_components(const sc_core::sc_object& parent);
     void register_stats(const pipeline_config& config);
+    // Each component of kind `k` under its own group of `g`.
+    void register_component_stats(stat_group& g, component_kind k);
 
     int width_, height_;
+    std::vector<component> components_;
+    bumpsim::trace_sources sources_;
     stat_group stats_;
 };
 

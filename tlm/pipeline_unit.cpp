@@ -53,48 +53,42 @@ cycle_count pipeline_unit::send(batch_initiator_socket& out, tlm::tlm_generic_pa
     return taken;
 }
 
-void pipeline_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles,
-                                   const std::string& item_unit) const {
-    g.add_real("busy_cycles", [this] { return stage_.busy_cycles(); }, "cycles",
-               "cycles the unit's lanes were taking items: items x interval / lanes");
-    g.add_real("utilization", [this, frame_cycles] {
-        const cycle_count c = frame_cycles();
-        return c ? stage_.busy_cycles() / c : 0.0;
-    }, "fraction", "busy_cycles / frame.cycles (1 = the bottleneck, never idle)");
-    g.add_counter("batches", &batches_, "batches", "fragment batches processed");
-    g.add_counter("fragments", &fragments_, "fragments", "fragments processed");
-    g.add("items", item_unit, "work items the stage was occupied for (" + item_unit + ")",
-          [this] { return stat_value::of(stage_.items()); });
+void pipeline_unit::register_unit_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles,
+                                        stat_unit item_unit) const {
+    add_busy_stats(g, [this] { return stage_.busy_cycles(); }, frame_cycles,
+                   "cycles the unit's lanes were taking items: items x interval / lanes",
+                   "busy_cycles / frame.cycles (1 = the bottleneck, never idle)");
+    g.add("batches", stat_unit::batches, "fragment batches processed", &batches_);
+    g.add("fragments", stat_unit::fragments, "fragments processed", &fragments_);
+    g.add("items", item_unit, std::string("work items the stage was occupied for (") + unit_text(item_unit) + ")",
+          [this] { return stage_.items(); });
     register_stall_stats(g.group("stalls"), stalls_, frame_cycles);
     register_fifo_stats(g.group("input_fifo"), fifo_, frame_cycles);
 }
 
 void register_stall_stats(stat_group& g, const stall_account& s, const std::function<cycle_count()>& frame_cycles) {
-    g.add_real("busy", [&s, frame_cycles] { return s.at(frame_cycles()).busy; }, "cycles",
-               "cycles taking items (= busy_cycles)");
-    g.add_real("blocked", [&s, frame_cycles] { return s.at(frame_cycles()).blocked; }, "cycles",
-               "idle cycles with its output not taken (the next unit's input FIFO full)");
-    g.add_real("waiting_for_memory", [&s, frame_cycles] { return s.at(frame_cycles()).memory; }, "cycles",
-               "idle cycles while memory data of a batch it holds were outstanding");
-    g.add_real("starved", [&s, frame_cycles] { return s.at(frame_cycles()).starved; }, "cycles",
-               "idle cycles with nothing to do (input empty); busy + blocked + waiting_for_memory + starved = frame.cycles");
+    g.add("busy", stat_unit::cycles, "cycles taking items (= busy_cycles)",
+          [&s, frame_cycles] { return s.at(frame_cycles()).busy; });
+    g.add("blocked", stat_unit::cycles, "idle cycles with its output not taken (the next unit's input FIFO full)",
+          [&s, frame_cycles] { return s.at(frame_cycles()).blocked; });
+    g.add("waiting_for_memory", stat_unit::cycles, "idle cycles while memory data of a batch it holds were outstanding",
+          [&s, frame_cycles] { return s.at(frame_cycles()).memory; });
+    g.add("starved", stat_unit::cycles,
+          "idle cycles with nothing to do (input empty); busy + blocked + waiting_for_memory + starved = frame.cycles",
+          [&s, frame_cycles] { return s.at(frame_cycles()).starved; });
 }
 
 void register_fifo_stats(stat_group& g, const batch_fifo& f, const std::function<cycle_count()>& frame_cycles) {
-    g.add("depth", "fragments", "input FIFO depth (hop.<from>_<to>.depth; 0 = unbounded)",
-          [&f] { return stat_value::of(f.depth()); });
-    g.add_real("mean_occupancy", [&f, frame_cycles] {
-        const cycle_count c = frame_cycles();
-        return c ? static_cast<double>(f.residency_cycles()) / c : 0.0;
-    }, "fragments", "time-averaged fragments waiting in the FIFO (residency / frame.cycles)");
-    g.add("max_occupancy", "fragments", "most fragments in the FIFO seen by an arriving batch, its own included",
-          [&f] { return stat_value::of(f.max_occupancy()); });
-    stat_group& h = g.group("occupancy_histogram");
-    for (size_t k = 0; k < batch_fifo::histogram_buckets; ++k) {
-        const std::string name = k + 1 == batch_fifo::histogram_buckets ? std::to_string(k) + "_or_more" : std::to_string(k);
-        h.add(name, "batches", "batches that found " + name + " fragments in the FIFO, their own included",
-              [&f, k] { return stat_value::of(f.histogram()[k]); });
-    }
+    g.add("depth", stat_unit::fragments, "input FIFO depth (hop.<from>_<to>.depth; 0 = unbounded)",
+          [&f] { return f.depth(); });
+    g.add("mean_occupancy", stat_unit::fragments,
+          "time-averaged fragments waiting in the FIFO (residency / frame.cycles)", [&f, frame_cycles] {
+              return ratio(static_cast<double>(f.residency_cycles()), static_cast<double>(frame_cycles()));
+          });
+    g.add("max_occupancy", stat_unit::fragments, "most fragments in the FIFO seen by an arriving batch, its own included",
+          [&f] { return f.max_occupancy(); });
+    add_histogram(g.group("occupancy_histogram"), stat_unit::batches, f.histogram(), batch_fifo::histogram_buckets,
+                  [](const std::string& bucket) { return "batches that found " + bucket + " fragments in the FIFO, their own included"; });
 }
 
 cycle_count send_batch(batch_initiator_socket& out, const clock_domain& clock,

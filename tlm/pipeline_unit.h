@@ -18,9 +18,7 @@
 
 #include "tlm/fifo.h"
 #include "tlm/fragment_batch.h"
-#include "tlm/statistics.h"
-#include "tlm/timing.h"
-#include "traces/trace_tap.h"
+#include "tlm/pipeline_component.h"
 
 #include <atomic>
 #include <systemc>
@@ -31,7 +29,7 @@
 
 namespace bumpsim {
 
-class pipeline_unit : public sc_core::sc_module {
+class pipeline_unit : public sc_core::sc_module, public pipeline_component {
 public:
     batch_in_socket<pipeline_unit> in;
 
@@ -41,13 +39,11 @@ public:
     // fragments(), readable from another thread while the simulation runs (a progress display).
     uint64_t fragments_done() const { return fragments_done_.load(std::memory_order_relaxed); }
     const batch_fifo& input_fifo() const { return fifo_; }
-    // busy_cycles, utilization, batches, fragments, items, stall breakdown, input FIFO (under the unit's group)
-    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles,
-                        const std::string& item_unit) const;
-    // Report every batch to `tap` (nullptr: none) as unit `id`; before sc_start() (docs/traces.md).
-    void trace_to(trace_tap* tap, trace_unit id) {
+    component_kind role() const override { return component_kind::unit; }
+    // Report every batch to `tap` (nullptr: none) as unit `source`; before sc_start() (docs/traces.md).
+    void trace_to(trace_tap* tap, uint8_t source) override {
         tap_ = tap;
-        tap_id_ = id;
+        tap_id_ = source;
     }
 
 protected:
@@ -55,6 +51,11 @@ protected:
     // cycles of the hop to the next unit (send()).
     pipeline_unit(sc_core::sc_module_name name, const clock_domain& clock, const unit_timing& timing,
                   uint32_t input_depth, cycle_count output_hop_latency);
+
+    // busy_cycles, utilization, batches, fragments, items (in `item_unit`), stall breakdown and
+    // input FIFO: the statistics every unit has; a unit's register_stats adds its own after them.
+    void register_unit_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles,
+                             stat_unit item_unit) const;
 
     virtual uint64_t work_items(const fragment_batch& batch) const = 0;
     // The unit's arithmetic on the batch; returns when memory data it needed are in (0: none).
@@ -79,7 +80,7 @@ private:
     std::atomic<uint64_t> fragments_done_{0};
     uint64_t blocked_cycles_ = 0, memory_wait_cycles_ = 0;
     trace_tap* tap_ = nullptr;
-    trace_unit tap_id_ = trace_unit::bvf;
+    uint8_t tap_id_ = 0;
 };
 
 // The stall breakdown (tlm/timing.h stall_account) and an input FIFO's occupancy, as statistics.

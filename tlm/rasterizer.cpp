@@ -57,7 +57,7 @@ void rasterizer::run() {
         const cycle_count leave = std::max(slot.finish, depth_ready) + stage_.timing().latency;
         stalls_.batch(slot.start_ticks, slot.end_ticks, depth_ready);
         if (tap_)  // trace tap (docs/traces.md)
-            tap_->on_batch({trace_unit::rasterizer, b, static_cast<uint32_t>(batch.fragments.size()),
+            tap_->on_batch({tap_id_, b, static_cast<uint32_t>(batch.fragments.size()),
                             r.depth_tests, t, slot.start_ticks / stage_.timing().lanes, stage_.next_free(),
                             slot.finish, depth_ready, leave});
         if (!batch.fragments.empty()) {
@@ -87,16 +87,12 @@ void rasterizer::run() {
 }
 
 void rasterizer::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
-    g.add_real("busy_cycles", [this] { return stage_.busy_cycles(); }, "cycles",
-               "cycles the rasterizer's lanes were depth-testing: depth tests x interval / lanes");
-    g.add_real("utilization", [this, frame_cycles] {
-        const cycle_count c = frame_cycles();
-        return c ? stage_.busy_cycles() / c : 0.0;
-    }, "fraction", "busy_cycles / frame.cycles");
-    g.add_counter("batches", &batches_, "batches", "fragment batches sent (blocks with a visible fragment)");
-    g.add("items", "depth tests", "depth tests the stage was occupied for",
-          [this] { return stat_value::of(stage_.items()); });
-    g.add_counter("quantum_syncs", &syncs_, "syncs", "temporal-decoupling synchronisations (wait() calls)");
+    add_busy_stats(g, [this] { return stage_.busy_cycles(); }, frame_cycles,
+                   "cycles the rasterizer's lanes were depth-testing: depth tests x interval / lanes",
+                   "busy_cycles / frame.cycles");
+    g.add("batches", stat_unit::batches, "fragment batches sent (blocks with a visible fragment)", &batches_);
+    g.add("items", stat_unit::depth_tests, "depth tests the stage was occupied for", [this] { return stage_.items(); });
+    g.add("quantum_syncs", stat_unit::syncs, "temporal-decoupling synchronisations (wait() calls)", &syncs_);
     register_stall_stats(g.group("stalls"), stalls_, frame_cycles);
 }
 

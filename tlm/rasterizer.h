@@ -15,9 +15,7 @@
 #include "model/render/raster.h"
 #include "tlm/fragment_batch.h"
 #include "tlm/memory.h"
-#include "tlm/statistics.h"
-#include "tlm/timing.h"
-#include "traces/trace_tap.h"
+#include "tlm/pipeline_component.h"
 
 #include <atomic>
 #include <systemc>
@@ -32,7 +30,7 @@ namespace bumpsim {
 
 constexpr uint32_t depth_word_bytes = 4;
 
-class rasterizer : public sc_core::sc_module {
+class rasterizer : public sc_core::sc_module, public pipeline_component {
 public:
     batch_out_socket<rasterizer> out;                      // fragment batches, to the BVF
     tlm_utils::simple_initiator_socket<rasterizer> depth;  // depth buffer memory
@@ -56,9 +54,13 @@ public:
     const raster_counts& counts() const { return source_->counts(); }
     const pipeline_stage& stage() const { return stage_; }
     size_t payloads_allocated() const { return pool_.allocated(); }
-    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
-    // Report every block to `tap` (nullptr: none); before sc_start() (docs/traces.md).
-    void trace_to(trace_tap* tap) { tap_ = tap; }
+    component_kind role() const override { return component_kind::unit; }
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const override;
+    // Report every block to `tap` (nullptr: none) as unit `source`; before sc_start() (docs/traces.md).
+    void trace_to(trace_tap* tap, uint8_t source) override {
+        tap_ = tap;
+        tap_id_ = source;
+    }
 
 private:
     void run();
@@ -80,6 +82,7 @@ private:
     uint64_t block_total_ = 0;
     std::atomic<uint64_t> blocks_done_{0};
     trace_tap* tap_ = nullptr;
+    uint8_t tap_id_ = 0;
 };
 
 }  // namespace bumpsim

@@ -5,6 +5,41 @@
 
 namespace bumpsim {
 
+const char* unit_text(stat_unit u) {
+    switch (u) {
+        case stat_unit::cycles: return "cycles";
+        case stat_unit::ns: return "ns";
+        case stat_unit::seconds: return "s";
+        case stat_unit::mhz: return "MHz";
+        case stat_unit::pixels: return "pixels";
+        case stat_unit::triangles: return "triangles";
+        case stat_unit::fragments: return "fragments";
+        case stat_unit::fetching_fragments: return "fetching fragments";
+        case stat_unit::vectors: return "vectors";
+        case stat_unit::samples: return "samples";
+        case stat_unit::texels: return "texels";
+        case stat_unit::depth_tests: return "depth tests";
+        case stat_unit::rotations: return "rotations";
+        case stat_unit::operations: return "operations";
+        case stat_unit::adds: return "adds";
+        case stat_unit::reads: return "reads";
+        case stat_unit::lookups: return "lookups";
+        case stat_unit::batches: return "batches";
+        case stat_unit::transactions: return "transactions";
+        case stat_unit::requests: return "requests";
+        case stat_unit::syncs: return "syncs";
+        case stat_unit::bytes: return "bytes";
+        case stat_unit::fraction: return "fraction";
+        case stat_unit::fragments_per_cycle: return "fragments/cycle";
+        case stat_unit::mfragments_per_second: return "Mfragments/s";
+        case stat_unit::fragments_per_second: return "fragments/s";
+        case stat_unit::bytes_per_fragment: return "bytes/fragment";
+        case stat_unit::bytes_per_cycle: return "bytes/cycle";
+        case stat_unit::gbytes_per_second: return "GB/s";
+    }
+    throw model_bug("unit_text: unknown unit " + std::to_string(static_cast<int>(u)));
+}
+
 stat_group& stat_group::group(const std::string& name) {
     for (auto& c : children_)
         if (c->name_ == name) return *c;
@@ -18,21 +53,10 @@ const stat_group* stat_group::find_group(const std::string& name) const {
     return nullptr;
 }
 
-void stat_group::add(const std::string& name, const std::string& unit,
-                     const std::string& description, std::function<stat_value()> value) {
-    for (auto& e : entries_)
-        if (e.name == name) throw model_bug("statistic '" + name + "' registered twice");
-    entries_.push_back({name, unit, description, std::move(value)});
-}
-
-void stat_group::add_counter(const std::string& name, const uint64_t* counter,
-                             const std::string& unit, const std::string& description) {
-    add(name, unit, description, [counter] { return stat_value::of(*counter); });
-}
-
-void stat_group::add_real(const std::string& name, std::function<double()> value,
-                          const std::string& unit, const std::string& description) {
-    add(name, unit, description, [value = std::move(value)] { return stat_value::of_real(value()); });
+void stat_group::add_entry(entry e) {
+    for (const auto& x : entries_)
+        if (x.name == e.name) throw model_bug("statistic '" + e.name + "' registered twice");
+    entries_.push_back(std::move(e));
 }
 
 stat_value stat_group::value(const std::string& path) const {
@@ -51,6 +75,21 @@ void stat_group::walk(const std::function<void(const std::string&, const entry&)
                       const std::string& prefix) const {
     for (const auto& e : entries_) f(prefix + e.name, e);
     for (const auto& c : children_) c->walk(f, prefix + c->name_ + ".");
+}
+
+void add_busy_stats(stat_group& g, std::function<double()> busy_cycles, std::function<uint64_t()> frame_cycles,
+                    const std::string& busy_description, const std::string& utilization_description) {
+    g.add("busy_cycles", stat_unit::cycles, busy_description, busy_cycles);
+    g.add("utilization", stat_unit::fraction, utilization_description,
+          [busy_cycles, frame_cycles] { return ratio(busy_cycles(), static_cast<double>(frame_cycles())); });
+}
+
+void add_histogram(stat_group& g, stat_unit unit, const uint64_t* buckets, size_t count,
+                   const std::function<std::string(const std::string& name)>& description) {
+    for (size_t k = 0; k < count; ++k) {
+        const std::string name = k + 1 == count ? std::to_string(k) + "_or_more" : std::to_string(k);
+        g.add(name, unit, description(name), &buckets[k]);
+    }
 }
 
 }  // namespace bumpsim

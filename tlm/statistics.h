@@ -1,16 +1,28 @@
-// Statistics as a tree with units (STYLE.md 10): each module registers its counters (name,
-// unit, description) in a group; a report walks the tree. Values are read when the report is
-// made, so derived figures (utilization, rates) are registered as functions.
+// Statistics as a tree with units (STYLE.md 10): each module registers its figures in a group,
+// every one with the same signature (name, unit, description, value); a report walks the tree.
+// Values are read when the report is made, so derived figures (utilization, rates) are
+// registered as functions.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace bumpsim {
+
+// The unit of a statistic; unit_text() is what report.json's legend shows.
+enum class stat_unit : uint8_t {
+    cycles, ns, seconds, mhz,
+    pixels, triangles, fragments, fetching_fragments, vectors, samples, texels, depth_tests,
+    rotations, operations, adds, reads, lookups, batches, transactions, requests, syncs, bytes,
+    fraction, fragments_per_cycle, mfragments_per_second, fragments_per_second, bytes_per_fragment,
+    bytes_per_cycle, gbytes_per_second,
+};
+const char* unit_text(stat_unit u);
 
 struct stat_value {
     bool integral = true;
@@ -22,10 +34,15 @@ struct stat_value {
     double as_double() const { return integral ? static_cast<double>(count) : real; }
 };
 
+// num / den, 0 when den is 0 (a rate of an empty frame).
+inline double ratio(double num, double den) { return den != 0 ? num / den : 0.0; }
+
 class stat_group {
 public:
     struct entry {
-        std::string name, unit, description;
+        std::string name;
+        stat_unit unit;
+        std::string description;
         std::function<stat_value()> value;
     };
 
@@ -35,12 +52,12 @@ public:
     stat_group& group(const std::string& name);
     const stat_group* find_group(const std::string& name) const;
 
-    void add(const std::string& name, const std::string& unit, const std::string& description,
-             std::function<stat_value()> value);
-    void add_counter(const std::string& name, const uint64_t* counter, const std::string& unit,
-                     const std::string& description);
-    void add_real(const std::string& name, std::function<double()> value, const std::string& unit,
-                  const std::string& description);
+    // Register a statistic. `value`: a counter (const uint64_t*, read when reported) or a
+    // function returning an integer (reported exactly) or a floating-point number.
+    template <class Value>
+    void add(const std::string& name, stat_unit unit, const std::string& description, Value value) {
+        add_entry({name, unit, description, reader(std::move(value))});
+    }
 
     const std::string& name() const { return name_; }
     const std::vector<entry>& entries() const { return entries_; }
@@ -54,9 +71,34 @@ public:
               const std::string& prefix = {}) const;
 
 private:
+    static std::function<stat_value()> reader(const uint64_t* counter) {
+        return [counter] { return stat_value::of(*counter); };
+    }
+    template <class F>
+    static std::function<stat_value()> reader(F f) {
+        using result = decltype(f());
+        static_assert(std::is_arithmetic_v<result> && !std::is_same_v<result, bool>,
+                      "a statistic is a counter or a function returning a number");
+        if constexpr (std::is_floating_point_v<result>)
+            return [f = std::move(f)] { return stat_value::of_real(f()); };
+        else
+            return [f = std::move(f)] { return stat_value::of(static_cast<uint64_t>(f())); };
+    }
+    void add_entry(entry e);
+
     std::string name_;
     std::vector<entry> entries_;
     std::vector<std::unique_ptr<stat_group>> children_;
 };
+
+// busy_cycles and utilization (busy_cycles / frame.cycles): the two figures every unit and
+// memory registers, with its own descriptions of them.
+void add_busy_stats(stat_group& g, std::function<double()> busy_cycles, std::function<uint64_t()> frame_cycles,
+                    const std::string& busy_description, const std::string& utilization_description);
+
+// One counter per bucket of a histogram, named "0", "1", ... and "<last>_or_more";
+// `description` says what bucket `name` counts.
+void add_histogram(stat_group& g, stat_unit unit, const uint64_t* buckets, size_t count,
+                   const std::function<std::string(const std::string& name)>& description);
 
 }  // namespace bumpsim

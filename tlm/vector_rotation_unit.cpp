@@ -33,10 +33,10 @@ cycle_count vector_rotation_unit::deliver(tlm::tlm_generic_payload& payload, fra
 }
 
 void vector_rotation_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
-    pipeline_unit::register_stats(g, frame_cycles, "rotations");
-    g.add_counter("light_rotations", &light_rotations_, "rotations", "L vectors rotated (lights x fragments)");
-    g.add_counter("half_rotations", &half_rotations_, "rotations",
-                  "H vectors rotated (none for materials without a specular term, ks = 0)");
+    register_unit_stats(g, frame_cycles, stat_unit::rotations);
+    g.add("light_rotations", stat_unit::rotations, "L vectors rotated (lights x fragments)", &light_rotations_);
+    g.add("half_rotations", stat_unit::rotations,
+          "H vectors rotated (none for materials without a specular term, ks = 0)", &half_rotations_);
 }
 
 }  // namespace bumpsim

@@ -25,7 +25,7 @@ public:
     const rotation_algorithm& algorithm() const { return *rotation_; }
     uint64_t light_rotations() const { return light_rotations_; }
     uint64_t half_rotations() const { return half_rotations_; }
-    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const;
+    void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const override;
 
 private:
     uint64_t work_items(const fragment_batch& batch) const override;

@@ -2,16 +2,6 @@
 
 namespace bumpsim {
 
-const char* trace_unit_name(trace_unit u) {
-    static const char* const names[trace_unit_count] = {"rasterizer", "bvf", "vru", "iu"};
-    return names[static_cast<int>(u)];
-}
-
-const char* trace_memory_name(trace_memory m) {
-    static const char* const names[trace_memory_count] = {"bvf", "texture", "framebuffer", "depth"};
-    return names[static_cast<int>(m)];
-}
-
 const char* unit_signal_name(unit_signal s) {
     static const char* const names[unit_signal_count] = {"busy", "mem_wait", "queue", "in_flight",
                                                          "batches", "fragments"};
@@ -21,6 +11,10 @@ const char* unit_signal_name(unit_signal s) {
 const char* memory_signal_name(memory_signal s) {
     static const char* const names[memory_signal_count] = {"outstanding", "bytes_read", "bytes_written"};
     return names[static_cast<int>(s)];
+}
+
+void trace_fanout::begin(const trace_sources& s) {
+    for (trace_tap* t : taps_) t->begin(s);
 }
 
 void trace_fanout::on_batch(const batch_record& b) {

@@ -13,21 +13,29 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace bumpsim {
 
-// The sources, in a fixed order (the report's names: units.<name>, memory.<name>).
-enum class trace_unit : uint8_t { rasterizer, bvf, vru, iu };
-enum class trace_memory : uint8_t { bvf, texture, framebuffer, depth };
-constexpr int trace_unit_count = 4;
-constexpr int trace_memory_count = 4;
-const char* trace_unit_name(trace_unit u);
-const char* trace_memory_name(trace_memory m);
+// The groups of the sources, in the report and in every trace: units.<name>, memory.<name>.
+constexpr const char* unit_group = "units";
+constexpr const char* memory_group = "memory";
+
+// The sources of a pipeline's events, in the order of its SystemC hierarchy, each named by its
+// module's SystemC name (tlm/pipeline.h); a record's `unit` or `memory` is an index here.
+struct trace_sources {
+    struct unit {
+        std::string name;
+        bool has_input = true;  // false for the source of the batches (the rasterizer): no queue
+    };
+    std::vector<unit> units;
+    std::vector<std::string> memories;
+};
 
 // One batch through one unit (the rasterizer: one block it depth-tested).
 struct batch_record {
-    trace_unit unit = trace_unit::rasterizer;
+    uint8_t unit = 0;        // trace_sources::units index
     int block = 0;           // the rasterizer's block index: the batch's name in every unit
     uint32_t fragments = 0;  // in the batch (rasterizer: visible fragments sent; 0: nothing sent)
     uint64_t items = 0;      // work items the stage was occupied for
@@ -42,7 +50,7 @@ struct batch_record {
 
 // One generic-payload request to a memory.
 struct memory_record {
-    trace_memory memory = trace_memory::bvf;
+    uint8_t memory = 0;        // trace_sources::memories index
     bool write = false;
     uint32_t length = 0;       // bytes
     uint64_t address = 0;      // byte offset in the memory
@@ -53,6 +61,8 @@ struct memory_record {
 class trace_tap {
 public:
     virtual ~trace_tap() = default;
+    // The sources the records will name; called once, before the first record.
+    virtual void begin(const trace_sources&) {}
     virtual void on_batch(const batch_record& b) = 0;
     virtual void on_memory(const memory_record& r) = 0;
 };
@@ -61,6 +71,7 @@ public:
 class trace_fanout : public trace_tap {
 public:
     void add(trace_tap* t) { taps_.push_back(t); }
+    void begin(const trace_sources& s) override;
     void on_batch(const batch_record& b) override;
     void on_memory(const memory_record& r) override;
 
@@ -71,12 +82,15 @@ private:
 // Keeps every record, for the writers that run after the frame (Perfetto, .stl).
 class trace_recorder : public trace_tap {
 public:
+    void begin(const trace_sources& s) override { sources_ = s; }
     void on_batch(const batch_record& b) override { batches_.push_back(b); }
     void on_memory(const memory_record& r) override { requests_.push_back(r); }
+    const trace_sources& sources() const { return sources_; }
     const std::vector<batch_record>& batches() const { return batches_; }
     const std::vector<memory_record>& requests() const { return requests_; }
 
 private:
+    trace_sources sources_;
     std::vector<batch_record> batches_;
     std::vector<memory_record> requests_;
 };

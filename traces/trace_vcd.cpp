@@ -8,12 +8,6 @@ namespace bumpsim {
 
 namespace {
 
-// Signal numbering: unit u's signal s, then memory m's signal s.
-uint32_t unit_base(int u) { return static_cast<uint32_t>(u * unit_signal_count); }
-uint32_t memory_base(int m) {
-    return static_cast<uint32_t>(trace_unit_count * unit_signal_count + m * memory_signal_count);
-}
-
 uint64_t power_of_ten_dividing(uint64_t ps) {
     uint64_t unit = 1;
     while (ps % (unit * 10) == 0 && unit < 1000000) unit *= 10;  // at most 1 us
@@ -25,9 +19,7 @@ uint64_t power_of_ten_dividing(uint64_t ps) {
 vcd_tap::vcd_tap(sc_core::sc_module_name name, const clock_domain& clock, const std::string& file_base,
                  const std::vector<std::string>& comments)
     : sc_module(name),
-      clock_(clock),
-      values_(new sc_dt::uint64[signal_total]()),
-      busy_(new bool[trace_unit_count]()) {
+      clock_(clock) {
     // The time unit's advisory message would land in the program's output.
     sc_core::sc_report_handler::set_actions(sc_core::SC_ID_TRACING_TIMESCALE_UNIT_, sc_core::SC_INFO,
                                             sc_core::SC_DO_NOTHING);
@@ -40,26 +32,32 @@ vcd_tap::vcd_tap(sc_core::sc_module_name name, const clock_domain& clock, const 
          << " time units; cycle = time / " << period_ps / unit_ps_;
     file_->write_comment(time.str());
     for (const std::string& c : comments) file_->write_comment(c);
+    SC_THREAD(play);
+}
 
-    for (int u = 0; u < trace_unit_count; ++u) {
-        const std::string prefix = std::string("units.") + trace_unit_name(static_cast<trace_unit>(u)) + ".";
+void vcd_tap::begin(const trace_sources& sources) {
+    units_ = static_cast<int>(sources.units.size());
+    const int memories = static_cast<int>(sources.memories.size());
+    signal_total_ = units_ * unit_signal_count + memories * memory_signal_count;
+    values_.reset(new sc_dt::uint64[signal_total_]());
+    busy_.reset(new bool[units_]());
+    for (int u = 0; u < units_; ++u) {
+        const std::string prefix = std::string(unit_group) + "." + sources.units[u].name + ".";
         for (int s = 0; s < unit_signal_count; ++s) {
             const auto sig = static_cast<unit_signal>(s);
-            // The rasterizer is the source: nothing queues in front of it.
-            if (u == static_cast<int>(trace_unit::rasterizer) && sig == unit_signal::queue) continue;
+            if (!sources.units[u].has_input && sig == unit_signal::queue) continue;  // nothing queues in front
             if (sig == unit_signal::busy)
                 sc_core::sc_trace(file_, busy_[u], prefix + unit_signal_name(sig));
             else
                 sc_core::sc_trace(file_, values_[unit_base(u) + s], prefix + unit_signal_name(sig), 64);
         }
     }
-    for (int m = 0; m < trace_memory_count; ++m) {
-        const std::string prefix = std::string("memory.") + trace_memory_name(static_cast<trace_memory>(m)) + ".";
+    for (int m = 0; m < memories; ++m) {
+        const std::string prefix = std::string(memory_group) + "." + sources.memories[m] + ".";
         for (int s = 0; s < memory_signal_count; ++s)
             sc_core::sc_trace(file_, values_[memory_base(m) + s],
                               prefix + memory_signal_name(static_cast<memory_signal>(s)), 64);
     }
-    SC_THREAD(play);
 }
 
 vcd_tap::~vcd_tap() { close(); }
@@ -70,11 +68,9 @@ void vcd_tap::close() {
     file_ = nullptr;
 }
 
-void vcd_tap::on_batch(const batch_record& b) { queue_changes(changes_of(b), unit_base(static_cast<int>(b.unit))); }
+void vcd_tap::on_batch(const batch_record& b) { queue_changes(changes_of(b), unit_base(b.unit)); }
 
-void vcd_tap::on_memory(const memory_record& r) {
-    queue_changes(changes_of(r), memory_base(static_cast<int>(r.memory)));
-}
+void vcd_tap::on_memory(const memory_record& r) { queue_changes(changes_of(r), memory_base(r.memory)); }
 
 void vcd_tap::queue_changes(const signal_changes& c, uint32_t first_signal) {
     const cycle_count now = clock_.at(sc_core::SC_ZERO_TIME);
@@ -85,7 +81,7 @@ void vcd_tap::queue_changes(const signal_changes& c, uint32_t first_signal) {
             cycle = now;
         }
         auto [node, added] = queue_.try_emplace(cycle);
-        if (added) node->second.fill(0);
+        if (added) node->second.assign(signal_total_, 0);
         node->second[first_signal + c.list[i].signal] += c.list[i].delta;
         if (cycle < wake_cycle_) {
             wake_cycle_ = cycle;
@@ -100,11 +96,11 @@ void vcd_tap::play() {
         bool applied = false;
         while (!queue_.empty() && queue_.begin()->first <= now) {
             const deltas& d = queue_.begin()->second;
-            for (int s = 0; s < signal_total; ++s) values_[s] += static_cast<sc_dt::uint64>(d[s]);
+            for (int s = 0; s < signal_total_; ++s) values_[s] += static_cast<sc_dt::uint64>(d[s]);
             queue_.erase(queue_.begin());
             applied = true;
         }
-        for (int u = 0; u < trace_unit_count; ++u)
+        for (int u = 0; u < units_; ++u)
             busy_[u] = values_[unit_base(u) + static_cast<int>(unit_signal::busy)] != 0;
         // SystemC writes a time step's values when time advances past it, so after the last
         // change one more (empty) wake, a cycle later, lets it write them.

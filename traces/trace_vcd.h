@@ -11,14 +11,14 @@
 // values of each time step. A change is never due before the current time (trace_tap.h); one
 // that were would be applied at once and counted in late_changes().
 //
-// Build it before sc_start() (sc_trace needs elaboration time); close() after the simulation.
+// Build it and attach it (begin() declares the signals) before sc_start(): sc_trace needs
+// elaboration time; close() after the simulation.
 #pragma once
 
 #include "traces/trace_tap.h"
 
 #include <systemc>
 
-#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -36,6 +36,7 @@ public:
             const std::vector<std::string>& comments);
     ~vcd_tap() override;
 
+    void begin(const trace_sources& sources) override;
     void on_batch(const batch_record& b) override;
     void on_memory(const memory_record& r) override;
 
@@ -48,14 +49,19 @@ public:
     uint64_t time_unit_ps() const { return unit_ps_; }
 
 private:
-    static constexpr int signal_total = trace_unit_count * unit_signal_count + trace_memory_count * memory_signal_count;
-    using deltas = std::array<int64_t, signal_total>;
+    // Signal numbering: unit u's signal s, then memory m's signal s.
+    uint32_t unit_base(int u) const { return static_cast<uint32_t>(u * unit_signal_count); }
+    uint32_t memory_base(int m) const {
+        return static_cast<uint32_t>(units_ * unit_signal_count + m * memory_signal_count);
+    }
+    using deltas = std::vector<int64_t>;
     void play();
     void queue_changes(const signal_changes& c, uint32_t first_signal);
 
     const clock_domain& clock_;
     uint64_t unit_ps_ = 1;
     sc_core::sc_trace_file* file_ = nullptr;
+    int units_ = 0, signal_total_ = 0;
     // Traced storage, allocated once (sc_trace keeps references). Counts are applied modulo
     // 2^64, so that the -1 and +1 of one cycle may come in any order.
     std::unique_ptr<sc_dt::uint64[]> values_;

@@ -109,43 +109,45 @@ void write_perfetto_json(std::ostream& out, const trace_recorder& rec, const tra
     emit({{"name", "process_name"}, {"ph", "M"}, {"pid", 1},
           {"args", {{"name", "bumpsim " + h.scene + " (" + scale + ")"}, {"configuration", h.configuration}}}});
 
+    const trace_sources& sources = rec.sources();
+    const int units = static_cast<int>(sources.units.size()), memories = static_cast<int>(sources.memories.size());
     cycle_count end = 0;
-    std::vector<signal_change> unit_changes[trace_unit_count], memory_changes[trace_memory_count];
+    std::vector<std::vector<signal_change>> unit_changes(units), memory_changes(memories);
     for (const batch_record& b : rec.batches()) {
         const signal_changes c = changes_of(b);
         for (int i = 0; i < c.count; ++i) {
-            unit_changes[static_cast<int>(b.unit)].push_back(c.list[i]);
+            unit_changes[b.unit].push_back(c.list[i]);
             end = std::max(end, c.list[i].cycle + 1);
         }
     }
     for (const memory_record& r : rec.requests()) {
         const signal_changes c = changes_of(r);
         for (int i = 0; i < c.count; ++i) {
-            memory_changes[static_cast<int>(r.memory)].push_back(c.list[i]);
+            memory_changes[r.memory].push_back(c.list[i]);
             end = std::max(end, c.list[i].cycle + 1);
         }
     }
 
     // One thread per unit, a slice per batch.
-    for (int u = 0; u < trace_unit_count; ++u) {
+    for (int u = 0; u < units; ++u) {
         const int tid = u + 1;
         emit({{"name", "thread_name"}, {"ph", "M"}, {"pid", 1}, {"tid", tid},
-              {"args", {{"name", trace_unit_name(static_cast<trace_unit>(u))}}}});
+              {"args", {{"name", sources.units[u].name}}}});
         emit({{"name", "thread_sort_index"}, {"ph", "M"}, {"pid", 1}, {"tid", tid}, {"args", {{"sort_index", tid}}}});
     }
     // Written directly: a frame has one per batch and unit, and only integers in them.
     for (const batch_record& b : rec.batches())
         emit.next() << "{\"name\":\"block " << b.block << "\",\"cat\":\"batch\",\"ph\":\"X\",\"ts\":" << b.start
-                    << ",\"dur\":" << b.end - b.start << ",\"pid\":1,\"tid\":" << static_cast<int>(b.unit) + 1
+                    << ",\"dur\":" << b.end - b.start << ",\"pid\":1,\"tid\":" << b.unit + 1
                     << ",\"args\":{\"fragments\":" << b.fragments << ",\"items\":" << b.items
                     << ",\"arrival\":" << b.arrival << ",\"finish\":" << b.finish << ",\"ready\":" << b.ready
                     << ",\"leave\":" << b.leave << "}}";
 
     // Counters per window, then zeros at the end (every interval has closed by then).
     const std::vector<bool> unit_level = {true, true, true, true, false, false};
-    for (int u = 0; u < trace_unit_count; ++u) {
-        const std::string name = std::string("units.") + trace_unit_name(static_cast<trace_unit>(u));
-        const bool has_queue = u != static_cast<int>(trace_unit::rasterizer);  // the source: no queue
+    for (int u = 0; u < units; ++u) {
+        const std::string name = std::string(unit_group) + "." + sources.units[u].name;
+        const bool has_queue = sources.units[u].has_input;
         const auto windows = per_window(std::move(unit_changes[u]), unit_level, end);
         auto args = [&](const std::vector<double>& v) {
             json a = {{"utilization", v[0]}, {"mem_wait", v[1]}, {"in_flight", v[3]}, {"fragments_per_cycle", v[5]}};
@@ -156,8 +158,8 @@ void write_perfetto_json(std::ostream& out, const trace_recorder& rec, const tra
         emit(counter(name, end, args(std::vector<double>(unit_signal_count, 0.0))));
     }
     const std::vector<bool> memory_level = {true, false, false};
-    for (int m = 0; m < trace_memory_count; ++m) {
-        const std::string name = std::string("memory.") + trace_memory_name(static_cast<trace_memory>(m));
+    for (int m = 0; m < memories; ++m) {
+        const std::string name = std::string(memory_group) + "." + sources.memories[m];
         const auto windows = per_window(std::move(memory_changes[m]), memory_level, end);
         auto args = [](const std::vector<double>& v) {
             return json{{"outstanding", v[0]}, {"read_bytes_per_cycle", v[1]}, {"write_bytes_per_cycle", v[2]}};
@@ -168,7 +170,7 @@ void write_perfetto_json(std::ostream& out, const trace_recorder& rec, const tra
     out << "\n]}\n";
 }
 
-void write_stl(std::ostream& out, const trace_recorder& rec, trace_memory m, const trace_header& h) {
+void write_stl(std::ostream& out, const trace_recorder& rec, int m, const trace_header& h) {
     std::vector<const memory_record*> rs;
     uint64_t reads = 0, writes = 0, bytes_read = 0, bytes_written = 0;
     for (const memory_record& r : rec.requests()) {
@@ -181,8 +183,7 @@ void write_stl(std::ostream& out, const trace_recorder& rec, trace_memory m, con
     // later read (e.g. the rasterizer's depth write-back with several lanes).
     std::stable_sort(rs.begin(), rs.end(),
                      [](const memory_record* a, const memory_record* b) { return a->issued < b->issued; });
-    const char* name = trace_memory_name(m);
-    out << "# bumpsim memory trace of memory." << name << ", scene " << header_text(h.scene) << " (docs/traces.md)\n"
+    out << "# bumpsim memory trace of " << memory_group << "." << rec.sources().memories[m] << ", scene " << header_text(h.scene) << " (docs/traces.md)\n"
         << "# DRAMSys .stl: cycle: (length) read|write 0xaddress\n"
         << "# cycles of the " << clock_text(h.clock_mhz) << " MHz pipeline clock (the trace player's clkMhz),"
         << " in issue order; length in bytes; address = byte offset in this memory\n"

@@ -38,10 +38,11 @@ constexpr cycle_count perfetto_window_cycles = 256;
 // per cycle (by issue cycle) and outstanding requests (mean).
 void write_perfetto_json(std::ostream& out, const trace_recorder& rec, const trace_header& h);
 
-// One memory's requests in DRAMSys's .stl trace-player format, in issue order:
+// The requests of memory `m` (an index of rec.sources().memories) in DRAMSys's .stl
+// trace-player format, in issue order:
 //   CYCLE: (LENGTH) read|write 0xADDRESS
 // CYCLE in pipeline clock cycles, LENGTH in bytes, ADDRESS the byte offset in that memory;
 // '#' comment lines first (memory, clock, totals, configuration).
-void write_stl(std::ostream& out, const trace_recorder& rec, trace_memory m, const trace_header& h);
+void write_stl(std::ostream& out, const trace_recorder& rec, int m, const trace_header& h);
 
 }  // namespace bumpsim

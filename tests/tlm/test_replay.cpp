@@ -300,7 +300,7 @@ TEST_CASE("a replayed fragment stream gives the full run's image and report, in 
     CHECK(replay->image() == full->image());
     CHECK(replay->frame_cycles() == full->frame_cycles());
     CHECK(report_json(replay->stats(), "s", {}) == report_json(full->stats(), "s", {}));
-    CHECK(replay->depth_buffer.contents() == full->depth_buffer.contents());
+    CHECK(replay->memory.depth.contents() == full->memory.depth.contents());
 }
 
 TEST_CASE("bumpsim replay of the unchanged configuration reproduces the run's report, image and CSV", "[replay][cli]") {
