@@ -88,13 +88,13 @@ std::vector<difference> differences(const parameters& a, const parameters& b) {
 
 // The temporal-decoupling quantum is one global value in SystemC (tlm_global_quantum): two
 // pipelines with different quanta run with the last one's. Results do not depend on it; only
-// units.rasterizer.quantum_syncs of side a does, which the warning says.
+// units.raster.quantum_syncs of side a does, which the warning says.
 void warn_about_quantum(const side& a, const side& b) {
     const double qa = a.params.get_int("sim.quantum") / a.params.get_real("clock.mhz");
     const double qb = b.params.get_int("sim.quantum") / b.params.get_real("clock.mhz");
     if (qa != qb)
         std::cerr << "bumpsim: warning: a and b have different quanta (sim.quantum / clock.mhz); SystemC keeps "
-                     "one, b's: a's units.rasterizer.quantum_syncs differs from a separate run (no other figure does)\n";
+                     "one, b's: a's units.raster.quantum_syncs differs from a separate run (no other figure does)\n";
 }
 
 nlohmann::ordered_json json_of(const parameter_value& v) {

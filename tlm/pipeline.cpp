@@ -46,7 +46,7 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
       clock_(config.clock_mhz),
       images_(lay_out(scene, config.frame.texture)),
       memory("memory", clock_, config, images_.bvf.size(), images_.texture.size(), scene.width, scene.height),
-      raster("rasterizer", clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster, std::move(source)),
+      raster("raster", clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster, std::move(source)),
       bvf("bvf", clock_, config.bvf, config.latency_of(config.bvf_vru), config.frame.texture, config.cache,
           scene.objects, images_.bump_maps, images_.color_maps, config.raster_bvf.depth),
       vru("vru", clock_, config.vru, config.latency_of(config.vru_iu), config.frame.shading.rotation,

@@ -60,12 +60,12 @@ TEST_CASE("a full-screen quad gives W x H fragments whatever the batch shape", "
         CHECK(stat(*p, "memory.depth.bytes_written") == 50 * 30 * 4);
         CHECK(p->raster.payloads_allocated() == 1);  // pooled: one payload reused for every batch
         // temporal decoupling: a wait() per quantum, not per batch
-        CHECK(stat(*p, "units.rasterizer.quantum_syncs") <= p->frame_cycles() / quads.quantum_cycles + 1);
-        CHECK(stat(*p, "units.rasterizer.quantum_syncs") < stat(*p, "units.rasterizer.batches"));
+        CHECK(stat(*p, "units.raster.quantum_syncs") <= p->frame_cycles() / quads.quantum_cycles + 1);
+        CHECK(stat(*p, "units.raster.quantum_syncs") < stat(*p, "units.raster.batches"));
     }
-    CHECK(stat(*a, "units.rasterizer.batches") == 25 * 15);
-    CHECK(stat(*b, "units.rasterizer.batches") == 4 * 30);
-    CHECK(stat(*c, "units.rasterizer.batches") == 7 * 4);
+    CHECK(stat(*a, "units.raster.batches") == 25 * 15);
+    CHECK(stat(*b, "units.raster.batches") == 4 * 30);
+    CHECK(stat(*c, "units.raster.batches") == 7 * 4);
 }
 
 TEST_CASE("table accesses are fragments x the algorithms' per-fragment counts", "[frame]") {
@@ -308,7 +308,7 @@ TEST_CASE("occluded fragments cost their depth test only", "[frame][skip]") {
     CHECK(stat(*p, "fragments.generated") == f + half);
     CHECK(stat(*p, "fragments.shaded") == f);
     CHECK(stat(*p, "fragments.occluded") == half);
-    CHECK(stat(*p, "units.rasterizer.items") == f + half);  // every depth test takes a slot
+    CHECK(stat(*p, "units.raster.items") == f + half);  // every depth test takes a slot
     CHECK(stat(*p, "units.iu.fragments") == f);
     CHECK(stat(*p, "fragments.bump_fetched") == half);      // the visible right half only
     CHECK(stat(*p, "memory.bvf.bytes_read") == half * 2);

@@ -76,7 +76,7 @@ TEST_CASE("bumpsim run writes frame.png and a report with every documented field
         CHECK(at(j, std::string("tables.") + table_name(static_cast<table_id>(t)) + ".accesses").is_number());
     for (const char* m : {"bvf", "texture", "framebuffer", "depth"})
         for (const char* f : {"bytes_read", "bytes_written"}) CHECK(at(j, std::string("memory.") + m + "." + f).is_number());
-    for (const char* u : {"rasterizer", "bvf", "vru", "iu"})
+    for (const char* u : {"raster", "bvf", "vru", "iu"})
         for (const char* f : {"busy_cycles", "utilization"}) CHECK(at(j, std::string("units.") + u + "." + f).is_number());
     CHECK(at(j, "frame.width") == 64);
     CHECK(at(j, "configuration.vru.algorithm") == "paper");

@@ -141,7 +141,7 @@ TEST_CASE("fifo: a stage of II 2 behind one of II 1 blocks it once the FIFO of d
             CHECK(real_stat(p, "units.vru.input_fifo.mean_occupancy") <= d);
             CHECK(blocked == Approx(n).epsilon(0.05));
         }
-        for (const char* unit : {"rasterizer", "bvf", "vru", "iu"}) {
+        for (const char* unit : {"raster", "bvf", "vru", "iu"}) {
             INFO(unit);
             const std::string g = std::string("units.") + unit + ".stalls.";
             const double sum = real_stat(p, g + "busy") + real_stat(p, g + "blocked") +

@@ -5,6 +5,7 @@
 #include "test_scenes.h"
 #include "tests/support/child_process.h"
 #include "tests/support/scratch_files.h"
+#include "testbench/pipeline_parameters.h"
 #include "tlm/pipeline.h"
 #include "traces/trace_vcd.h"
 
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <regex>
@@ -157,12 +159,12 @@ vcd_data parse_vcd(const std::string& text) {
     return v;
 }
 
-const char* const units[] = {"rasterizer", "bvf", "vru", "iu"};
+const char* const units[] = {"raster", "bvf", "vru", "iu"};
 const char* const memories[] = {"bvf", "texture", "framebuffer", "depth"};
 
 // The report's figure for a unit's running fragment count.
 uint64_t unit_fragments(const json& report, const std::string& u) {
-    return u == "rasterizer" ? field(report, "fragments.shaded") : field(report, "units." + u + ".fragments");
+    return u == "raster" ? field(report, "fragments.shaded") : field(report, "units." + u + ".fragments");
 }
 
 }  // namespace
@@ -205,12 +207,12 @@ TEST_CASE("the VCD declares every signal, toggles busy and ends on the report's 
         const std::string p = "units." + u + ".";
         CHECK(v.width.at(p + "busy") == 1);
         CHECK(v.width.at(p + "fragments") == 64);
-        CHECK(v.width.count(p + "queue") == (u == "rasterizer" ? 0u : 1u));
+        CHECK(v.width.count(p + "queue") == (u == "raster" ? 0u : 1u));
         std::set<uint64_t> busy_values;
         for (const auto& c : v.changes.at(p + "busy")) busy_values.insert(c.second);
         CHECK(busy_values == std::set<uint64_t>{0, 1});
         for (const char* level : {"busy", "in_flight", "mem_wait"}) CHECK(v.final_value(p + level) == 0);
-        if (u != "rasterizer") CHECK(v.final_value(p + "queue") == 0);
+        if (u != "raster") CHECK(v.final_value(p + "queue") == 0);
         CHECK(v.final_value(p + "fragments") == unit_fragments(t.report, u));
         CHECK(v.final_value(p + "batches") == field(t.report, p + "batches"));
         // levels are counts of open intervals: never negative (an unsigned wrap would be huge)
@@ -281,7 +283,7 @@ TEST_CASE("the Perfetto trace is valid JSON whose slices nest on every track", "
         }
         CHECK(nested == 0);  // the occupancies of one stage are sequential
         CHECK(fragments[tid] == unit_fragments(t.report, u));
-        if (u != "rasterizer") CHECK(s.size() == field(t.report, "units." + u + ".batches"));
+        if (u != "raster") CHECK(s.size() == field(t.report, "units." + u + ".batches"));
     }
     // Bandwidth counters: rate x window length adds up to the report's bytes.
     for (const std::string m : memories) {
@@ -311,8 +313,7 @@ TEST_CASE("the Perfetto trace is valid JSON whose slices nest on every track", "
             busy += utilization * ((*cs[k + 1])["ts"].get<double>() - (*cs[k])["ts"].get<double>());
         }
         const double expected = t.report["units"][u]["busy_cycles"];
-        const std::string key = u == "rasterizer" ? "raster" : u;
-        const bool one_lane = field(t.report, "configuration." + key + ".lanes") == 1;
+        const bool one_lane = field(t.report, "configuration." + u + ".lanes") == 1;
         if (one_lane)
             CHECK(busy == Approx(expected));
         else
@@ -445,5 +446,55 @@ TEST_CASE("no module reports an event behind SystemC time, and the VCD player cl
         CHECK(v.final_value("units.iu.fragments") == ps[i]->stats().value("units.iu.fragments").count);
         CHECK(v.final_value("memory.framebuffer.bytes_written") ==
               ps[i]->stats().value("memory.framebuffer.bytes_written").count);
+    }
+}
+
+TEST_CASE("a module's SystemC name names its statistics, its trace source and its configuration keys",
+          "[traces][names]") {
+    const scene_data quad = test::full_screen_quad();
+    pipeline p("p", quad, test::small_config());
+    parameters params;
+    declare_pipeline_parameters(params);
+    std::vector<std::string> unit_names, memory_names;  // the components, as the hierarchy has them
+    std::function<void(const sc_core::sc_object&)> walk = [&](const sc_core::sc_object& o) {
+        for (const sc_core::sc_object* child : o.get_child_objects()) {
+            if (const auto* c = dynamic_cast<const pipeline_component*>(child))
+                (c->role() == component_kind::unit ? unit_names : memory_names).push_back(child->basename());
+            walk(*child);
+        }
+    };
+    walk(p);
+    CHECK(unit_names == std::vector<std::string>(std::begin(units), std::end(units)));
+    CHECK(memory_names == std::vector<std::string>(std::begin(memories), std::end(memories)));
+    CHECK(std::string(p.memory.depth.name()) == "p.memory.depth");
+
+    // Nothing is registered by hand: the report's units and memories are the hierarchy's.
+    const stat_group* unit_stats = p.stats().find_group(unit_group);
+    const stat_group* memory_stats = p.stats().find_group(memory_group);
+    REQUIRE(unit_stats);
+    REQUIRE(memory_stats);
+    std::vector<std::string> unit_groups, memory_groups;
+    for (const auto& g : unit_stats->children()) unit_groups.push_back(g->name());
+    for (const auto& g : memory_stats->children()) memory_groups.push_back(g->name());
+    CHECK(unit_groups == unit_names);
+    CHECK(memory_groups == memory_names);
+
+    std::vector<std::string> traced_units;
+    for (const trace_sources::unit& u : p.trace_sources().units) traced_units.push_back(u.name);
+    CHECK(traced_units == unit_names);
+    CHECK(p.trace_sources().memories == memory_names);
+    CHECK_FALSE(p.trace_sources().units.front().has_input);  // the rasterizer: the batches' source
+    for (size_t u = 1; u < unit_names.size(); ++u) CHECK(p.trace_sources().units[u].has_input);
+
+    for (const std::string& u : unit_names) {
+        INFO("unit " << u);
+        CHECK_NOTHROW(p.stats().value("units." + u + ".utilization"));
+        for (const char* key : {".latency", ".interval", ".lanes"}) CHECK(params.has(u + key));
+    }
+    for (const std::string& m : memory_names) {
+        INFO("memory " << m);
+        CHECK_NOTHROW(p.stats().value("memory." + m + ".utilization"));
+        for (const char* key : {".latency", ".bytes_per_cycle", ".max_outstanding"})
+            CHECK(params.has("memory." + m + key));
     }
 }
