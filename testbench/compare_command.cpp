@@ -10,6 +10,7 @@
 #include "testbench/scene/image_compare.h"
 #include "testbench/scene/image_files.h"
 #include "testbench/pipeline_parameters.h"
+#include "testbench/report.h"
 #include "testbench/config/presets.h"
 #include "testbench/scene/scene_catalog.h"
 #include "tlm/pipeline.h"
@@ -87,13 +88,13 @@ std::vector<difference> differences(const parameters& a, const parameters& b) {
 
 // The temporal-decoupling quantum is one global value in SystemC (tlm_global_quantum): two
 // pipelines with different quanta run with the last one's. Results do not depend on it; only
-// units.rasterizer.quantum_syncs of side a does, which the warning says.
+// units.raster.quantum_syncs of side a does, which the warning says.
 void warn_about_quantum(const side& a, const side& b) {
     const double qa = a.params.get_int("sim.quantum") / a.params.get_real("clock.mhz");
     const double qb = b.params.get_int("sim.quantum") / b.params.get_real("clock.mhz");
     if (qa != qb)
         std::cerr << "bumpsim: warning: a and b have different quanta (sim.quantum / clock.mhz); SystemC keeps "
-                     "one, b's: a's units.rasterizer.quantum_syncs differs from a separate run (no other figure does)\n";
+                     "one, b's: a's units.raster.quantum_syncs differs from a separate run (no other figure does)\n";
 }
 
 nlohmann::ordered_json json_of(const parameter_value& v) {
@@ -124,13 +125,7 @@ nlohmann::ordered_json side_json(const side& s, const pipeline& p) {
     }
     j["image"] = s.name + ".png";
     j["report"] = s.name + "_report.json";
-    for (const char* path : headline) {
-        const stat_value v = p.stats().value(path);
-        if (v.integral)
-            j[path] = v.count;
-        else
-            j[path] = v.real;
-    }
+    for (const char* path : headline) j[path] = stat_json(p.stats().value(path));
     return j;
 }
 
