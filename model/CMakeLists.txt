@@ -11,3 +11,5 @@ add_library(bumpsim_model STATIC
   illumination.cpp
 )
 target_link_libraries(bumpsim_model PUBLIC bumpsim_tables bumpsim_base)
+
+add_subdirectory(cost)  # the hardware cost model and Table 1 (needs bumpsim_model)

@@ -14,12 +14,13 @@ add_library(bumpsim_run STATIC
   trace_outputs.cpp        # --vcd, --perfetto, --stl of a run (docs/traces.md)
   fragment_capture.cpp     # --fragments-csv, --record-fragments of a run (docs/replay.md)
   frame_progress.cpp       # progress line of run, compare, replay on a terminal
+  cost_stats.cpp           # cost.* parameters and report.json's cost section
 )
 target_include_directories(bumpsim_run PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # frame_progress: a host thread
 target_link_libraries(bumpsim_run PRIVATE Threads::Threads)
 target_link_libraries(bumpsim_run
-  PUBLIC bumpsim_tlm bumpsim_traces bumpsim_config bumpsim_scene nlohmann_json::nlohmann_json)
+  PUBLIC bumpsim_tlm bumpsim_traces bumpsim_config bumpsim_scene bumpsim_cost nlohmann_json::nlohmann_json)
 
 # The bumpsim executable: main and its commands. sc_main_stub.cpp: libsystemc wants an
 # sc_main; the executables have their own main().
@@ -33,6 +34,7 @@ add_executable(bumpsim
   compare_command.cpp    # bumpsim compare (docs/compare.md)
   replay_command.cpp     # bumpsim replay (docs/replay.md)
   sweep_command.cpp      # bumpsim sweep, sweep-merge (docs/sweeps.md)
+  cost_command.cpp       # bumpsim cost (docs/cost_model.md)
   sc_main_stub.cpp
 )
 set_target_properties(bumpsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

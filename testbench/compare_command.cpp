@@ -2,6 +2,7 @@
 // simulation, and the two frames compared through OpenImageIO: DIR/a.png, DIR/b.png, DIR/diff.png
 // (false colour), DIR/montage.png (a | b | diff), DIR/a_report.json, DIR/b_report.json and,
 // written last, DIR/compare.json (docs/compare.md).
+#include "testbench/cost_stats.h"
 #include "testbench/config/atomic_file.h"
 #include "model/errors.h"
 #include "testbench/commands.h"
@@ -247,6 +248,8 @@ int run_compare(const compare_options& o) {
     const double simulation = std::chrono::duration<double>(t3 - t2).count();  // one sc_start for both
     add_host_stats(*pa, std::chrono::duration<double>(t1 - t0).count(), simulation);
     add_host_stats(*pb, std::chrono::duration<double>(t2 - t1).count(), simulation);
+    add_cost_stats(*pa, a.config, unit_costs_from(a.params));
+    add_cost_stats(*pb, b.config, unit_costs_from(b.params));
 
     write_run_outputs(o.out, *pa, o.scene, a.params.effective_json(), "a.png", "a_report.json");
     write_run_outputs(o.out, *pb, o.scene, b.params.effective_json(), "b.png", "b_report.json");

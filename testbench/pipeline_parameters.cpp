@@ -1,5 +1,7 @@
 #include "testbench/pipeline_parameters.h"
 
+#include "testbench/cost_stats.h"
+
 #include "model/illumination.h"
 #include "model/rotation.h"
 #include "model/errors.h"
@@ -136,6 +138,7 @@ void declare_pipeline_parameters(parameters& p) {
     p.declare_int("scene.map_size", s.map_size, "texels", "edge of the scene's procedural maps, when set (the paper: 256 or 512; default: the scene's own)", 4, 4096);
     p.declare_int("scene.grid_cells", s.grid_cells, "cells", "grid cells per procedural grid map edge, when set (default: the scene's own)", 1, 256);
     p.declare_real("scene.bump_scale", s.bump_scale, "", "bump height scale (height units per texel gradient), when set replacing every material's", 0.0, 1000.0);
+    declare_cost_parameters(p);  // cost.*: testbench/cost_stats.cpp
 }
 
 pipeline_config pipeline_config_from(const parameters& p) {

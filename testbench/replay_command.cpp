@@ -3,6 +3,7 @@
 // configuration changed by --config and --set, without rasterizing: DIR/frame.png and
 // DIR/report.json as `run` writes them. The keys that shape the fragments must stay as
 // recorded (docs/replay.md).
+#include "testbench/cost_stats.h"
 #include "testbench/commands.h"
 #include "testbench/fragment_capture.h"
 #include "traces/fragment_record.h"
@@ -130,6 +131,7 @@ int replay_frame(const replay_options& o) {
 
     const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config, std::move(source)); },
                                   [&](pipeline& built) { traces.attach(built); }, "replay");
+    add_cost_stats(*p, config, unit_costs_from(params));
     finish_frame(o.out, *p, capture, traces, h.scene, params.effective_json(), title);
     return 0;
 }

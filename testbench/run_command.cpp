@@ -1,6 +1,7 @@
 // `bumpsim run`: one frame through the SystemC pipeline -> DIR/frame.png, DIR/report.json and a
 // summary table. `bumpsim config --dump`: every parameter of `run` with its effective value,
 // unit and description.
+#include "testbench/cost_stats.h"
 #include "testbench/commands.h"
 #include "testbench/fragment_capture.h"
 #include "testbench/frame_run.h"
@@ -60,6 +61,7 @@ int run_frame(const run_options& o) {
 
     const auto p = simulate_frame([&] { return capture.make_pipeline(scene, config); },
                                   [&](pipeline& built) { traces.attach(built); });
+    add_cost_stats(*p, config, unit_costs_from(params));
     finish_frame(o.out, *p, capture, traces, o.scene, params.effective_json(), title_of(o, config, scene));
     return 0;
 }

@@ -1,0 +1,144 @@
+#include "model/cost/design_inventory.h"
+
+#include "model/illumination.h"
+#include "model/rotation.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace bumpsim {
+
+namespace {
+
+// Two functions read at one address: one ROM with both words per entry.
+struct shared_rom {
+    table_id first, second;
+    uint32_t count;  // per call
+    const char* name;
+};
+
+// The hardware facts of an algorithm that its operation table does not hold (each checked
+// against the algorithm's text in model/rotation*.cpp and model/illumination.cpp).
+struct algorithm_facts {
+    std::vector<shared_rom> shared;
+    uint32_t register_words;        // words a pipeline rank of one lane holds
+    std::vector<path_ops> paths;    // its input-to-output paths, one per output
+};
+
+algorithm_facts rotation_facts(const std::string& name) {
+    if (name == "paper")  // sin & cos at X and at Y, 1/sin & 1/cos at Z (section 5.1)
+        return {{{table_id::sin, table_id::cos, 2, "sin & cos"}, {table_id::rsin, table_id::rcos, 1, "1/sin & 1/cos"}},
+                4,
+                {{2, 5, 0, 0, 4},    // theta': dphi, X, sin, sum, asin, Z, 1/cos, y_k, T_prop, lift, theta'
+                 {1, 4, 0, 0, 4}}};  // phi': dphi, X, sin, sum, asin, Z, 1/sin, tan, atan
+    if (name == "exact-angular")  // sin & cos at X, Y, thN + thA and thN - thA
+        return {{{table_id::sin, table_id::cos, 4, "sin & cos"}},
+                4,
+                {{4, 7, 0, 0, 6},    // theta': ..., x', comparator, recip, ratio, atan, sec, rho, comparator, recip, ratio, atan, complement
+                 {2, 6, 0, 0, 3}}};  // phi': dphi, X, sin, sum, product, x', comparator, recip, ratio, atan, complement
+    if (name == "cartesian")  // three matrix rows and A; transform, squares, sqrt, divide
+        return {{}, 12, {{2, 4, 1, 1, 0}}};
+    if (name == "reference") return {{}, 0, {}};
+    throw std::invalid_argument("no hardware facts for rotation algorithm '" + name + "'");
+}
+
+algorithm_facts illumination_facts(const std::string& name) {
+    if (name == "paper")  // a + b, cos, bracket, product, sum, light table, D + S
+        return {{}, 6, {{1, 4, 0, 0, 2}}};
+    if (name == "kim")
+        return {{}, 6,
+                {{2, 2, 0, 0, 2},    // sin thA, sin sin, times cos dphi, sum, light table, D + S
+                 {1, 3, 0, 0, 2}}};  // dphi, cos dphi, product, sum, light table, D + S
+    if (name == "cartesian")  // product, two sums, light table, D + S
+        return {{}, 9, {{1, 3, 0, 0, 1}}};
+    if (name == "reference") return {{}, 0, {}};
+    throw std::invalid_argument("no hardware facts for illumination algorithm '" + name + "'");
+}
+
+algorithm_facts facts_of(const std::string& unit, const std::string& algorithm) {
+    return unit == "vru" ? rotation_facts(algorithm) : illumination_facts(algorithm);
+}
+
+rom_instance rom_of(const lookup_table& t, const std::string& name, int functions, uint32_t count, bool map = false) {
+    rom_instance r;
+    r.name = name;
+    r.address_bits = t.index().bits;
+    r.entry_bits = t.entry_format().bits;
+    r.functions = functions;
+    r.count = count;
+    r.map = map;
+    return r;
+}
+
+unit_inventory unit_of(const std::string& unit, const std::string& algorithm, const op_counts& per_call,
+                       const table_set& tables, uint32_t lanes, uint32_t stages) {
+    const algorithm_facts facts = facts_of(unit, algorithm);
+    unit_inventory u;
+    u.name = unit;
+    u.algorithm = algorithm;
+    u.datapath_bits = tables.config().datapath_bits;
+    u.multipliers = static_cast<uint32_t>(per_call.multiplies) * lanes;
+    u.adders = static_cast<uint32_t>(per_call.adds) * lanes;
+    u.dividers = static_cast<uint32_t>(per_call.divides) * lanes;
+    u.square_roots = static_cast<uint32_t>(per_call.square_roots) * lanes;
+    u.roms = roms_of(unit, algorithm, per_call, tables);
+    for (rom_instance& r : u.roms) r.count *= lanes;
+    const bool hardware = per_call.multiplies + per_call.adds + per_call.table_accesses() > 0;
+    u.pipeline_stages = hardware ? stages : 0;
+    u.register_words = facts.register_words * lanes;
+    u.paths = facts.paths;
+    return u;
+}
+
+}  // namespace
+
+std::vector<rom_instance> roms_of(const std::string& unit, const std::string& algorithm, const op_counts& reads,
+                                  const table_set& tables) {
+    op_counts left = reads;
+    std::vector<rom_instance> roms;
+    const algorithm_facts facts = facts_of(unit, algorithm);
+    for (const shared_rom& s : facts.shared) {
+        uint64_t& a = left.table_reads[static_cast<int>(s.first)];
+        uint64_t& b = left.table_reads[static_cast<int>(s.second)];
+        if (a < s.count || b < s.count)
+            throw std::logic_error(std::string("shared ROM ") + s.name + " of '" + algorithm +
+                                   "' has more reads than the algorithm performs");
+        a -= s.count;
+        b -= s.count;
+        roms.push_back(rom_of(tables[s.first], s.name, 2, s.count));
+    }
+    for (int t = 0; t < table_count; ++t)
+        if (left.table_reads[t] > 0) {
+            const table_id id = static_cast<table_id>(t);
+            roms.push_back(rom_of(tables[id], table_name(id), 1, static_cast<uint32_t>(left.table_reads[t])));
+        }
+    return roms;
+}
+
+design_inventory inventory_of(const design_choice& d) {
+    const auto rotation = make_rotation(d.rotation, d.numeric);
+    const auto illumination = make_illumination(d.illumination, d.numeric, phong_params{});
+    design_inventory inv;
+    inv.vru = unit_of("vru", d.rotation, rotation->path_counts(), rotation->tables(), d.vru_lanes, d.vru_stages);
+    inv.iu = unit_of("iu", d.illumination, illumination->shade_path_counts(true), illumination->tables(), d.iu_lanes,
+                     d.iu_stages);
+    return inv;
+}
+
+frame_activity activity_of(const op_counts& ops, const table_set& tables, uint64_t memory_bytes) {
+    frame_activity a;
+    a.datapath_bits = tables.config().datapath_bits;
+    a.multiplies = ops.multiplies;
+    a.adds = ops.adds;
+    a.divides = ops.divides;
+    a.square_roots = ops.square_roots;
+    for (int t = 0; t < table_count; ++t) {
+        const lookup_table& table = tables[static_cast<table_id>(t)];
+        if (ops.table_reads[t] > 0)
+            a.tables.push_back({table.name(), ops.table_reads[t], table.index().bits, table.entry_format().bits});
+    }
+    a.memory_bytes = memory_bytes;
+    return a;
+}
+
+}  // namespace bumpsim
