@@ -10,7 +10,8 @@ set(cli_tests
   image_module_on_demand             # OpenImageIO loaded on the first image only (testbench/image_codec.h)
   progress_terminal_only             # run/compare/replay progress on a terminal only (frame_progress.h)
   trace_headers_escaped              # names in trace headers escaped (traces/trace_writers.h)
-  folders_as_inputs)                 # a folder where a file is read: named as a folder
+  folders_as_inputs                  # a folder where a file is read: named as a folder
+  cost_command)                      # bumpsim cost, --table1, the cost section of report.json
 foreach(t IN LISTS cli_tests)
   add_test(NAME cli.${t}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:bumpsim>

@@ -415,6 +415,43 @@ folders_as_inputs)
   expect_user_error out "rec.frag: a fragment record must be a regular file" "a directory" -- replay rec.frag --out out
   expect_user_error out "--diff-scale nan: must be a finite number" -- compare --a paper --b paper --diff-scale nan --out out
   ;;
+cost_command)
+  # bumpsim cost: the per-unit table as JSON agrees with the paper's counts; bad input is exit 2.
+  "$bumpsim" cost --json > c.json || fail "cost --json failed"
+  /usr/bin/python3 - c.json <<'PY' || fail "cost --json: $(cat c.json)"
+import json, sys
+j = json.load(open(sys.argv[1]))
+vru, iu = j["units"]
+assert (vru["unit"], vru["multipliers"], vru["adders"]) == ("vru", 6, 16), vru
+assert sum(r["count"] for r in vru["roms"]) == 12, vru["roms"]
+assert (iu["multipliers"], iu["adders"]) == (2, 13), iu
+assert abs(j["area"] - vru["area"]["total"] - iu["area"]["total"]) < 1e-9
+assert j["energy_per_fragment"]["total"] > 0
+PY
+  "$bumpsim" cost --preset cartesian --set cost.multiplier_area=2 --json > c2.json || fail "cost --preset failed"
+  /usr/bin/python3 -c 'import json,sys; u=json.load(open(sys.argv[1]))["units"][0]; assert u["dividers"] == 6 and u["area"]["multipliers"] == 48, u' c2.json ||
+    fail "cost --preset cartesian: $(cat c2.json)"
+  "$bumpsim" cost --table1 > t1.txt || fail "cost --table1 failed"
+  grep -q '^  Ours  .*setup .* 6    0    0   16   12    0 .* 6    0    0   16   12    0' t1.txt || fail "Ours setup row: $(grep Ours t1.txt)"
+  grep -q 'E6' t1.txt || fail "the E6 difference is not explained"
+  grep -Eiq '(^|[^a-z])(nan|inf)([^a-z]|$)' c.json t1.txt && fail "NaN or Inf printed"
+  expect_user_error none "unknown preset" -- cost --preset nope
+  expect_user_error none "cost.rom_area" -- cost --set cost.rom_area=-1
+  # A run's report carries the cost section; its arithmetic energy is the report's own op counts
+  # times the unit energies.
+  "$bumpsim" run --scene fig11a --set frame.width=32 --set frame.height=32 --out r >/dev/null || fail "run failed"
+  /usr/bin/python3 - r/report.json <<'PY' || fail "report.json cost section"
+import json, sys
+j = json.load(open(sys.argv[1]))
+c, ops, legend = j["cost"], j["ops"], j["legend"]
+want = (ops["multiplies"] * 3.1 + ops["adds"] * 0.1 + ops["divides"] * 3.1 + ops["square_roots"] * 1.55) * 1e-3
+assert abs(c["energy"]["arithmetic"] - want) <= 1e-9 * want, (c, ops)
+assert abs(c["energy"]["memory"] - j["bandwidth"]["total_bytes"] * 243.75e-3) < 1e-6
+assert abs(c["energy"]["per_fragment"] * j["fragments"]["shaded"] - c["energy"]["frame"] * 1e3) < 1e-6
+assert legend["cost.vru.area"]["unit"] == "mul32 areas" and legend["cost.energy.frame"]["unit"] == "nJ"
+assert j["configuration"]["cost"]["rom_area"] == 0.25
+PY
+  ;;
 *)
   fail "unknown test"
   ;;
