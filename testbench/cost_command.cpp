@@ -109,6 +109,9 @@ int print_units(const cost_options& o) {
                     "registers %.3f\n",
                     u->name.c_str(), a.multipliers, a.adders, a.dividers, a.square_roots, a.roms, a.registers);
     }
+    for (const unit_inventory* u : {&inv.vru, &inv.iu})
+        if (u->algorithm == "reference")
+            std::cout << "  (" << u->name << ": the double-precision reference is not hardware: it instantiates nothing)\n";
     std::printf("\n  total area %.3f mul32 areas\n", total);
     std::printf("  energy per fragment (one light, L and H rotated, specular on): %.2f pJ arithmetic + %.2f pJ "
                 "table reads = %.2f pJ\n  (memory bytes are a frame's: `bumpsim run` reports them in cost.energy)\n",
