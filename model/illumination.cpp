@@ -123,9 +123,24 @@ public:
     }
 };
 
-// Cartesian dot products, as in an SGI / Peercy pipeline: the vectors arrive as Cartesian
-// table-format words (the conversion from polar is outside the unit). 3 multiplies, 2 adds
-// per dot product.
+// A Cartesian dot product: the vectors arrive as Cartesian table-format words (the conversion
+// from polar is outside the unit). 3 multiplies, 2 adds.
+template <class Dp, class V = typename Dp::value>
+V cartesian_dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n, int entry_bits) {
+    const fixed_format& v = dp.formats().value;
+    const fixed_format component = fixed_format::for_range(entry_bits, 1.0, true);
+    struct vec {
+        V x, y, z;
+    };
+    auto word = [&](const polar_turns<V>& p) {
+        const glm::dvec3 c = to_cartesian({turns_to_radians(value_of(p.phi)), turns_to_radians(value_of(p.theta))});
+        return vec{dp.input(c.x, component), dp.input(c.y, component), dp.input(c.z, component)};
+    };
+    const vec x = word(a), y = word(n);
+    return dp.add(dp.add(dp.mul(x.x, y.x, v), dp.mul(x.y, y.y, v), v), dp.mul(x.z, y.z, v), v);
+}
+
+// Cartesian dot products, as in an SGI / Peercy pipeline, and the light tables.
 class cartesian_illumination final : public table_illumination<cartesian_illumination> {
 public:
     cartesian_illumination(const numeric_config& c, const phong_params& p)
@@ -134,18 +149,55 @@ public:
 
     template <class Dp, class V = typename Dp::value>
     V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
-        const fixed_format& v = dp.formats().value;
-        const fixed_format component = fixed_format::for_range(tables_.config().entry_bits, 1.0, true);
-        struct vec {
-            V x, y, z;
-        };
-        auto word = [&](const polar_turns<V>& p) {
-            const glm::dvec3 c =
-                to_cartesian({turns_to_radians(value_of(p.phi)), turns_to_radians(value_of(p.theta))});
-            return vec{dp.input(c.x, component), dp.input(c.y, component), dp.input(c.z, component)};
-        };
-        const vec x = word(a), y = word(n);
-        return dp.add(dp.add(dp.mul(x.x, y.x, v), dp.mul(x.y, y.y, v), v), dp.mul(x.z, y.z, v), v);
+        return cartesian_dot(dp, a, n, tables_.config().entry_bits);
+    }
+};
+
+// Ernst et al. 1998 ("Gouraud bump mapping"): Phong computed straightforwardly, Cartesian.
+// N'.L' and N'.H' as `cartesian` (3 multiplies, 2 adds each); the diffuse term by a multiplier,
+// Ia ka + (Ii kd) max(0, N'.L') (1 multiply, 1 add; max(0, x) is a sign-bit select); the
+// specular term from one power table, Ii ks max(0, N'.H')^n (the specular light table); D + S
+// (1 add). With the specular path: 7 multiplies, 6 adds, 1 table (Table 1: 7, 5, 1; the
+// ambient adder is the difference, docs/cost_model.md).
+class ernst_illumination final : public illumination_algorithm {
+public:
+    ernst_illumination(const numeric_config& c, const phong_params& p) : illumination_algorithm(c, p) {
+        shade_path_ = make_op_counts(4, 3, {});
+        shade_path_with_h_ = make_op_counts(7, 6, {{table_id::specular, 1}});
+        accumulate_path_ = make_op_counts(0, 2, {});
+    }
+    const char* name() const override { return "ernst"; }
+
+protected:
+    double compute_accumulate(double sum, double intensity, op_counts* each) override {
+        return with_datapath(tables_, each, [&](auto dp) {
+            const fixed_format& v = dp.formats().value;
+            const auto ambient = dp.constant(phong_.ambient_intensity * phong_.ka, v);
+            return value_of(dp.add(dp.exactly(sum), dp.sub(dp.exactly(intensity), ambient, v), v));
+        });
+    }
+    shade_result compute_shade(const polar& l, const polar* h, const polar& n, op_counts* each) override {
+        return with_datapath(tables_, each, [&](auto dp) {
+            const fixed_format& v = dp.formats().value;
+            const int entry_bits = tables_.config().entry_bits;
+            const auto nt = read_angles(dp, n);
+            shade_result r;
+            const auto n_dot_l = cartesian_dot(dp, read_angles(dp, l), nt, entry_bits);
+            const auto lit = is_negative(n_dot_l) ? dp.constant(0.0, v) : n_dot_l;  // sign-bit select
+            const auto diffuse = dp.add(dp.constant(phong_.ambient_intensity * phong_.ka, v),
+                                        dp.mul(dp.constant(phong_.light_intensity * phong_.kd, v), lit, v), v);
+            r.n_dot_l = value_of(n_dot_l);
+            r.diffuse = value_of(diffuse);
+            r.intensity = r.diffuse;
+            if (h) {
+                const auto n_dot_h = cartesian_dot(dp, read_angles(dp, *h), nt, entry_bits);
+                const auto specular = dp.read(table_id::specular, n_dot_h);
+                r.n_dot_h = value_of(n_dot_h);
+                r.specular = value_of(specular);
+                r.intensity = value_of(dp.add(diffuse, specular, v));
+            }
+            return r;
+        });
     }
 };
 
@@ -178,7 +230,7 @@ protected:
 }  // namespace
 
 const std::vector<std::string>& illumination_algorithm_names() {
-    static const std::vector<std::string> names{"paper", "kim", "cartesian", "reference"};
+    static const std::vector<std::string> names{"paper", "kim", "cartesian", "ernst", "reference"};
     return names;
 }
 
@@ -190,13 +242,14 @@ std::unique_ptr<illumination_algorithm> make_illumination(const std::string& nam
         return std::make_unique<paper_illumination>(config, phong, options.printed_e8_sign);
     if (name == "kim") return std::make_unique<kim_illumination>(config, phong);
     if (name == "cartesian") return std::make_unique<cartesian_illumination>(config, phong);
+    if (name == "ernst") return std::make_unique<ernst_illumination>(config, phong);
     if (name == "reference") {
         numeric_config exact = config;
         exact.float_mode = true;
         return std::make_unique<reference_illumination>(exact, phong);
     }
     throw std::invalid_argument("unknown illumination algorithm '" + name +
-                                "' (one of: paper, kim, cartesian, reference)");
+                                "' (one of: paper, kim, cartesian, ernst, reference)");
 }
 
 int to_8bit(double intensity) {

@@ -51,6 +51,10 @@ algorithm_facts illumination_facts(const std::string& name) {
                  {1, 3, 0, 0, 2}}};  // dphi, cos dphi, product, sum, light table, D + S
     if (name == "cartesian")  // product, two sums, light table, D + S
         return {{}, 9, {{1, 3, 0, 0, 1}}};
+    if (name == "ernst")
+        return {{}, 9,
+                {{2, 4, 0, 0, 0},    // product, two sums, times Ii kd, plus Ia ka, D + S
+                 {1, 3, 0, 0, 1}}};  // product, two sums, power table, D + S
     if (name == "reference") return {{}, 0, {}};
     throw std::invalid_argument("no hardware facts for illumination algorithm '" + name + "'");
 }

@@ -73,6 +73,7 @@ std::vector<table1_row> table1_rows(const numeric_config& n) {
     std::vector<table1_row> rows;
     const design_inventory sgi = modelled("cartesian", "cartesian", n);
     const design_inventory kim = modelled("exact-angular", "kim", n);
+    const design_inventory ernst = modelled("cartesian", "ernst", n);
     const design_inventory ours = modelled("paper", "paper", n);
     const design_inventory exact = modelled("exact-angular", "paper", n);
 
@@ -97,15 +98,14 @@ std::vector<table1_row> table1_rows(const numeric_config& n) {
                      "rotates with the exact angular algorithm, whose counts are shown",
                      matrix_note, "illumination: equal (eqs. 3/4 with E2 corrected: 5 reads, 3 mul, 2 add per dot "
                      "product)"}});
-    rows.push_back({"Ernst", "[20]", "Cartesian", "setup: model vru=cartesian x2; illumination: description",
-                    sgi.vru, described("illumination", 7, 0, 0, 5, 1),
+    rows.push_back({"Ernst", "[20]", "Cartesian", "model: vru=cartesian x2 (L, H), iu=ernst", ernst.vru, ernst.iu,
                     step_counts{27, 9, 3, 18, 0, 0}, step_counts{7, 0, 0, 5, 1, 0}, false,
                     {"setup: SGI's scheme with k = -1 (only the bump map's content differs): the SGI row's difference "
                      "(one normalisation) applies",
                      matrix_note,
-                     "illumination (Phong, straightforward): two Cartesian dot products (6 mul, 4 add), kd N.L (1 mul), "
-                     "a power table for (N.H)^n with ks folded in (1 LUT), D + S (1 add); the ambient term is not "
-                     "counted, as Table 1 does not"}});
+                     "illumination (Phong, straightforward): two Cartesian dot products (6 mul, 4 add), Ii kd N.L "
+                     "(1 mul), a power table for Ii ks (N.H)^n (1 LUT), D + S (1 add), and the adder of the ambient "
+                     "term Ia ka: 6 adders against Table 1's 5, which leaves the ambient term out"}});
     rows.push_back({"Ours", "", "polar", "model: vru=paper x2, iu=paper", ours.vru, ours.iu,
                     step_counts{6, 0, 0, 16, 12, 0}, step_counts{2, 0, 0, 11, 8, 0}, false,
                     {"setup: equal: per vector 3 mul, 8 add and six ROMs (two sin & cos, one 1/sin & 1/cos, asin, "

@@ -21,6 +21,11 @@ const std::vector<preset>& presets() {
          "products, x, y, z 8-bit texels, vectors interpolated component-wise",
          {"vru.algorithm=cartesian", "iu.algorithm=cartesian", "bvf.format=cartesian",
           "raster.interpolation=cartesian"}},
+        {"ernst",
+         "Ernst et al. 1998: SGI's set-up (the cartesian rotation; k = -1 lives in the bump map) and Phong "
+         "computed straightforwardly: Cartesian dot products, the diffuse term by a multiplier, a power table",
+         {"vru.algorithm=cartesian", "iu.algorithm=ernst", "bvf.format=cartesian",
+          "raster.interpolation=cartesian"}},
         {"kim",
          "Kim, Lee, Park 2001: angular illumination (eqs. 3-4, 6 multipliers) with light tables; its "
          "exact environment setup modelled by the exact angular rotation",

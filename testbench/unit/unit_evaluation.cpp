@@ -231,7 +231,7 @@ std::vector<eval_block> evaluate_units(const eval_settings& s) {
         evaluate_rotation(s, rotation_inputs::lit, {"paper", "exact-angular", "cartesian"}, all),
         evaluate_rotation(s, rotation_inputs::whole_sphere, {"paper", "exact-angular"},
                           float_and_10),
-        evaluate_illumination(s, {"paper", "kim", "cartesian"}, all),
+        evaluate_illumination(s, {"paper", "kim", "cartesian", "ernst"}, all),
     };
 }
 

@@ -134,7 +134,7 @@ TEST_CASE("factories know their names and reject others", "[datapath]") {
     CHECK(rotation_algorithm_names() == std::vector<std::string>{"paper", "exact-angular", "cartesian", "reference"});
     for (const std::string& name : rotation_algorithm_names()) CHECK(make_rotation(name, c)->name() == name);
     CHECK_THROWS_AS(make_rotation("sgi", c), std::invalid_argument);
-    CHECK(illumination_algorithm_names() == std::vector<std::string>{"paper", "kim", "cartesian", "reference"});
+    CHECK(illumination_algorithm_names() == std::vector<std::string>{"paper", "kim", "cartesian", "ernst", "reference"});
     for (const std::string& name : illumination_algorithm_names())
         CHECK(make_illumination(name, c, phong_params{})->name() == name);
     CHECK_THROWS_AS(make_illumination("gouraud", c, phong_params{}), std::invalid_argument);

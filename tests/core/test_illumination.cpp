@@ -18,12 +18,12 @@ const phong_params phong{1.0, 1.0, 0.1, 0.6, 0.3, 16.0};
 
 }  // namespace
 
-TEST_CASE("float mode: paper, kim and cartesian equal the reference to 1e-12", "[illumination]") {
+TEST_CASE("float mode: paper, kim, cartesian and ernst equal the reference to 1e-12", "[illumination]") {
     auto inputs = random_shade_inputs(100000, 31);
     const auto edges = adversarial_shade_inputs();
     inputs.insert(inputs.end(), edges.begin(), edges.end());
     auto ref = make_illumination("reference", float_config(), phong);
-    for (const std::string& name : {std::string("paper"), std::string("kim"), std::string("cartesian")}) {
+    for (const std::string& name : {std::string("paper"), std::string("kim"), std::string("cartesian"), std::string("ernst")}) {
         auto u = make_illumination(name, float_config(), phong);
         double worst = 0.0;
         testing::failure_log log;
@@ -65,8 +65,8 @@ TEST_CASE("the printed sign of eqs. 28/29 gives cos a cos b - sin a sin b cos dp
 }
 
 // 10-bit tables and 16-bit entries, intensity as 8-bit output levels. Measured over these
-// inputs (whole sphere, 2 x 10^5 shades): max 2 levels for paper, kim and cartesian; mean
-// 0.106, 0.125, 0.054 levels. Bound: 3 levels max, 0.16 mean. The error comes from the 10-bit
+// inputs (whole sphere, 2 x 10^5 shades): max 2 levels for paper, kim, cartesian and ernst; mean
+// 0.106, 0.125, 0.054, 0.020 levels (ernst: no diffuse table). Bound: 3 levels max, 0.16 mean. The error comes from the 10-bit
 // specular light table (slope ks n = 4.8 per unit of N.H, half a cell 1e-3: 1.2 levels) and,
 // for paper and kim, the cosine tables' half-cell phase error.
 TEST_CASE("8-bit levels with 10-bit tables stay near the reference", "[illumination]") {
@@ -74,7 +74,7 @@ TEST_CASE("8-bit levels with 10-bit tables stay near the reference", "[illuminat
     auto ref = make_illumination("reference", float_config(), phong);
     std::vector<int> want;
     for (const auto& in : inputs) want.push_back(to_8bit(ref->shade(in.l, &in.h, in.n).intensity));
-    for (const std::string& name : {std::string("paper"), std::string("kim"), std::string("cartesian")}) {
+    for (const std::string& name : {std::string("paper"), std::string("kim"), std::string("cartesian"), std::string("ernst")}) {
         auto u = make_illumination(name, table_config(10), phong);
         int worst = 0;
         double sum = 0.0;
