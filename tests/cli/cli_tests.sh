@@ -260,7 +260,7 @@ eval_small)
   calc "exit !($(row cartesian 10-bit 3) < 0.1)" || fail "cartesian 10-bit max"
   grep -q '"blocks"' e.json && grep -q '"rotation_lit"' e.json && grep -q '"illumination"' e.json ||
     fail "JSON lacks blocks"
-  [ "$(grep -c '"p99"' e.json)" -eq 28 ] || fail "JSON rows: $(grep -c '"p99"' e.json)"
+  [ "$(grep -c '"p99"' e.json)" -eq 32 ] || fail "JSON rows: $(grep -c '"p99"' e.json)"
   grep -q "bumpsim eval --samples 2000 --seed 7" out.txt || fail "command not stated"
   ;;
 run_scene_file)  # docs/scenes.md: a scene file's camera gives the frame size

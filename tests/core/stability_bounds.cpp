@@ -150,7 +150,7 @@ error_bound dot_bound(const std::string& algorithm, const numeric_config& c) {
     const double step = 1.0 / static_cast<double>(1 << c.index_bits);
     if (algorithm == "paper") return times(paper_dot_k, step);
     if (algorithm == "kim") return times(kim_dot_k, step);
-    if (algorithm == "cartesian") return cartesian_dot;
+    if (algorithm == "cartesian" || algorithm == "ernst") return cartesian_dot;  // one dot product text
     throw std::invalid_argument("no dot-product bound for " + algorithm);
 }
 
@@ -158,7 +158,9 @@ error_bound level_bound(const std::string& algorithm, const numeric_config& c) {
     if (algorithm == "reference" || c.float_mode) return {0.0, 0.0, 0.0};
     if (algorithm == "paper") return at(paper_levels, c);
     if (algorithm == "kim") return at(kim_levels, c);
-    if (algorithm == "cartesian") return at(cartesian_levels, c);
+    // ernst: cartesian's dot products and specular table, its diffuse term computed instead of
+    // read: within cartesian's bounds.
+    if (algorithm == "cartesian" || algorithm == "ernst") return at(cartesian_levels, c);
     throw std::invalid_argument("no level bound for " + algorithm);
 }
 
