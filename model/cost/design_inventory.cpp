@@ -3,6 +3,7 @@
 #include "model/illumination.h"
 #include "model/rotation.h"
 
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -25,42 +26,50 @@ struct algorithm_facts {
     std::vector<path_ops> paths;    // its input-to-output paths, one per output
 };
 
-algorithm_facts rotation_facts(const std::string& name) {
+std::optional<algorithm_facts> rotation_facts(const std::string& name) {
     if (name == "paper")  // sin & cos at X and at Y, 1/sin & 1/cos at Z (section 5.1)
-        return {{{table_id::sin, table_id::cos, 2, "sin & cos"}, {table_id::rsin, table_id::rcos, 1, "1/sin & 1/cos"}},
+        return algorithm_facts{{{table_id::sin, table_id::cos, 2, "sin & cos"}, {table_id::rsin, table_id::rcos, 1, "1/sin & 1/cos"}},
                 4,
                 {{2, 5, 0, 0, 4},    // theta': dphi, X, sin, sum, asin, Z, 1/cos, y_k, T_prop, lift, theta'
                  {1, 4, 0, 0, 4}}};  // phi': dphi, X, sin, sum, asin, Z, 1/sin, tan, atan
     if (name == "exact-angular")  // sin & cos at X, Y, thN + thA and thN - thA
-        return {{{table_id::sin, table_id::cos, 4, "sin & cos"}},
+        return algorithm_facts{{{table_id::sin, table_id::cos, 4, "sin & cos"}},
                 4,
                 {{4, 7, 0, 0, 6},    // theta': ..., x', comparator, recip, ratio, atan, sec, rho, comparator, recip, ratio, atan, complement
                  {2, 6, 0, 0, 3}}};  // phi': dphi, X, sin, sum, product, x', comparator, recip, ratio, atan, complement
     if (name == "cartesian")  // three matrix rows and A; transform, squares, sqrt, divide
-        return {{}, 12, {{2, 4, 1, 1, 0}}};
-    if (name == "reference") return {{}, 0, {}};
-    throw std::invalid_argument("no hardware facts for rotation algorithm '" + name + "'");
+        return algorithm_facts{{}, 12, {{2, 4, 1, 1, 0}}};
+    if (name == "reference") return algorithm_facts{{}, 0, {}};
+    return std::nullopt;
 }
 
-algorithm_facts illumination_facts(const std::string& name) {
+std::optional<algorithm_facts> illumination_facts(const std::string& name) {
     if (name == "paper")  // a + b, cos, bracket, product, sum, light table, D + S
-        return {{}, 6, {{1, 4, 0, 0, 2}}};
+        return algorithm_facts{{}, 6, {{1, 4, 0, 0, 2}}};
     if (name == "kim")
-        return {{}, 6,
+        return algorithm_facts{{}, 6,
                 {{2, 2, 0, 0, 2},    // sin thA, sin sin, times cos dphi, sum, light table, D + S
                  {1, 3, 0, 0, 2}}};  // dphi, cos dphi, product, sum, light table, D + S
     if (name == "cartesian")  // product, two sums, light table, D + S
-        return {{}, 9, {{1, 3, 0, 0, 1}}};
+        return algorithm_facts{{}, 9, {{1, 3, 0, 0, 1}}};
     if (name == "ernst")
-        return {{}, 9,
+        return algorithm_facts{{}, 9,
                 {{2, 4, 0, 0, 0},    // product, two sums, times Ii kd, plus Ia ka, D + S
                  {1, 3, 0, 0, 1}}};  // product, two sums, power table, D + S
-    if (name == "reference") return {{}, 0, {}};
-    throw std::invalid_argument("no hardware facts for illumination algorithm '" + name + "'");
+    if (name == "reference") return algorithm_facts{{}, 0, {}};
+    return std::nullopt;
 }
 
-algorithm_facts facts_of(const std::string& unit, const std::string& algorithm) {
+std::optional<algorithm_facts> known_facts(const std::string& unit, const std::string& algorithm) {
     return unit == "vru" ? rotation_facts(algorithm) : illumination_facts(algorithm);
+}
+
+// An algorithm without stated facts (one added later) still gets a cost: one ROM per read, the
+// polar words per rank, no path (critical path 0). tests/cost/test_cost.cpp fails until its
+// facts are written here.
+algorithm_facts facts_of(const std::string& unit, const std::string& algorithm) {
+    const std::optional<algorithm_facts> f = known_facts(unit, algorithm);
+    return f ? *f : algorithm_facts{{}, unit == "vru" ? 4u : 6u, {}};
 }
 
 rom_instance rom_of(const lookup_table& t, const std::string& name, int functions, uint32_t count, bool map = false) {
@@ -95,6 +104,10 @@ unit_inventory unit_of(const std::string& unit, const std::string& algorithm, co
 }
 
 }  // namespace
+
+bool has_hardware_facts(const std::string& unit, const std::string& algorithm) {
+    return known_facts(unit, algorithm).has_value();
+}
 
 std::vector<rom_instance> roms_of(const std::string& unit, const std::string& algorithm, const op_counts& reads,
                                   const table_set& tables) {

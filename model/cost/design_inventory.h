@@ -25,9 +25,13 @@ struct design_inventory {
     unit_inventory vru, iu;
 };
 
-// Throws std::invalid_argument for an unknown algorithm name. The `reference` algorithms are not
-// hardware: their units instantiate nothing.
+// Throws std::invalid_argument for an unknown algorithm name (from make_rotation,
+// make_illumination). The `reference` algorithms are not hardware: they instantiate nothing.
 design_inventory inventory_of(const design_choice& d);
+
+// Whether the shared ROMs, register words and paths of `algorithm` in `unit` ("vru", "iu") are
+// stated; without them a design is costed with one ROM per read and no critical path.
+bool has_hardware_facts(const std::string& unit, const std::string& algorithm);
 
 // The ROMs that a unit reading `reads` per call instantiates, per call: one per read, except that
 // reads sharing an address in `algorithm` share a ROM (the paper's sin & cos and 1/sin & 1/cos

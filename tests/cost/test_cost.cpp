@@ -86,6 +86,8 @@ TEST_CASE("cost: a design instantiates its algorithms' operations, per lane") {
             const op_counts& rc = r->path_counts();
             const op_counts& ic = i->shade_path_counts(true);
             INFO(rotation << " / " << illumination);
+            CHECK(has_hardware_facts("vru", rotation));  // shared ROMs, registers, paths stated
+            CHECK(has_hardware_facts("iu", illumination));
             CHECK(inv.vru.multipliers == 3 * rc.multiplies);
             CHECK(inv.vru.adders == 3 * rc.adds);
             CHECK(inv.vru.dividers == 3 * rc.divides);
