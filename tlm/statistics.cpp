@@ -37,6 +37,10 @@ const char* unit_text(stat_unit u) {
         case stat_unit::bytes_per_cycle: return "bytes/cycle";
         case stat_unit::gbytes_per_second: return "GB/s";
         case stat_unit::threads: return "threads";
+        case stat_unit::mul32_areas: return "mul32 areas";
+        case stat_unit::mul32_delays: return "mul32 delays";
+        case stat_unit::nanojoules: return "nJ";
+        case stat_unit::picojoules_per_fragment: return "pJ/fragment";
     }
     throw model_bug("unit_text: unknown unit " + std::to_string(static_cast<int>(u)));
 }

@@ -21,6 +21,7 @@ enum class stat_unit : uint8_t {
     rotations, operations, adds, reads, lookups, batches, transactions, requests, syncs, bytes,
     fraction, fragments_per_cycle, mfragments_per_second, fragments_per_second, bytes_per_fragment,
     bytes_per_cycle, gbytes_per_second, threads,
+    mul32_areas, mul32_delays, nanojoules, picojoules_per_fragment,  // the cost section (docs/cost_model.md)
 };
 const char* unit_text(stat_unit u);
 
