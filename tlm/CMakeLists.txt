@@ -13,6 +13,7 @@ add_library(bumpsim_tlm STATIC
   illumination_unit.cpp
   pipeline.cpp
   pipeline_stats.cpp
+  cycle_reference.cpp  # the cycle-stepped timing reference (sim.timing = cycle)
 )
 target_include_directories(bumpsim_tlm PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(bumpsim_tlm PUBLIC bumpsim_render bumpsim_model PkgConfig::SYSTEMC)

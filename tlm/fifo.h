@@ -12,6 +12,7 @@
 #include "tlm/timing.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -70,6 +71,46 @@ private:
     size_t pending_head_ = 0;
     uint64_t residency_ = 0, max_occupancy_ = 0;
     uint64_t histogram_[histogram_buckets] = {};
+};
+
+// Back-pressure on the sending unit, as the LT model sees it. A batch the unit sent is blocked
+// from the cycle it reached the next unit's input FIFO until the FIFO took it in; batches leave
+// in order, so a batch that reached the FIFO behind a blocked one waits too. While a batch of
+// its own is blocked the unit starts no new batch (a batch it has started finishes; the rule
+// is checked only at a batch's start, as in the cycle-stepped reference, tlm/cycle_reference.h).
+class output_blocking {
+public:
+    // A batch that reached the next unit's input at `offered` was taken in at `taken`.
+    void sent(cycle_count offered, cycle_count taken) {
+        from_ = std::max(from_, offered);
+        to_ = std::max(to_, taken);
+        if (to_ > from_) {
+            if (!blocked_.empty() && blocked_.back().to >= from_)
+                blocked_.back().to = to_;
+            else
+                blocked_.push_back({from_, to_});
+        }
+    }
+    // The first tick (of 1 / lanes cycle) from `ticks` on at which the unit may start a batch:
+    // ticks inside a blocked interval move to its end. Candidates never decrease.
+    uint64_t first_free(uint64_t ticks, uint32_t lanes) {
+        while (head_ < blocked_.size() && blocked_[head_].to * lanes <= ticks) ++head_;
+        if (head_ > 4096 && head_ * 2 > blocked_.size()) {
+            blocked_.erase(blocked_.begin(), blocked_.begin() + static_cast<std::ptrdiff_t>(head_));
+            head_ = 0;
+        }
+        for (size_t i = head_; i < blocked_.size() && blocked_[i].from * lanes <= ticks; ++i)
+            ticks = std::max(ticks, blocked_[i].to * lanes);
+        return ticks;
+    }
+
+private:
+    struct interval {
+        cycle_count from, to;
+    };
+    cycle_count from_ = 0, to_ = 0;  // of the last batch sent
+    std::vector<interval> blocked_;  // in order, disjoint
+    size_t head_ = 0;
 };
 
 }  // namespace bumpsim

@@ -52,14 +52,15 @@ public:
     // (traces/trace_tap.h, docs/traces.md).
     void attach(trace_tap* tap);
 
-private:
-    // The maps laid out in the BVF and texture memories.
+    // The maps laid out in the BVF and texture memories (also the cycle-stepped reference's
+    // addresses, tlm/cycle_reference.h).
     struct memory_images {
         std::vector<uint8_t> bvf, texture;
         std::vector<mapped_texture> bump_maps, color_maps;
     };
     static memory_images lay_out(const scene_data& scene, const texture_options& options);
 
+private:
     clock_domain clock_;
     memory_images images_;
 

@@ -22,6 +22,7 @@ void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_t
     const uint64_t n = batch.fragments.size();
     const cycle_count accepted = fifo_.accept(arrival, n);
     const uint64_t items = work_items(batch);
+    hold_while_blocked(std::max(accepted * stage_.timing().lanes, stage_.next_free_ticks()));
     const stage_slot slot = stage_.occupy(accepted, items);
     for (uint64_t j = 0; j < n; ++j)  // fragment j enters the stage with item j x items / n
         fifo_.started(stage_.issue(slot, n ? j * items / n : 0));
@@ -36,14 +37,18 @@ void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_t
                         slot.start_ticks / stage_.timing().lanes, stage_.next_free(), slot.finish, ready, leave});
     offered_ = leave;
     const cycle_count taken = deliver(payload, batch, leave);
-    if (taken > offered_) {  // back-pressure: the next unit's FIFO was full
-        const cycle_count hold = taken - output_hop_latency_;
-        const cycle_count pipe = leave - slot.finish;  // what follows the stage: latency and memory wait
-        stage_.hold_until(hold > pipe ? hold - pipe : 0);
-        stalls_.hold(hold > pipe ? hold - pipe : 0);
-    }
+    blocking_.sent(offered_, taken);  // back-pressure when the next unit's FIFO was full
     delay = clock_.delay_until(accepted);
     payload.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void pipeline_unit::hold_while_blocked(uint64_t start_ticks) {
+    const uint32_t lanes = stage_.timing().lanes;
+    const uint64_t free = blocking_.first_free(start_ticks, lanes);
+    if (free > start_ticks) {  // whole cycles: the end of a blocked interval
+        stage_.hold_until(free / lanes);
+        stalls_.hold(free / lanes);
+    }
 }
 
 cycle_count pipeline_unit::send(batch_initiator_socket& out, tlm::tlm_generic_payload& payload, cycle_count leave) {

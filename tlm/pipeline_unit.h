@@ -8,10 +8,9 @@
 //   leave  = max(start + occupancy, ready) + latency
 // Back-pressure (docs/pipeline.md, "Timing model"): the batch first enters the unit's input
 // FIFO (tlm/fifo.h, depth `hop.<from>_<to>.depth` fragments, 0 = unbounded): start is then
-// max(accepted, next free). When the next unit accepts the batch later than it was offered
-// (leave + hop latency), the unit is blocked: it takes no new work before
-// accepted - hop latency - (leave - finish), so that its next batch could leave as the FIFO
-// frees (its pipeline and outstanding memory reads hold the batch meanwhile).
+// max(accepted, next free). When the next unit accepts a batch later than it was offered
+// (leave + hop latency), the unit is blocked from the offer to the acceptance: it starts no
+// new batch in that interval (tlm/fifo.h output_blocking; a started batch runs on).
 // The delay returned through `in` is the time the batch was accepted (the base protocol's
 // meaning); the cycle the batch is complete at the framebuffer travels in the batch.
 #pragma once
@@ -65,6 +64,8 @@ protected:
                                 cycle_count leave) = 0;
     // Send the batch down `out` after the output hop; returns when the next unit accepted it.
     cycle_count send(batch_initiator_socket& out, tlm::tlm_generic_payload& payload, cycle_count leave);
+    // A batch that would start at `start_ticks` waits while the unit's output is blocked.
+    void hold_while_blocked(uint64_t start_ticks);
 
     const clock_domain& clock_;
     pipeline_stage stage_;
@@ -73,6 +74,7 @@ protected:
 private:
     void b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
     batch_fifo fifo_;
+    output_blocking blocking_;
     cycle_count output_hop_latency_;
     cycle_count offered_ = 0;  // set by send(): when the batch reached the next unit's input
     uint64_t batches_ = 0, fragments_ = 0;

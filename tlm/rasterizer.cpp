@@ -43,6 +43,12 @@ void rasterizer::run() {
     int b = 0;
     raster_block blk;
     while (source_->next_block(b, blk)) {
+        const uint64_t want = stage_.next_free_ticks();
+        const uint64_t free = blocking_.first_free(want, stage_.timing().lanes);
+        if (free > want) {  // the output is blocked (tlm/fifo.h output_blocking)
+            stage_.hold_until(free / stage_.timing().lanes);
+            stalls_.hold(free / stage_.timing().lanes);
+        }
         const cycle_count t = stage_.next_free();
         const cycle_count depth_ready = transfer_depth(blk, false, t);
 
@@ -63,12 +69,7 @@ void rasterizer::run() {
         if (!batch.fragments.empty()) {
             cycle_count offered = 0;
             const cycle_count taken = send_batch(out, clock_, payload, leave + hop_latency_, &offered);
-            if (taken > offered) {  // back-pressure: the BVF's input FIFO was full (tlm/pipeline_unit.h)
-                const cycle_count hold = taken - hop_latency_;
-                const cycle_count pipe = leave - slot.finish;  // latency and the depth read's wait
-                stage_.hold_until(hold > pipe ? hold - pipe : 0);
-                stalls_.hold(hold > pipe ? hold - pipe : 0);
-            }
+            blocking_.sent(offered, taken);  // back-pressure when the BVF's input FIFO was full
             frame_end_ = std::max(frame_end_, batch.completed);
             ++batches_;
         }

@@ -13,6 +13,7 @@
 
 #include "model/render/fragment_source.h"
 #include "model/render/raster.h"
+#include "tlm/fifo.h"
 #include "tlm/fragment_batch.h"
 #include "tlm/memory.h"
 #include "tlm/statistics.h"
@@ -70,6 +71,7 @@ private:
     std::unique_ptr<fragment_source> source_;
     pipeline_stage stage_;
     stall_account stalls_;
+    output_blocking blocking_;
     batch_pool pool_;
     memory_port depth_port_;
     std::vector<uint32_t> block_depth_;

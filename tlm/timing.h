@@ -86,6 +86,7 @@ public:
     }
     // The cycle the stage can take new work (rounded down: the fraction is kept inside).
     cycle_count next_free() const { return next_free_ticks_ / timing_.lanes; }
+    uint64_t next_free_ticks() const { return next_free_ticks_; }
     // Back-pressure: the stage takes no new work before cycle c (its output is not yet taken).
     void hold_until(cycle_count c) { next_free_ticks_ = std::max(next_free_ticks_, c * timing_.lanes); }
 

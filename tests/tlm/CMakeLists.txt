@@ -8,6 +8,7 @@ add_executable(bumpsim_tlm_tests
   test_frames.cpp
   test_twist.cpp        # E7 twist: interpolation and the BVF correction
   test_timing.cpp       # finite FIFOs and outstanding requests against closed forms
+  test_cycle_reference.cpp  # LT against the cycle-stepped reference
   test_run_command.cpp  # bumpsim run / config --dump as child processes
 )
 target_include_directories(bumpsim_tlm_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,150 @@
+// The LT timing model held against the cycle-stepped reference (tlm/cycle_reference.h) on
+// small frames, over grids of hop depths and latencies, memory latencies, outstanding limits,
+// lanes, bandwidths, texel caches and scenes (docs/pipeline.md, "The cycle-stepped
+// reference"). Each point: the same frame cycles, cycle for cycle; the reference's own stall
+// breakdown adds up to its frame and its busy cycles are the LT model's.
+#include "test_scenes.h"
+#include "tlm/cycle_reference.h"
+#include "tlm/pipeline.h"
+
+#include <systemc>
+#undef CHECK
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace bumpsim;
+
+namespace {
+
+struct point {
+    std::string name;
+    pipeline_config config;
+};
+
+double stat(const pipeline& p, const std::string& path) {
+    const stat_value v = p.stats().value(path);
+    return v.integral ? static_cast<double>(v.count) : v.real;
+}
+
+// Build every point's LT pipeline, simulate them together, then run the reference on each.
+void check_against_reference(const scene_data& scene, const std::vector<point>& points) {
+    std::vector<std::unique_ptr<pipeline>> lt;
+    for (const point& p : points) lt.push_back(std::make_unique<pipeline>(p.name.c_str(), scene, p.config));
+    simulate();
+    const char* units[4] = {"rasterizer", "bvf", "vru", "iu"};
+    for (size_t i = 0; i < points.size(); ++i) {
+        const cycle_reference_result ref = run_cycle_reference(scene, points[i].config);
+        INFO(points[i].name << ": LT " << lt[i]->frame_cycles() << ", reference " << ref.frame_cycles);
+        REQUIRE(lt[i]->finished());
+        CHECK(lt[i]->frame_cycles() == ref.frame_cycles);
+        for (int u = 0; u < 4; ++u) {
+            INFO(units[u]);
+            const cycle_reference_result::unit& r = ref.units[u];
+            CHECK(r.busy + r.blocked + r.waiting_for_memory + r.starved == Approx(static_cast<double>(ref.frame_cycles)));
+            CHECK(r.busy == Approx(stat(*lt[i], std::string("units.") + units[u] + ".busy_cycles")));
+            CHECK(r.blocked >= 0);
+            CHECK(r.starved >= 0);
+        }
+        CHECK(ref.memories[0].bytes == static_cast<uint64_t>(stat(*lt[i], "memory.bvf.bytes_read")));
+        CHECK(ref.memories[2].bytes == static_cast<uint64_t>(stat(*lt[i], "memory.framebuffer.bytes_written")));
+    }
+}
+
+pipeline_config base(int lanes_vru = 2) {
+    pipeline_config c = test::small_config();
+    c.vru.lanes = static_cast<uint32_t>(lanes_vru);
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("reference: unbounded queues, latencies, lanes and bandwidths", "[timing][reference]") {
+    test::quad_options o;
+    o.width = o.height = 48;
+    o.color_texture = true;
+    const scene_data quad = test::full_screen_quad(o);
+    std::vector<point> pts;
+    int i = 0;
+    for (cycle_count hop : {0, 1, 7})
+        for (cycle_count mem : {1, 20, 300})
+            for (uint32_t bw : {1, 8}) {
+                pipeline_config c = base(1 + i % 4);
+                c.hop_latency = hop;
+                c.bvf_memory = {mem, bw, 0};
+                c.texture_memory = {mem / 2, bw, 0};
+                c.framebuffer = {mem, 16 / bw, 0};
+                c.iu.interval = 1 + i % 3;
+                pts.push_back({"u" + std::to_string(i++), c});
+            }
+    check_against_reference(quad, pts);
+}
+
+TEST_CASE("reference: outstanding limits on every memory", "[timing][reference]") {
+    const scene_data quad = test::full_screen_quad({});
+    std::vector<point> pts;
+    int i = 0;
+    for (uint32_t k : {1, 2, 4, 16, 64})
+        for (cycle_count mem : {1, 20, 200}) {
+            pipeline_config c = base();
+            c.bvf_memory = {mem, 8, k};
+            c.framebuffer = {mem / 4, 16, k};
+            c.depth_buffer = {10, 4, 1 + k / 4};
+            pts.push_back({"k" + std::to_string(i++), c});
+        }
+    check_against_reference(quad, pts);
+}
+
+TEST_CASE("reference: FIFO depths on every hop, slow stages behind fast ones", "[timing][reference]") {
+    test::quad_options o;
+    o.ks = 0;
+    const scene_data quad = test::full_screen_quad(o);
+    std::vector<point> pts;
+    int i = 0;
+    for (uint32_t d : {1, 2, 4, 8, 16, 64})
+        for (int shape = 0; shape < 3; ++shape) {
+            pipeline_config c = base(1);
+            c.raster_bvf.depth = d;
+            c.bvf_vru.depth = shape == 2 ? 64 / d : d;
+            c.vru_iu.depth = d;
+            if (shape == 0) c.vru = {12, 2, 1};  // the II-2 stage behind one of II 1
+            if (shape == 1) {
+                c.iu = {8, 3, 1};
+                c.bvf_memory = {40, 8, 4};
+            }
+            if (shape == 2) {
+                c.vru = {3, 1, 1};
+                c.iu = {0, 2, 1};
+                c.hop_latency = 0;
+            }
+            pts.push_back({"d" + std::to_string(i++), c});
+        }
+    check_against_reference(quad, pts);
+}
+
+TEST_CASE("reference: texel caches, bilinear taps, occlusion, two lights, batch shapes", "[timing][reference]") {
+    test::quad_options o;
+    o.lights = 2;
+    o.color_texture = true;
+    scene_data quad = test::full_screen_quad(o);
+    test::add_occluder(quad);
+    std::vector<point> pts;
+    int i = 0;
+    for (uint32_t cache : {0u, 256u, 2048u})
+        for (const char* batch : {"quad", "span", "tile"})
+            for (uint32_t d : {0u, 6u}) {
+                pipeline_config c = base();
+                c.cache = {cache, 32, 2};
+                c.frame.texture.sampling = sampling_mode::bilinear;
+                const std::string shape = batch;  // block width x height: quads, spans of 8, tiles of 4
+                c.frame.raster.block_width = shape == "quad" ? 2 : shape == "span" ? 8 : 4;
+                c.frame.raster.block_height = shape == "span" ? 1 : shape == "quad" ? 2 : 4;
+                c.bvf_memory = {30, 4, d ? 8u : 0u};
+                c.bvf_vru.depth = d;
+                c.vru_iu.depth = d;
+                pts.push_back({"c" + std::to_string(i++), c});
+            }
+    check_against_reference(quad, pts);
+}
