@@ -33,6 +33,8 @@ add_executable(bumpsim
   compare_command.cpp    # bumpsim compare (docs/compare.md)
   replay_command.cpp     # bumpsim replay (docs/replay.md)
   sweep_command.cpp      # bumpsim sweep, sweep-merge (docs/sweeps.md)
+  bench_command.cpp      # bumpsim bench (on demand)
+  bench_timing.cpp       # bumpsim bench timing: LT against the cycle-stepped reference
   sc_main_stub.cpp
 )
 set_target_properties(bumpsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

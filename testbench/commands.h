@@ -21,6 +21,8 @@ void add_run_command(CLI::App& app, command_runner& run);     // one frame, Syst
 void add_config_command(CLI::App& app, command_runner& run);  // config --dump of `run`
 void add_replay_command(CLI::App& app, command_runner& run);  // a recorded fragment stream again
 void add_compare_command(CLI::App& app, command_runner& run);  // two configurations, one scene
+void add_bench_command(CLI::App& app, command_runner& run);    // benchmarks, on demand
+void add_bench_timing_command(CLI::App& bench, command_runner& run);  // bench timing: LT vs the cycle reference
 
 // What `bumpsim` with no subcommand runs: the main job on its built-in default.
 int run_default_job();

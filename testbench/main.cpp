@@ -24,6 +24,7 @@ int bumpsim_main(int argc, char** argv) {
     add_config_command(app, run);
     add_replay_command(app, run);
     add_compare_command(app, run);
+    add_bench_command(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -70,6 +70,10 @@ void declare_pipeline_parameters(parameters& p) {
                   "temporal-decoupling quantum of the rasterizer (tlm_quantumkeeper): affects host speed only, not results",
                   1, 1000000000);
 
+    p.declare_choice("sim.timing", "lt", {"lt", "cycle"},
+                     "timing model of the report's timing figures: the loosely-timed model, or the cycle-stepped "
+                     "reference (tlm/cycle_reference.h; slower; the same image and counts)");
+
     p.declare_int("frame.width", s.width, "pixels", "frame width", 1, 4096);
     p.declare_int("frame.height", s.height, "pixels", "frame height", 1, 4096);
 
@@ -148,6 +152,7 @@ pipeline_config pipeline_config_from(const parameters& p) {
         hops[i]->depth = static_cast<uint32_t>(p.get_int(std::string("hop.") + hop_names[i] + ".depth"));
     }
     c.quantum_cycles = static_cast<cycle_count>(p.get_int("sim.quantum"));
+    c.cycle_timing = p.get_string("sim.timing") == "cycle";
 
     raster_options& r = c.frame.raster;
     const std::string batch = p.get_string("raster.batch");

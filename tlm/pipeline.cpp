@@ -1,5 +1,6 @@
 #include "tlm/pipeline.h"
 
+#include "model/errors.h"
 #include "model/render/reference_loop.h"
 
 #include <tlm>
@@ -45,6 +46,7 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
     : sc_module(name),
       clock_(config.clock_mhz),
       images_(lay_out(scene, config.frame.texture)),
+      replayed_(source != nullptr),
       bvf_memory("bvf_memory", clock_, config.bvf_memory, images_.bvf.size()),
       texture_memory("texture_memory", clock_, config.texture_memory, images_.texture.size()),
       framebuffer("framebuffer", clock_, config.framebuffer,
@@ -73,6 +75,34 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
 
     tlm::tlm_global_quantum::instance().set(clock_.duration(config.quantum_cycles));
     register_stats(config);
+    if (config.cycle_timing) {
+        if (replayed_)
+            throw user_error("sim.timing = \"cycle\" takes its fragments from the raster core; a replayed "
+                             "fragment stream runs with sim.timing = \"lt\"");
+        reference_ = run_cycle_reference(scene, config);
+        use_reference_stats();
+    }
+}
+
+void pipeline::use_reference_stats() {
+    const cycle_reference_result* r = &*reference_;
+    const char* units[4] = {"rasterizer", "bvf", "vru", "iu"};
+    for (int u = 0; u < 4; ++u) {
+        const cycle_reference_result::unit* ru = &r->units[u];
+        const std::string g = std::string("units.") + units[u] + ".";
+        stats_.replace(g + "stalls.busy", [ru] { return stat_value::of_real(ru->busy); });
+        stats_.replace(g + "stalls.blocked", [ru] { return stat_value::of_real(ru->blocked); });
+        stats_.replace(g + "stalls.waiting_for_memory", [ru] { return stat_value::of_real(ru->waiting_for_memory); });
+        stats_.replace(g + "stalls.starved", [ru] { return stat_value::of_real(ru->starved); });
+        if (u == 0) continue;  // the rasterizer has no input FIFO
+        stats_.replace(g + "input_fifo.mean_occupancy", [ru] { return stat_value::of_real(ru->mean_fifo_occupancy); });
+        stats_.replace(g + "input_fifo.max_occupancy", [ru] { return stat_value::of(ru->max_fifo_occupancy); });
+    }
+    const char* memories[4] = {"bvf", "texture", "framebuffer", "depth"};
+    for (int m = 0; m < 4; ++m) {
+        const cycle_reference_result::memory* rm = &r->memories[m];
+        stats_.replace(std::string("memory.") + memories[m] + ".in_flight.max", [rm] { return stat_value::of(rm->max_in_flight); });
+    }
 }
 
 std::array<uint64_t, table_count> pipeline::table_accesses() const {

@@ -13,6 +13,7 @@
 
 #include "model/render/scene_data.h"
 #include "tlm/bump_vector_fetch.h"
+#include "tlm/cycle_reference.h"
 #include "tlm/illumination_unit.h"
 #include "tlm/memory.h"
 #include "tlm/pipeline_config.h"
@@ -23,6 +24,7 @@
 #include <systemc>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace bumpsim {
@@ -36,7 +38,10 @@ public:
              std::unique_ptr<fragment_source> source = nullptr);
 
     bool finished() const { return raster.finished(); }
-    cycle_count frame_cycles() const { return raster.frame_end(); }
+    // The LT model's frame cycles, or the cycle-stepped reference's with sim.timing = "cycle".
+    cycle_count frame_cycles() const { return reference_ ? reference_->frame_cycles : raster.frame_end(); }
+    // The cycle-stepped reference's figures (sim.timing = "cycle"), else null.
+    const cycle_reference_result* reference_timing() const { return reference_ ? &*reference_ : nullptr; }
     // The framebuffer's contents (RGBA8, row-major).
     const std::vector<uint8_t>& image() const { return framebuffer.contents(); }
     int width() const { return width_; }
@@ -63,6 +68,8 @@ public:
 private:
     clock_domain clock_;
     memory_images images_;
+    bool replayed_;  // the fragments come from a recorded stream (set before `raster` takes it)
+    std::optional<cycle_reference_result> reference_;
 
 public:
     memory bvf_memory;
@@ -76,6 +83,9 @@ public:
 
 private:
     void register_stats(const pipeline_config& config);
+    // sim.timing = "cycle": frame.cycles (and what is derived from it), the stall breakdowns,
+    // the FIFOs' mean and max occupancy and the memories' most requests in flight from the reference.
+    void use_reference_stats();
 
     int width_, height_;
     stat_group stats_;

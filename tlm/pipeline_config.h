@@ -22,6 +22,9 @@ struct pipeline_config {
     hop raster_bvf, bvf_vru, vru_iu;
     cycle_count latency_of(const hop& h) const { return h.latency < 0 ? hop_latency : static_cast<cycle_count>(h.latency); }
     cycle_count quantum_cycles = 10000;
+    // sim.timing = "cycle": the timing figures come from the cycle-stepped reference
+    // (tlm/cycle_reference.h) instead of the LT model; the image and every count are the same.
+    bool cycle_timing = false;
 
     frame_options frame;  // rasterizer, texture formats and sampling, algorithms and numerics
     cache_config cache;   // one per texel stream (bump vectors, color)

@@ -47,6 +47,21 @@ stat_value stat_group::value(const std::string& path) const {
     return g->value(path.substr(dot + 1));
 }
 
+void stat_group::replace(const std::string& path, std::function<stat_value()> value) {
+    const auto dot = path.find('.');
+    if (dot == std::string::npos) {
+        for (auto& e : entries_)
+            if (e.name == path) {
+                e.value = std::move(value);
+                return;
+            }
+        throw std::out_of_range("no statistic '" + path + "'");
+    }
+    for (auto& c : children_)
+        if (c->name_ == path.substr(0, dot)) return c->replace(path.substr(dot + 1), std::move(value));
+    throw std::out_of_range("no statistics group '" + path.substr(0, dot) + "'");
+}
+
 void stat_group::walk(const std::function<void(const std::string&, const entry&)>& f,
                       const std::string& prefix) const {
     for (const auto& e : entries_) f(prefix + e.name, e);

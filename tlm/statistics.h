@@ -46,6 +46,10 @@ public:
     const std::vector<entry>& entries() const { return entries_; }
     const std::vector<std::unique_ptr<stat_group>>& children() const { return children_; }
 
+    // Give the entry at a dotted path a new value function (its unit and description stay);
+    // throws std::out_of_range when absent.
+    void replace(const std::string& path, std::function<stat_value()> value);
+
     // Value of a dotted path, e.g. "frame.cycles"; throws std::out_of_range when absent.
     stat_value value(const std::string& path) const;
 

@@ -148,3 +148,57 @@ TEST_CASE("reference: texel caches, bilinear taps, occlusion, two lights, batch 
             }
     check_against_reference(quad, pts);
 }
+
+TEST_CASE("reference: a FIFO must cover the sender's refill, or the II-2 stage starves", "[timing][reference]") {
+    // The BVF (II 1) feeds the VRU (II 2, ks = 0: one rotation per fragment). While a batch the
+    // BVF sent waits at the full FIFO, the BVF starts no batch; once the FIFO takes the last
+    // one waiting, the BVF's next batch needs its 4 cycles, the bump memory's 21, its latency 2
+    // and the hop 1 = 28 cycles to arrive, i.e. 14 fragments at the VRU's rate. A FIFO of 16
+    // covers that (the frame follows the VRU, 2 cycles per fragment); one of 8 does not, and
+    // both models find the same bubbles.
+    test::quad_options o;
+    o.ks = 0;
+    const scene_data quad = test::full_screen_quad(o);
+    std::vector<point> pts;
+    for (uint32_t d : {8u, 16u}) {
+        pipeline_config c = base(1);
+        c.vru = {12, 2, 1};
+        c.bvf_vru.depth = d;
+        pts.push_back({"D" + std::to_string(d), c});
+    }
+    check_against_reference(quad, pts);
+    const double n = 64 * 64;
+    const cycle_reference_result d8 = run_cycle_reference(quad, pts[0].config);
+    const cycle_reference_result d16 = run_cycle_reference(quad, pts[1].config);
+    CHECK(static_cast<double>(d16.frame_cycles) == Approx(2 * n).epsilon(0.02));
+    CHECK(static_cast<double>(d8.frame_cycles) > 2 * n * 1.1);
+    CHECK(d8.units[2].starved > 0.1 * n);   // the VRU waits for the BVF's refills
+    CHECK(d16.units[1].blocked == Approx(n).epsilon(0.05));  // the BVF, twice as fast, is blocked half the time
+    CHECK(d16.units[2].max_fifo_occupancy == 16);
+}
+
+TEST_CASE("reference: sim.timing = cycle gives the same image and counts, the reference's timing", "[timing][reference]") {
+    test::quad_options o;
+    o.color_texture = true;
+    const scene_data quad = test::full_screen_quad(o);
+    pipeline_config lt_config = base(1);
+    lt_config.bvf_memory = {50, 8, 4};
+    lt_config.bvf_vru.depth = 8;
+    pipeline_config cycle_config = lt_config;
+    cycle_config.cycle_timing = true;
+    pipeline lt("lt", quad, lt_config), cyc("cyc", quad, cycle_config);
+    simulate();
+    const cycle_reference_result ref = run_cycle_reference(quad, cycle_config);
+    REQUIRE(cyc.reference_timing() != nullptr);
+    CHECK(lt.reference_timing() == nullptr);
+    CHECK(cyc.frame_cycles() == ref.frame_cycles);
+    CHECK(stat(cyc, "frame.cycles") == static_cast<double>(ref.frame_cycles));
+    CHECK(cyc.image() == lt.image());
+    for (const char* path : {"fragments.shaded", "memory.bvf.bytes_read", "memory.texture.reads", "ops.multiplies",
+                             "units.vru.items", "units.iu.pixels_written"})
+        CHECK(stat(cyc, path) == stat(lt, path));
+    CHECK(stat(cyc, "units.vru.stalls.starved") == Approx(ref.units[2].starved));
+    CHECK(stat(cyc, "units.vru.input_fifo.max_occupancy") == static_cast<double>(ref.units[2].max_fifo_occupancy));
+    CHECK(stat(cyc, "memory.bvf.in_flight.max") == 4);
+    CHECK(stat(cyc, "throughput.fragments_per_cycle") == Approx(64.0 * 64 / ref.frame_cycles));
+}

@@ -109,9 +109,9 @@ TEST_CASE("fifo: a stage of II 2 behind one of II 1 blocks it once the FIFO of d
     // ks = 0: one rotation per fragment; the VRU at 2 cycles per rotation on one lane is the
     // bottleneck, the BVF (1 per cycle) fills the FIFO between them and is then blocked about
     // one cycle per fragment. With the FIFO unbounded nothing is ever blocked. The depths are
-    // ones that cover the BVF's memory latency (21 cycles, ~11 fragments at the VRU's rate); a
-    // shallower FIFO (8) costs bubbles in this model (9,805 cycles instead of 8,192), which no
-    // reference has checked yet (docs/pipeline.md, "Timing model").
+    // ones that cover the BVF's refill (its memory latency and pipeline, 28 cycles, 14 fragments
+    // at the VRU's rate); a shallower FIFO (8) costs bubbles, the same in the cycle-stepped
+    // reference (tests/tlm/test_cycle_reference.cpp; docs/pipeline.md, "Timing model").
     test::quad_options o;
     o.ks = 0;
     const scene_data quad = test::full_screen_quad(o);
