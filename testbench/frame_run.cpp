@@ -37,6 +37,7 @@ std::string describe_pipeline(const pipeline_config& c) {
       << texel_format_name(c.frame.texture.normal_format) << " texels, "
       << (c.cache.enabled() ? std::to_string(c.cache.size_bytes) + "-byte cache" : std::string("no cache")) << "; "
       << c.clock_mhz << " MHz";
+    if (c.cycle_timing) t << "; cycle-stepped timing";
     return t.str();
 }
 

@@ -112,6 +112,10 @@ int replay_frame(const replay_options& o) {
     apply(params, o.config);
     check_fragment_keys(recorded, params, o.record);
     const pipeline_config config = pipeline_config_from(params);
+    if (config.cycle_timing)  // the reference rasterizes the scene itself (tlm/cycle_reference.h)
+        throw user_error("sim.timing = \"cycle\" (" + params.get("sim.timing").source +
+                         ") is not available for replay: the cycle-stepped reference takes its fragments "
+                         "from the raster core; replay with sim.timing = \"lt\"");
     if (!is_builtin_scene(h.scene) && !std::filesystem::exists(h.scene))
         throw user_error(o.record + ": the scene it was recorded from, \"" + h.scene +
                          "\", is neither a built-in scene nor a file here (replay from the folder it was "

@@ -146,3 +146,29 @@ TEST_CASE("bumpsim config --dump prints every parameter with its unit and descri
     CHECK(lines > 50);
     CHECK(r.out.find("vru.latency = 5") != std::string::npos);
 }
+
+TEST_CASE("bumpsim run --set sim.timing=cycle: the same image and counts, the reference's cycles", "[cli]") {
+    const test::scratch_dir scratch;
+    const fs::path dir = scratch.path();
+    const std::string bounded = " --set hop.bvf_vru.depth=4 --set memory.bvf.max_outstanding=2 --set memory.bvf.latency=30";
+    const result lt = run_bumpsim(std::string("run --scene sphere ") + small + bounded + " --out " + (dir / "lt").string(), dir);
+    REQUIRE(lt.status == 0);
+    const result cyc = run_bumpsim(std::string("run --scene sphere ") + small + bounded +
+                                   " --set sim.timing=cycle --out " + (dir / "cycle").string(), dir);
+    INFO(cyc.err);
+    REQUIRE(cyc.status == 0);
+    CHECK(slurp(dir / "lt" / "frame.png") == slurp(dir / "cycle" / "frame.png"));
+    const nlohmann::json a = nlohmann::json::parse(slurp(dir / "lt" / "report.json"));
+    const nlohmann::json b = nlohmann::json::parse(slurp(dir / "cycle" / "report.json"));
+    CHECK(at(b, "configuration.sim.timing") == "cycle");
+    CHECK(at(a, "configuration.sim.timing") == "lt");
+    for (const char* f : {"fragments.shaded", "memory.bvf.bytes_read", "ops.table_accesses", "units.vru.items"})
+        CHECK(at(a, f) == at(b, f));
+    CHECK(at(b, "frame.cycles").get<uint64_t>() > 0);
+    CHECK(at(b, "memory.bvf.in_flight.max") == 2);
+    const result bad = run_bumpsim(std::string("run --scene sphere ") + small + " --set sim.timing=exact --out " +
+                                   (dir / "bad").string(), dir);
+    CHECK(bad.status == 2);
+    CHECK(bad.err.find("sim.timing") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "bad" / "report.json"));
+}
