@@ -14,6 +14,7 @@ add_library(bumpsim_tlm STATIC
   pipeline.cpp
   pipeline_stats.cpp
   cycle_reference.cpp  # the cycle-stepped timing reference (sim.timing = cycle)
+  cycle_reference_workload.cpp  # its workload, from the functional core
 )
 target_include_directories(bumpsim_tlm PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(bumpsim_tlm PUBLIC bumpsim_render bumpsim_model PkgConfig::SYSTEMC)
