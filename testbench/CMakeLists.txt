@@ -36,6 +36,7 @@ add_executable(bumpsim
   sweep_command.cpp      # bumpsim sweep, sweep-merge (docs/sweeps.md)
   bench_command.cpp      # bumpsim bench (speed), on demand
   cost_command.cpp       # bumpsim cost (docs/cost_model.md)
+  bench_timing.cpp       # bumpsim bench timing: LT against the cycle-stepped reference
   sc_main_stub.cpp
 )
 set_target_properties(bumpsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

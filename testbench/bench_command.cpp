@@ -8,6 +8,7 @@
 //   - the pipeline's fragment rate at 256^2, 1024^2 and 4096^2 and its peak memory at each;
 //   - sweep points per second (100 points of 256 x 256, `bumpsim sweep`);
 //   - the start-up time of one process (`bumpsim --help`).
+// `bumpsim bench timing` is in testbench/bench_timing.cpp.
 // Rates compare within one run (the machine may be shared); `--json FILE` writes them all.
 #include "testbench/commands.h"
 #include "model/errors.h"
@@ -259,7 +260,8 @@ int run_speed_bench(const speed_options& o) {
 void add_bench_command(CLI::App& app, command_runner& run) {
     CLI::App* bench = app.add_subcommand(
         "bench", "Benchmarks, run on demand (timings vary with the machine's load): `bench speed` (the "
-                 "default) times the bare loop and the SystemC pipeline");
+                 "default) times the bare loop and the SystemC pipeline; `bench timing` holds the LT timing "
+                 "against the cycle-stepped reference");
     bench->require_subcommand(0, 1);
     auto o = std::make_shared<speed_options>();
     CLI::App* speed = bench->add_subcommand(
@@ -277,6 +279,7 @@ void add_bench_command(CLI::App& app, command_runner& run) {
         if (bench->get_subcommands().empty()) run = [o] { return run_speed_bench(*o); };
     });
     speed->callback([&run, o] { run = [o] { return run_speed_bench(*o); }; });
+    add_bench_timing_command(*bench, run);  // testbench/bench_timing.cpp
 }
 
 }  // namespace bumpsim

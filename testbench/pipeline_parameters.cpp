@@ -77,6 +77,9 @@ void declare_pipeline_parameters(parameters& p) {
                   "host threads that rasterize and shade ahead of the timing simulation; 1 = none, the "
                   "units compute as batches pass; 0 = one per core. Changes only the host time: not in "
                   "report.json's configuration, reported as host.threads", 0, 256);
+    p.declare_choice("sim.timing", "lt", {"lt", "cycle"},
+                     "timing model of the report's timing figures: the loosely-timed model, or the cycle-stepped "
+                     "reference (tlm/cycle_reference.h; slower; the same image and counts)");
 
     p.declare_int("frame.width", s.width, "pixels", "frame width", 1, 4096);
     p.declare_int("frame.height", s.height, "pixels", "frame height", 1, 4096);
@@ -159,6 +162,7 @@ pipeline_config pipeline_config_from(const parameters& p) {
     c.quantum_cycles = static_cast<cycle_count>(p.get_int("sim.quantum"));
     c.threads = static_cast<int>(p.get_int("host.threads"));
     if (c.threads == 0) c.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    c.cycle_timing = p.get_string("sim.timing") == "cycle";
 
     raster_options& r = c.frame.raster;
     const std::string batch = p.get_string("raster.batch");

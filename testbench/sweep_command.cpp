@@ -57,6 +57,7 @@ void check_spec_parameters(const sweep_spec& spec) {
             parameters p = base;
             try {
                 p.set(assignment);
+                (void)pipeline_config_from(p);  // the checks of one key that its range cannot make
             } catch (const user_error& e) {
                 throw user_error(spec.path + ": " + e.what());
             }

@@ -1,5 +1,6 @@
 #include "tlm/pipeline.h"
 
+#include "model/errors.h"
 #include "model/render/reference_loop.h"
 
 #include <tlm>
@@ -50,6 +51,7 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
     : sc_module(name),
       clock_(config.clock_mhz),
       images_(lay_out(scene, config.frame.texture)),
+      replayed_(source != nullptr),
       memory("memory", clock_, config, images_.bvf.size(), images_.texture.size(), scene.width, scene.height),
       raster("raster", clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster,
              source ? std::move(source) : make_fragment_source(scene, config)),
@@ -82,6 +84,36 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
             sources_.memories.push_back(c.name);
     }
     register_stats(config);
+    if (config.cycle_timing) {
+        if (replayed_)
+            throw user_error("sim.timing = \"cycle\" takes its fragments from the raster core; a replayed "
+                             "fragment stream runs with sim.timing = \"lt\"");
+        reference_ = run_cycle_reference(scene, config);
+        use_reference_stats();
+    }
+}
+
+void pipeline::use_reference_stats() {
+    const cycle_reference_result* r = &*reference_;
+    // In the order of the reference's units and memories; the statistics are named after the
+    // modules' SystemC names.
+    const sc_core::sc_object* units[4] = {&raster, &bvf, &vru, &iu};
+    for (int u = 0; u < 4; ++u) {
+        const cycle_reference_result::unit* ru = &r->units[u];
+        const std::string g = std::string("units.") + units[u]->basename() + ".";
+        stats_.replace(g + "stalls.busy", [ru] { return stat_value::of_real(ru->busy); });
+        stats_.replace(g + "stalls.blocked", [ru] { return stat_value::of_real(ru->blocked); });
+        stats_.replace(g + "stalls.waiting_for_memory", [ru] { return stat_value::of_real(ru->waiting_for_memory); });
+        stats_.replace(g + "stalls.starved", [ru] { return stat_value::of_real(ru->starved); });
+        if (u == 0) continue;  // the rasterizer has no input FIFO
+        stats_.replace(g + "input_fifo.mean_occupancy", [ru] { return stat_value::of_real(ru->mean_fifo_occupancy); });
+        stats_.replace(g + "input_fifo.max_occupancy", [ru] { return stat_value::of(ru->max_fifo_occupancy); });
+    }
+    const sc_core::sc_object* memories[4] = {&memory.bvf, &memory.texture, &memory.framebuffer, &memory.depth};
+    for (int m = 0; m < 4; ++m) {
+        const cycle_reference_result::memory* rm = &r->memories[m];
+        stats_.replace(std::string("memory.") + memories[m]->basename() + ".in_flight.max", [rm] { return stat_value::of(rm->max_in_flight); });
+    }
 }
 
 pipeline_memories::pipeline_memories(sc_core::sc_module_name name, const clock_domain& clock,

@@ -16,6 +16,7 @@
 
 #include "model/render/scene_data.h"
 #include "tlm/bump_vector_fetch.h"
+#include "tlm/cycle_reference.h"
 #include "tlm/illumination_unit.h"
 #include "tlm/memory.h"
 #include "tlm/pipeline_config.h"
@@ -26,6 +27,7 @@
 #include <systemc>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace bumpsim {
@@ -48,7 +50,10 @@ public:
              std::unique_ptr<fragment_source> source = nullptr);
 
     bool finished() const { return raster.finished(); }
-    cycle_count frame_cycles() const { return raster.frame_end(); }
+    // The LT model's frame cycles, or the cycle-stepped reference's with sim.timing = "cycle".
+    cycle_count frame_cycles() const { return reference_ ? reference_->frame_cycles : raster.frame_end(); }
+    // The cycle-stepped reference's figures (sim.timing = "cycle"), else null.
+    const cycle_reference_result* reference_timing() const { return reference_ ? &*reference_ : nullptr; }
     // The framebuffer's contents (RGBA8, row-major).
     const std::vector<uint8_t>& image() const { return memory.framebuffer.contents(); }
     int width() const { return width_; }
@@ -68,16 +73,19 @@ public:
     // The traced units and memories, named and ordered as in the SystemC hierarchy.
     const bumpsim::trace_sources& trace_sources() const { return sources_; }
 
-private:
-    // The maps laid out in the BVF and texture memories.
+    // The maps laid out in the BVF and texture memories (also the cycle-stepped reference's
+    // addresses, tlm/cycle_reference.h).
     struct memory_images {
         std::vector<uint8_t> bvf, texture;
         std::vector<mapped_texture> bump_maps, color_maps;
     };
     static memory_images lay_out(const scene_data& scene, const texture_options& options);
 
+private:
     clock_domain clock_;
     memory_images images_;
+    bool replayed_;  // the fragments come from a recorded stream (set before `raster` takes it)
+    std::optional<cycle_reference_result> reference_;
 
 public:
     pipeline_memories memory;
@@ -97,6 +105,9 @@ private:
     void register_stats(const pipeline_config& config);
     // Each component of kind `k` under its own group of `g`.
     void register_component_stats(stat_group& g, component_kind k);
+    // sim.timing = "cycle": frame.cycles (and what is derived from it), the stall breakdowns,
+    // the FIFOs' mean and max occupancy and the memories' most requests in flight from the reference.
+    void use_reference_stats();
 
     int width_, height_;
     int host_threads_;

@@ -26,6 +26,9 @@ struct pipeline_config {
     // that many threads rasterize and shade ahead of the timing simulation (model/render/
     // block_shading.h). Changes no result, only the host time.
     int threads = 1;
+    // sim.timing = "cycle": the timing figures come from the cycle-stepped reference
+    // (tlm/cycle_reference.h) instead of the LT model; the image and every count are the same.
+    bool cycle_timing = false;
 
     frame_options frame;  // rasterizer, texture formats and sampling, algorithms and numerics
     cache_config cache;   // one per texel stream (bump vectors, color)

@@ -22,7 +22,8 @@ add_executable(test_sweep
 )
 target_link_libraries(test_sweep PRIVATE bumpsim_test_support bumpsim_sweep Catch2::Catch2)
 target_compile_definitions(test_sweep PRIVATE
-  FAKE_WORKER="$<TARGET_FILE:sweep_fake_worker>" BUMPSIM_EXE="$<TARGET_FILE:bumpsim>")
+  FAKE_WORKER="$<TARGET_FILE:sweep_fake_worker>" BUMPSIM_EXE="$<TARGET_FILE:bumpsim>"
+  BUMPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_sweep sweep_fake_worker bumpsim)
 catch_discover_tests(test_sweep TEST_PREFIX "sweep/" PROPERTIES TIMEOUT 60)
 

@@ -3,11 +3,14 @@
 // level `fake.level`, alpha 255) and DIR/report.json (atomically, as `bumpsim run` does).
 //   --set fake.level=N     gray level 0..255 (default 128); out of range: exit 2, like run
 //   --set fake.cycles=N    frame.cycles (default 1000 + 7 * level)
-//   --set fake.fail=exit|signal|noreport   exit 3 / SIGSEGV / exit 0 without report.json
+//   --set fake.fail=exit|signal|noreport|hang   exit 3 / SIGSEGV / exit 0 without report.json /
+//                          write DIR/pid.txt and sleep 60 s (a hung worker)
 // Any other --set key is accepted and listed in the report's configuration.
 // The PNG is written by hand (stored deflate blocks), not through OpenImageIO: a binary linked
 // with OpenImageIO loads ~260 shared libraries at start, which would dominate the tests' time.
 #include <nlohmann/json.hpp>
+#include <unistd.h>
+#include <thread>
 
 #include <sys/resource.h>
 
@@ -106,6 +109,11 @@ int main(int argc, char** argv) {
     if (fail == "exit") {
         std::cerr << "fake_worker: some progress\nfake_worker: failing as asked\n";
         return 3;
+    }
+    if (fail == "hang") {
+        std::ofstream(out + "/pid.txt") << ::getpid() << "\n";
+        std::this_thread::sleep_for(std::chrono::seconds(60));
+        return 0;
     }
     if (fail == "signal") {
         const rlimit no_core{0, 0};

@@ -3,12 +3,18 @@
 
 #include "testbench/sweep/sweep_process.h"
 #include "testbench/sweep/sweep_results.h"
+#include "testbench/sweep/sweep_spec.h"
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 
+#include <cerrno>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <sstream>
 
 using namespace bumpsim;
@@ -132,7 +138,8 @@ scene = "plane"
 [grid]
 "vru.algorithm" = ["paper", "cartesian"]
 [[point]]
-"vru.lanes" = 0
+"cache.size" = 256
+"cache.line" = 128
 [reference]
 set = { "vru.algorithm" = "reference" }
 )");
@@ -152,9 +159,10 @@ set = { "vru.algorithm" = "reference" }
     }
     // The Cartesian unit reads fewer tables than the paper's angular one.
     CHECK(rows[1].figures["ops.table_accesses"] < rows[0].figures["ops.table_accesses"]);
+    // Each value alone is valid (checked before the sweep), together they are not: the run says so.
     CHECK_FALSE(rows[2].ok);
     CHECK_THAT(rows[2].error, Catch::Contains("exit status 2"));
-    CHECK_THAT(rows[2].error, Catch::Contains("vru.lanes"));
+    CHECK_THAT(rows[2].error, Catch::Contains("cache.size"));
     const auto manifest = read_json_file(dir / "out/manifest.json");
     CHECK(manifest["points"][0]["config_hash"].is_string());
     CHECK(manifest["points"][0]["config_hash"] != manifest["points"][1]["config_hash"]);
@@ -170,7 +178,8 @@ scene = "fig14"
 [grid]
 "vru.algorithm" = ["paper", "exact-angular"]
 [[point]]
-"vru.lanes" = 0
+"cache.size" = 256
+"cache.line" = 128
 [reference]
 set = { "vru.algorithm" = "reference" }
 )");
@@ -187,7 +196,7 @@ set = { "vru.algorithm" = "reference" }
     CHECK(rows[0].ok);
     CHECK(rows[1].ok);
     CHECK_THAT(rows[2].error, Catch::Contains("exit status 2"));
-    CHECK_THAT(rows[2].error, Catch::Contains("vru.lanes"));
+    CHECK_THAT(rows[2].error, Catch::Contains("cache.size"));
     for (const auto& point : fs::directory_iterator(dir / "forked/points")) {
         const std::string id = point.path().filename().string();
         INFO("point " << id);
@@ -207,4 +216,96 @@ set = { "vru.algorithm" = "reference" }
             CHECK(a == b);
         }
     }
+}
+
+TEST_CASE("bumpsim sweep checks every key, value, base file and plot preset before it makes or runs anything") {
+    scratch_dir dir;
+    struct bad_spec {
+        std::string text, message;
+    };
+    write_text(dir / "bad_base.toml", "[vru]\nlanes = 0\n");
+    const bad_spec specs[] = {
+        {"[grid]\n\"vru.lanse\" = [1, 2]\n", "unknown key"},
+        {"[grid]\n\"vru.lanes\" = [1, 0]\n", "vru.lanes"},
+        {"[grid]\n\"bvf.tile_size\" = [4, 3]\n", "must be a power of two"},
+        {"base = \"bad_base.toml\"\n[grid]\n\"vru.lanes\" = [1, 2]\n", "base: "},
+        {"[grid]\n\"vru.lanes\" = [1, 2]\n[[plot]]\nx = \"vru.lanes\"\npreset = \"speed\"\n",
+         "unknown plot preset 'speed'"},
+    };
+    for (const bad_spec& b : specs) {
+        INFO(b.text);
+        write_text(dir / "spec.toml", b.text);
+        const auto r = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "out"});
+        CHECK(r.exit_status == 2);
+        CHECK_THAT(r.err, Catch::Contains(b.message));
+        CHECK_FALSE(fs::exists(dir / "out"));
+    }
+}
+
+TEST_CASE("bumpsim sweep --timeout stops a hung worker, and an integer range past 2^63 has no overflow") {
+    scratch_dir dir;
+    write_text(dir / "spec.toml", "[grid]\n\"fake.fail\" = [\"hang\", \"none\"]\n");
+    const auto r = bumpsim_cli(dir, {"sweep", dir / "spec.toml", "--out", dir / "out", "--worker", FAKE_WORKER,
+                                     "--timeout", "0.5"});
+    CHECK(r.exit_status == 1);
+    const auto rows = read_results_jsonl(dir / "out/results.jsonl");
+    REQUIRE(rows.size() == 2);
+    CHECK_FALSE(rows[0].ok);
+    CHECK_THAT(rows[0].error, Catch::Contains("--timeout of 0.5 s"));
+    CHECK(rows[1].ok);
+
+    write_text(dir / "huge.toml",
+               "[grid]\n\"fake.level\" = { from = -9223372036854775807, to = 9223372036854775807, step = 1 }\n");
+    const auto h = bumpsim_cli(dir, {"sweep", dir / "huge.toml", "--out", dir / "h", "--worker", FAKE_WORKER});
+    CHECK(h.exit_status == 2);
+    CHECK_THAT(h.err, Catch::Contains("more than"));
+    CHECK_THAT(h.err, Catch::Contains("values"));
+}
+
+TEST_CASE("an interrupted sweep ends its workers and has made only the folders of the points it started") {
+    scratch_dir dir;
+    write_text(dir / "spec.toml", "[set]\n\"fake.fail\" = \"hang\"\n[grid]\n\"fake.level\" = [1, 2, 3, 4, 5, 6]\n");
+    const pid_t sweep = spawn_process({BUMPSIM_EXE, "sweep", dir / "spec.toml", "--out", dir / "out", "--worker",
+                                       FAKE_WORKER, "--jobs", "2"},
+                                      dir / "cli.out", dir / "cli.err");
+    // Wait until both workers have started (each writes its pid), then stop the sweep alone.
+    std::vector<pid_t> workers;
+    for (int i = 0; i < 400 && workers.size() < 2; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+        workers.clear();
+        if (fs::exists(dir / "out/points"))
+            for (const auto& point : fs::directory_iterator(dir / "out/points"))
+                if (fs::exists(point.path() / "pid.txt")) {
+                    const std::string text = read_file(point.path() / "pid.txt");
+                    if (!text.empty() && text.back() == '\n') workers.push_back(std::stoi(text));
+                }
+    }
+    REQUIRE(workers.size() == 2);
+    ::kill(sweep, SIGTERM);
+    int status = 0;
+    REQUIRE(::waitpid(sweep, &status, 0) == sweep);
+    CHECK(WIFSIGNALED(status));
+    size_t folders = 0;
+    for (const auto& point : fs::directory_iterator(dir / "out/points")) folders += point.is_directory() ? 1 : 0;
+    CHECK(folders == 2);  // not six
+    for (pid_t w : workers) {
+        bool gone = false;
+        for (int i = 0; i < 200 && !gone; ++i) {
+            gone = ::kill(w, 0) != 0 && errno == ESRCH;
+            if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        CHECK(gone);
+    }
+}
+
+TEST_CASE("the plot presets a spec may name are the plot script's") {
+    const std::string script = read_file(std::string(BUMPSIM_SOURCE_DIR) + "/traces/analysis/plot_sweep.py");
+    const size_t begin = script.find("PRESETS = {"), end = script.find("\n}\n", begin);
+    REQUIRE(begin != std::string::npos);
+    REQUIRE(end != std::string::npos);
+    std::vector<std::string> in_script;
+    std::istringstream lines(script.substr(begin, end - begin));
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("    \"", 0) == 0) in_script.push_back(line.substr(5, line.find('"', 5) - 5));
+    CHECK(in_script == plot_preset_names());
 }
