@@ -144,13 +144,7 @@ nlohmann::ordered_json compare_json(const compare_options& o, const side& a, con
     d = nlohmann::ordered_json::object();
     for (const difference& k : diffs)
         d[k.key] = {{"a", json_of(k.a)}, {"b", json_of(k.b)}};
-    // Identical images have an infinite PSNR: null, never inf (JSON has no infinity).
-    j["psnr_db"] = c.psnr_db ? nlohmann::ordered_json(*c.psnr_db) : nlohmann::ordered_json(nullptr);
-    j["rms_error"] = c.rms_error;
-    j["mean_error"] = c.mean_error;
-    j["max_error"] = c.max_error;
-    j["max_error_at"] = {{"x", c.max_x}, {"y", c.max_y}, {"channel", c.max_channel}};
-    j["pixels_differing"] = c.pixels_differing;
+    put_error_figures(j, c, "max_error_at");
     j["pixels"] = static_cast<uint64_t>(c.width) * c.height;
     j["error_unit"] = "8-bit levels over R, G, B (OpenImageIO ImageBufAlgo::compare)";
     j["difference_image"] = {{"file", "diff.png"}, {"full_scale_levels", o.diff_scale}};

@@ -52,10 +52,7 @@ frame_energy fragment_energy(const design_inventory& per_fragment, const unit_co
 }
 
 int print_units(const cost_options& o) {
-    parameters p;
-    declare_pipeline_parameters(p);
-    if (!o.preset.empty()) apply_preset(p, o.preset);
-    apply(p, o.config);
+    const parameters p = effective_parameters(o.config, o.preset);
     const pipeline_config config = pipeline_config_from(p);
     const unit_costs costs = unit_costs_from(p);
     const design_choice choice = design_choice_from(config);
@@ -127,10 +124,7 @@ std::string counts_text(const step_counts& s) {
 }
 
 int print_table1(const cost_options& o) {
-    parameters p;
-    declare_pipeline_parameters(p);
-    if (!o.preset.empty()) apply_preset(p, o.preset);
-    apply(p, o.config);
+    const parameters p = effective_parameters(o.config, o.preset);
     const unit_costs costs = unit_costs_from(p);
     const pipeline_config config = pipeline_config_from(p);
     const std::vector<table1_row> rows = table1_rows(config.frame.shading.numeric);

@@ -1,5 +1,7 @@
 #include "testbench/pipeline_parameters.h"
 
+#include "testbench/config/presets.h"
+
 #include "testbench/cost_stats.h"
 
 #include "model/illumination.h"
@@ -148,6 +150,14 @@ void declare_pipeline_parameters(parameters& p) {
     p.declare_int("scene.grid_cells", s.grid_cells, "cells", "grid cells per procedural grid map edge, when set (default: the scene's own)", 1, 256);
     p.declare_real("scene.bump_scale", s.bump_scale, "", "bump height scale (height units per texel gradient), when set replacing every material's", 0.0, 1000.0);
     declare_cost_parameters(p);  // cost.*: testbench/cost_stats.cpp
+}
+
+parameters effective_parameters(const config_cli& cli, const std::string& preset) {
+    parameters p;
+    declare_pipeline_parameters(p);
+    if (!preset.empty()) apply_preset(p, preset);
+    apply(p, cli);
+    return p;
 }
 
 pipeline_config pipeline_config_from(const parameters& p) {

@@ -11,6 +11,10 @@ namespace bumpsim {
 
 void declare_pipeline_parameters(parameters& p);
 
+// The parameters of `run` with their layers: defaults, the preset `preset` (testbench/config/
+// presets.h; "" for none), then the command line's --config and --set.
+parameters effective_parameters(const config_cli& cli, const std::string& preset = "");
+
 // Throws user_error naming the key for a combination the per-key ranges cannot catch (a cache
 // geometry that does not divide, a tile size that is not a power of two, ...).
 pipeline_config pipeline_config_from(const parameters& p);

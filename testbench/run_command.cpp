@@ -34,14 +34,6 @@ struct run_options {
     trace_options traces;              // --vcd, --perfetto, --stl (docs/traces.md)
 };
 
-parameters effective_parameters(const config_cli& cli, const std::string& preset = "") {
-    parameters p;
-    declare_pipeline_parameters(p);
-    if (!preset.empty()) apply_preset(p, preset);
-    apply(p, cli);
-    return p;
-}
-
 std::string title_of(const run_options& o, const pipeline_config& c, const scene_data& s) {
     std::ostringstream t;
     t << "bumpsim run: scene " << o.scene << ", " << s.width << " x " << s.height << ", "

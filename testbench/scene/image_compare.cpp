@@ -70,12 +70,7 @@ nlohmann::json to_json(const image_comparison& c) {
     nlohmann::json j;
     j["width"] = c.width;
     j["height"] = c.height;
-    j["psnr_db"] = c.psnr_db ? nlohmann::json(*c.psnr_db) : nlohmann::json(nullptr);
-    j["rms_error"] = c.rms_error;
-    j["mean_error"] = c.mean_error;
-    j["max_error"] = c.max_error;
-    j["max_at"] = {{"x", c.max_x}, {"y", c.max_y}, {"channel", c.max_channel}};
-    j["pixels_differing"] = c.pixels_differing;
+    put_error_figures(j, c, "max_at");
     return j;
 }
 

@@ -36,6 +36,18 @@ image_comparison compare_rgb8(const image8& a, const image8& b, const std::strin
 // The comparison as JSON: psnr_db (null when identical), rms_error, mean_error, max_error,
 // max_at {x, y, channel}, pixels_differing, width, height.
 nlohmann::json to_json(const image_comparison& c);
+// The error figures of `c` into the JSON object `j` (ordered or not), the place of the largest
+// error under `max_at_key` (compare.json calls it "max_error_at", to_json "max_at"). Identical
+// images have an infinite PSNR: null, never inf (JSON has no infinity).
+template <class Json>
+void put_error_figures(Json& j, const image_comparison& c, const char* max_at_key) {
+    j["psnr_db"] = c.psnr_db ? Json(*c.psnr_db) : Json(nullptr);
+    j["rms_error"] = c.rms_error;
+    j["mean_error"] = c.mean_error;
+    j["max_error"] = c.max_error;
+    j[max_at_key] = {{"x", c.max_x}, {"y", c.max_y}, {"channel", c.max_channel}};
+    j["pixels_differing"] = c.pixels_differing;
+}
 // One line: "PSNR 41.27 dB, rms 1.02, mean 0.31, max 7 levels at (12, 40)" or "identical".
 std::string summary(const image_comparison& c);
 
