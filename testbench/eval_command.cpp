@@ -3,12 +3,24 @@
 #include "testbench/commands.h"
 #include "testbench/unit/eval_report.h"
 
+#include <charconv>
+#include <cstdint>
 #include <iostream>
 #include <memory>
+#include <string>
 
 namespace bumpsim {
 
 namespace {
+
+// "" when `text` is a decimal integer in [0, 2^64 - 1], else why not.
+std::string unsigned_64_text(const std::string& text) {
+    uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || ec != std::errc{} || end != text.data() + text.size())
+        return "'" + text + "' is not an integer in [0, 18446744073709551615]";
+    return "";
+}
 
 struct eval_options {
     eval_settings settings;
@@ -46,7 +58,8 @@ void add_eval_command(CLI::App& app, command_runner& run) {
     cmd->add_option("--samples", o->settings.samples, "input samples per table block")
         ->check(CLI::Range(uint64_t{1}, uint64_t{100000000}))
         ->capture_default_str();
-    cmd->add_option("--seed", o->settings.seed, "seed of the input generator")
+    cmd->add_option("--seed", o->settings.seed, "seed of the input generator, 0 .. 2^64 - 1")
+        ->check(unsigned_64_text)  // before CLI11 converts: it would wrap -1 and clamp 2^64
         ->capture_default_str();
     cmd->add_option("--json", o->json_path, "also write every figure as JSON to this file");
     cmd->add_flag("--timing", o->settings.timing,

@@ -245,6 +245,11 @@ eval_small)
   mv e.json first.json
   "$bumpsim" eval --samples 2000 --seed 7 --json e.json > again.txt || fail "eval failed"
   cmp -s out.txt again.txt && cmp -s first.json e.json || fail "eval is not deterministic"
+  for seed in -1 18446744073709551616 1e3 0x10 ""; do  # neither wrapped nor clamped: refused
+    expect_user_error none "--seed" -- eval --samples 10 --seed "$seed"
+  done
+  "$bumpsim" eval --samples 10 --seed 18446744073709551615 | grep -q -- "--seed 18446744073709551615" ||
+    fail "the largest seed is not taken as given"
   grep -Eiq '(^|[^a-z])(nan|inf)([^a-z]|$)' out.txt e.json && fail "NaN or Inf printed: $(grep -Ei 'nan|inf' out.txt e.json)"
   for h in "Vector rotation, lit case" "Vector rotation, whole sphere" "Illumination"; do
     grep -q "^### $h" out.txt || fail "no block '$h'"
