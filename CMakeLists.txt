@@ -9,6 +9,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# libFuzzer harnesses (tests/fuzz, tests/fuzz/run_fuzzers.sh): clang only; every library is
+# built with coverage, ASan and UBSan for them.
+option(BUMPSIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang)" OFF)
+if(BUMPSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BUMPSIM_FUZZ=ON needs clang (CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
@@ -26,6 +36,10 @@ add_subdirectory(tlm)        # SystemC/TLM-2.0 modules around the core
 add_subdirectory(traces)     # the trace tap and trace writers, fragment records, analysis scripts
 add_subdirectory(testbench)  # CLI, configuration, scenes, reports: the bumpsim executable
 include(cmake/install.cmake)  # cmake --install: headers, libraries, find_package(bumpsim)
+
+if(BUMPSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -2,6 +2,8 @@
 # bumpsim: install what the build needs (Debian 12), build, then run the main job or the tests.
 #   ./setup.sh          install + build + run the main job (`bumpsim` on its built-in default)
 #   ./setup.sh test     install + build + run the whole test suite (ctest)
+#   ./setup.sh sanitize build with -fsanitize=address,undefined in build-sanitize/, run the suite
+#   ./setup.sh fuzz [S] install clang, build the libFuzzer harnesses (build-fuzz/), run each S s
 # Idempotent and quiet when everything is already present and up to date.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -14,6 +16,9 @@ packages=(
   libtinyobjloader-dev libtinygltf-dev libpng-dev xplanet-images
   slurm-wlm munge hyperfine  # the Slurm job-array test (tests/sweep); start-up timings (README)
 )
+mode="${1:-run}"
+# The fuzzers need clang and its libFuzzer runtime: installed by `./setup.sh fuzz` only.
+[ "$mode" = fuzz ] && packages+=(clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -26,9 +31,25 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# The fuzzers have their own clang build (tests/fuzz/run_fuzzers.sh).
+if [ "$mode" = fuzz ]; then shift || true; exec tests/fuzz/run_fuzzers.sh "${1:-60}"; fi
+
 build_dir="${BUMPSIM_BUILD_DIR:-build}"
+cmake_args=(-DCMAKE_BUILD_TYPE=Release)
+if [ "$mode" = sanitize ]; then
+  # ASan + UBSan (gcc), asserts kept, every UB report fatal. LeakSanitizer is off: it crashes
+  # scanning SystemC's coroutine stacks, and SystemC keeps its kernel objects until exit.
+  build_dir="${BUMPSIM_BUILD_DIR:-build-sanitize}"
+  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
+    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
+    "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined")
+  export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+fi
 if [ ! -f "$build_dir/build.ninja" ]; then
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S . -B "$build_dir" -G Ninja "${cmake_args[@]}" >/dev/null
 fi
 # ninja's --quiet still says "no work to do" when up to date: filter that one line.
 set +o pipefail
@@ -37,8 +58,8 @@ build_status=${PIPESTATUS[0]}
 set -o pipefail
 [ "$build_status" -eq 0 ] || exit "$build_status"
 
-case "${1:-run}" in
+case "$mode" in
   run)  shift || true; exec "$build_dir/bumpsim" "$@" ;;
-  test) cd "$build_dir" && exec ctest --output-on-failure -j "$(nproc)" ;;
-  *)    echo "usage: $0 [run [bumpsim args...] | test]" >&2; exit 2 ;;
+  test|sanitize) cd "$build_dir" && exec ctest --output-on-failure -j "$(nproc)" ;;
+  *)    echo "usage: $0 [run [bumpsim args...] | test | sanitize | fuzz [SECONDS]]" >&2; exit 2 ;;
 esac

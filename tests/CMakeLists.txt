@@ -11,4 +11,7 @@ add_subdirectory(sweep)   # bumpsim sweep / sweep-merge, with a fake worker
 add_subdirectory(compare)  # presets, bumpsim compare and run --preset end to end
 add_subdirectory(golden)   # every built-in scene against tests/golden/<scene>.png
 add_subdirectory(install)  # cmake --install, then examples/embed against the installed package
+if(NOT BUMPSIM_FUZZ)  # the fuzz build adds tests/fuzz itself (CMakeLists.txt)
+  add_subdirectory(fuzz)  # the fuzz harnesses' seed corpora and findings, replayed once
+endif()
 add_subdirectory(regression)  # output hashes of frames and unit commands (docs/numeric_core.md)

@@ -1,0 +1,17 @@
+// libFuzzer: a sweep specification (testbench/sweep/sweep_spec.h) read and expanded into its
+// points. Any text: a spec or a user_error.
+#include "fuzz_support.h"
+#include "model/errors.h"
+#include "testbench/sweep/sweep_spec.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    // In the scratch folder: a relative `base` is looked for beside it.
+    const std::string path = bumpsim::fuzz::scratch_folder() + "sweep.toml";
+    try {
+        const bumpsim::sweep_spec spec =
+            bumpsim::parse_sweep_spec(std::string(reinterpret_cast<const char*>(data), size), path);
+        for (const bumpsim::sweep_point& p : spec.points) (void)p.run.canonical_text();
+    } catch (const bumpsim::user_error&) {
+    }
+    return 0;
+}
