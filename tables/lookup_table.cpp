@@ -82,7 +82,7 @@ namespace {
 // x * 2^-s rounded to nearest, ties up (an adder of half an LSB and an arithmetic shift).
 __int128 round_shift(__int128 x, int s) {
     if (s > 0) return (x + (static_cast<__int128>(1) << (s - 1))) >> s;
-    return x << -s;
+    return times_pow2(x, -s);
 }
 
 }  // namespace
@@ -93,7 +93,7 @@ uint32_t index_map::address_of(fixed_word w) const {
         case kind::periodic:  // the bits below one turn, rounded at the address's LSB
             return static_cast<uint32_t>(static_cast<uint64_t>(round_shift(w.raw, w.frac - bits))) & (n - 1);
         case kind::linear: {
-            const __int128 offset = w.raw - (static_cast<__int128>(static_cast<int64_t>(lo)) << w.frac);
+            const __int128 offset = w.raw - times_pow2(static_cast<int64_t>(lo), w.frac);
             const __int128 k = round_shift(offset * (n - 1), w.frac + range_log2);
             return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
         }

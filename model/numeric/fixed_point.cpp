@@ -71,7 +71,7 @@ fixed_word word_div(fixed_word a, fixed_word b, const fixed_format& f) {
     if (k >= 64 || k <= -64)
         throw model_bug("word_div: binary points too far apart (" + std::to_string(k) + " bits)");
     __int128 n = a.raw, d = b.raw;
-    if (k >= 0) n <<= k; else d <<= -k;
+    if (k >= 0) n = times_pow2(n, k); else d = times_pow2(d, -k);
     if (d < 0) { n = -n; d = -d; }
     // floor((2n + d) / 2d): round to nearest, ties toward +infinity
     const __int128 num = 2 * n + d, den = 2 * d;

@@ -53,6 +53,10 @@ inline double pow2(int k) {
 // The value of a word: exact, since |raw| < 2^53 in every format the model uses (<= 32 bits).
 inline double value_of(fixed_word w) { return static_cast<double>(w.raw) * pow2(-w.frac); }
 
+// x * 2^k for 0 <= k < 127, exact when it fits: the left shift of a word, written as a
+// product because shifting a negative value left is undefined behaviour in C++17.
+inline __int128 times_pow2(__int128 x, int k) { return x * (static_cast<__int128>(1) << k); }
+
 // x * 2^-from_frac (x exact, e.g. a sum or a product of words) rounded to nearest, ties up,
 // and saturated into f. Requires from_frac - f.frac < 127.
 inline fixed_word round_to(__int128 x, int from_frac, const fixed_format& f) {
@@ -69,7 +73,7 @@ inline fixed_word round_to(__int128 x, int from_frac, const fixed_format& f) {
         if (k >= 64) return {x > 0 ? hi : lo, f.frac};
         if (x > (static_cast<__int128>(hi) >> k)) return {hi, f.frac};
         if (x < -((-static_cast<__int128>(lo)) >> k)) return {lo, f.frac};
-        r = x << k;
+        r = times_pow2(x, k);
     }
     if (r > hi) r = hi;
     if (r < lo) r = lo;
@@ -87,8 +91,7 @@ fixed_word to_word(double x, const fixed_format& f);
 // The exact word arithmetic of the bit-accurate datapath (results rounded into f).
 inline fixed_word word_add(fixed_word a, fixed_word b, const fixed_format& f) {
     const int point = a.frac > b.frac ? a.frac : b.frac;  // align the binary points
-    return round_to((static_cast<__int128>(a.raw) << (point - a.frac)) +
-                        (static_cast<__int128>(b.raw) << (point - b.frac)),
+    return round_to(times_pow2(a.raw, point - a.frac) + times_pow2(b.raw, point - b.frac),
                     point, f);
 }
 inline fixed_word word_sub(fixed_word a, fixed_word b, const fixed_format& f) {
