@@ -101,7 +101,7 @@ TEST_CASE("word arithmetic: exact before one rounding, ties up, saturated", "[fi
         if (word_mul(a, b, r).raw != want_product) ++wrong;
         // a / b at 16 fraction bits: a 2^18 / b, rounded
         if (b.raw != 0) {
-            const __int128 n = (static_cast<__int128>(a.raw) << 18) * (b.raw < 0 ? -1 : 1);
+            const __int128 n = times_pow2(a.raw, 18) * (b.raw < 0 ? -1 : 1);
             const __int128 d = b.raw < 0 ? -static_cast<__int128>(b.raw) : b.raw;
             const int64_t want = std::clamp<int64_t>(floor_div(2 * n + d, 2 * d), r.min_raw(), r.max_raw());
             if (word_div(a, b, r).raw != want) ++wrong;
