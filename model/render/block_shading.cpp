@@ -105,6 +105,7 @@ void shading_ahead::work(block_shader& shader) {
             slot = &slots_[static_cast<size_t>(number % static_cast<int64_t>(slots_.size()))];
             slot->number = number;
             slot->ready = false;
+            slot->error = nullptr;
         }
         try {
             shade_range(shader, winner, number, *slot);
