@@ -100,13 +100,10 @@ nlohmann::json read_json(const fs::path& path) {
 }
 
 parameters bench_parameters(const std::string& preset, bool float_mode, int size) {
-    parameters p;
-    declare_pipeline_parameters(p);
-    apply_preset(p, preset);
-    p.set(std::string("numeric.float_mode=") + (float_mode ? "true" : "false"));
-    p.set("frame.width=" + std::to_string(size));
-    p.set("frame.height=" + std::to_string(size));
-    return p;
+    config_cli cli;
+    cli.sets = {std::string("numeric.float_mode=") + (float_mode ? "true" : "false"),
+                "frame.width=" + std::to_string(size), "frame.height=" + std::to_string(size)};
+    return effective_parameters(cli, preset);
 }
 
 struct loop_figure {

@@ -19,11 +19,10 @@ uint64_t vector_rotation_unit::work_items(const fragment_batch& batch) const {
 }
 
 cycle_count vector_rotation_unit::process(fragment_batch& batch, const stage_slot&) {
+    // Shaded ahead: the batch's rotations counted at once (the path table times the calls).
+    if (batch.shaded_ahead) rotation_->count_calls(work_items(batch));
     for (fragment& f : batch.fragments) {
-        if (batch.shaded_ahead)
-            count_rotations(*rotation_, f);
-        else
-            rotate_fragment(*rotation_, f);
+        if (!batch.shaded_ahead) rotate_fragment(*rotation_, f);
         light_rotations_ += f.light_count;
         if (f.specular) half_rotations_ += f.light_count;
     }

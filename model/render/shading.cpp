@@ -29,8 +29,6 @@ void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
     f.pixel = modulate(f.base_color, intensity);
 }
 
-void count_rotations(rotation_algorithm& rotation, const fragment& f) { rotation.count_calls(rotations_of(f)); }
-
 void count_illumination(illumination_algorithm& illumination, const fragment& f) {
     illumination.count_calls(f.specular, f.light_count, f.light_count - 1u);
 }

@@ -29,9 +29,9 @@ uint64_t rotations_of(const fragment& f);
 // Phong through the light tables for every light (ambient once), times the base color:
 // f.intensity and f.pixel.
 void illuminate_fragment(illumination_algorithm& illumination, fragment& f);
-// The operations rotate_fragment and illuminate_fragment count, without computing: for
-// fragments shaded ahead by other threads (model/render/block_shading.h).
-void count_rotations(rotation_algorithm& rotation, const fragment& f);
+// The operations illuminate_fragment counts, without computing: for fragments shaded ahead by
+// other threads (model/render/block_shading.h). Rotations: rotation_algorithm::count_calls of
+// rotations_of.
 void count_illumination(illumination_algorithm& illumination, const fragment& f);
 // The illumination unit's algorithm for every object: one instance (with its light tables) per
 // distinct material, since the diffuse and specular tables hold ka, kd, ks and n.
