@@ -41,6 +41,10 @@ add_executable(bumpsim
   sc_main_stub.cpp
 )
 set_target_properties(bumpsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(bumpsim PRIVATE bumpsim_run bumpsim_unit bumpsim_sweep bumpsim_tables
+# The sweep's check of a spec's settings against the run's parameters (bumpsim sweep and its fuzzer).
+add_library(bumpsim_sweep_check STATIC sweep_check.cpp)
+target_include_directories(bumpsim_sweep_check PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bumpsim_sweep_check PUBLIC bumpsim_run bumpsim_sweep)
+target_link_libraries(bumpsim PRIVATE bumpsim_run bumpsim_unit bumpsim_sweep bumpsim_sweep_check bumpsim_tables
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 

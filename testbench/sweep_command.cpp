@@ -3,6 +3,7 @@
 // row or a plot failed (the results are written all the same), 2 for bad input.
 #include "testbench/commands.h"
 #include "testbench/pipeline_parameters.h"
+#include "testbench/sweep_check.h"
 #include "testbench/sweep/sweep_merge.h"
 #include "testbench/sweep/sweep_plot.h"
 #include "testbench/sweep/sweep_run.h"
@@ -36,41 +37,8 @@ int finish(std::size_t errors, bool plot, const std::vector<plot_request>& plots
     return errors || failed_plots ? 1 : 0;
 }
 
-// Every key and value a point gives `bumpsim run`, against its parameters (the base file loaded
-// first), before the sweep makes or runs anything: a typo is one message, not an error row per
-// point. Each distinct setting is tried once, on top of the base.
-void check_spec_parameters(const sweep_spec& spec) {
-    parameters base;
-    declare_pipeline_parameters(base);
-    if (!spec.base_path.empty()) {
-        try {
-            base.load_file(spec.base_path);
-        } catch (const user_error& e) {
-            throw user_error(spec.path + ": base: " + e.what());
-        }
-    }
-    std::set<std::string> tried;
-    auto check = [&](const run_settings& run) {
-        for (const auto& [key, value] : run.sets) {
-            const std::string assignment = key + "=" + value_text(value);
-            if (!tried.insert(assignment).second) continue;
-            parameters p = base;
-            try {
-                p.set(assignment);
-                (void)pipeline_config_from(p);  // the checks of one key that its range cannot make
-            } catch (const user_error& e) {
-                throw user_error(spec.path + ": " + e.what());
-            }
-        }
-    };
-    for (const sweep_point& point : spec.points) {
-        check(point.run);
-        if (spec.has_reference) check(point.reference);
-    }
-}
-
 int run_sweep_command(sweep_cli& cli) {
-    if (cli.options.worker.empty()) cli.options.check_spec = check_spec_parameters;
+    if (cli.options.worker.empty()) cli.options.check_settings = check_spec_parameters;
     if (!cli.shard_text.empty()) cli.options.part = parse_shard(cli.shard_text);
     const sweep_summary s = run_sweep(cli.options);
     std::cout << "sweep: " << s.points << " points";

@@ -203,7 +203,14 @@ struct primitive_loader {
             for (size_t i = 0; i < t.size(); i += 4) piece.tangents.push_back({t[i], t[i + 1], t[i + 2], -t[i + 3]});
         }
         if (p.indices >= 0) {
-            for (double i : read_accessor(c, p.indices, 1, where + " indices")) piece.indices.push_back(uint32_t(i));
+            const std::vector<double> indices = read_accessor(c, p.indices, 1, where + " indices");
+            for (size_t k = 0; k < indices.size(); ++k) {
+                const double i = indices[k];
+                if (!(i >= 0.0 && i <= 4294967295.0) || i != std::floor(i))  // a signed or float accessor
+                    c.fail(where + " indices: element " + std::to_string(k) +
+                           " is not a vertex index (negative, fractional or past 2^32; indices are unsigned integers)");
+                piece.indices.push_back(static_cast<uint32_t>(i));
+            }
         } else {
             for (size_t i = 0; i < piece.positions.size(); ++i) piece.indices.push_back(uint32_t(i));
         }

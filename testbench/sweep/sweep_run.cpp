@@ -159,8 +159,7 @@ std::vector<plot_request> plots_of_manifest(const nlohmann::ordered_json& manife
 }
 
 sweep_summary run_sweep(const sweep_options& options) {
-    const sweep_spec spec = load_sweep_spec(options.spec_path);
-    if (options.check_spec) options.check_spec(spec);
+    const sweep_spec spec = load_sweep_spec(options.spec_path, options.check_settings);
     const std::string worker = options.worker.empty() ? self_executable() : options.worker;
     if (::access(worker.c_str(), X_OK) != 0)
         throw user_error("--worker " + worker + ": not an executable file");

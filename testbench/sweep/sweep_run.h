@@ -30,9 +30,10 @@ struct sweep_options {
     // libraries loaded once); false: each is a new process (--spawn-workers).
     bool fork_workers = true;
     double timeout_seconds = 0;  // per point; 0 = none
-    // Checks the loaded spec before anything is made or run (the `bumpsim` executable checks
-    // every key and value against its parameters); throws user_error. Empty: no check.
-    std::function<void(const sweep_spec&)> check_spec;
+    // Checks the spec's settings before it is expanded and anything is made or run (the
+    // `bumpsim` executable checks every key and value against its parameters); throws
+    // user_error. Empty: no check.
+    setting_check check_settings;
 };
 
 struct sweep_summary {

@@ -284,11 +284,11 @@ std::vector<setting> read_reference(const spec_reader& in, const toml::node& nod
 
 }  // namespace
 
-sweep_spec load_sweep_spec(const std::string& path) {
-    return parse_sweep_spec(read_input_text(path, "a sweep spec"), path);
+sweep_spec load_sweep_spec(const std::string& path, const setting_check& check) {
+    return parse_sweep_spec(read_input_text(path, "a sweep spec"), path, check);
 }
 
-sweep_spec parse_sweep_spec(const std::string& text, const std::string& path) {
+sweep_spec parse_sweep_spec(const std::string& text, const std::string& path, const setting_check& check) {
     const spec_reader in(path);
     const toml::table root = parse_toml_text(text, path);
     sweep_spec spec;
@@ -384,6 +384,24 @@ sweep_spec parse_sweep_spec(const std::string& text, const std::string& path) {
     if (const auto* e = entry("reference")) {
         spec.reference_set = read_reference(in, *e->first, e->second);
         spec.has_reference = true;
+    }
+    if (check) {  // before the expansion: a typo in a large grid is one message, at once
+        std::vector<setting> distinct;
+        std::set<std::string> seen;
+        auto note = [&](const setting& s) {
+            if (seen.insert(s.first + "=" + value_text(s.second)).second) distinct.push_back(s);
+        };
+        for (const setting& s : spec.fixed) note(s);
+        for (const swept_key& k : grid)
+            for (const parameter_value& v : k.values) note({k.where.key, v});
+        for (const auto& point : listed)
+            for (const setting& s : point.first) note(s);
+        for (const setting& s : spec.reference_set) note(s);
+        try {
+            check(spec.base_path, distinct);
+        } catch (const user_error& e) {
+            throw user_error(path + ": " + e.what());
+        }
     }
 
     std::map<std::string, std::size_t> index_of_id;

@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -101,10 +102,16 @@ struct sweep_spec {
 // the two lists agree).
 const std::vector<std::string>& plot_preset_names();
 
-// Reads and expands a spec file. Throws user_error naming the file, line, column and key.
-sweep_spec load_sweep_spec(const std::string& path);
+// Checks the settings a spec gives (each distinct key and value once: [set], every [grid] value,
+// [[point]] and [reference]) against the run's parameters on top of the base configuration
+// (absolute path, "" for none) before the spec is expanded into points; throws user_error.
+using setting_check = std::function<void(const std::string& base_path, const std::vector<setting>& settings)>;
+
+// Reads and expands a spec file. Throws user_error naming the file, line, column and key;
+// `check` (optional) runs before the expansion, its error prefixed with the file.
+sweep_spec load_sweep_spec(const std::string& path, const setting_check& check = {});
 // The same from text; `path` names the file in messages and anchors a relative `base`.
-sweep_spec parse_sweep_spec(const std::string& text, const std::string& path);
+sweep_spec parse_sweep_spec(const std::string& text, const std::string& path, const setting_check& check = {});
 
 // The values of a range, `to` included when the steps reach it within rounding: integers when
 // from, to (and step) are integers and every value is whole, reals otherwise (each rounded to

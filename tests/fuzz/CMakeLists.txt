@@ -17,7 +17,7 @@ set(fuzz_harnesses  # harness:the library it reads through
   fuzz_toml_text:bumpsim_config
   fuzz_config_file:bumpsim_run
   fuzz_scene_file:bumpsim_run
-  fuzz_sweep_spec:bumpsim_sweep
+  fuzz_sweep_spec:bumpsim_sweep_check
   fuzz_obj:bumpsim_scene
   fuzz_gltf:bumpsim_scene
   fuzz_fragment_record:bumpsim_traces

@@ -1,6 +1,7 @@
 // Sweep spec expansion: grid order and sizes, ranges, listed points, identity, spec errors.
 #include "sweep_test_files.h"
 
+#include "model/errors.h"
 #include "testbench/sweep/sweep_spec.h"
 
 #include <catch2/catch.hpp>
@@ -235,4 +236,35 @@ TEST_CASE("spec mistakes name the file, line, column and key") {
     }
     CHECK_THAT(error_of([] { load_sweep_spec("/nonexistent/spec.toml"); }),
                Catch::Contains("/nonexistent/spec.toml: cannot open"));
+}
+
+TEST_CASE("sweep spec: the settings are checked once each, before the grid is expanded", "[sweep][spec]") {
+    std::vector<setting> checked;
+    std::string base_seen = "unset";
+    const setting_check record = [&](const std::string& base, const std::vector<setting>& settings) {
+        base_seen = base;
+        checked = settings;
+    };
+    const sweep_spec spec = parse_sweep_spec(
+        "[set]\n\"frame.width\" = 32\n[grid]\na = [1, 2]\nb = { from = 1, to = 3, step = 1 }\n"
+        "[[point]]\na = 1\nc = \"x\"\n",
+        "spec.toml", record);
+    CHECK(base_seen.empty());
+    // frame.width, a = 1, a = 2, b = 1..3, c = "x": the point's a = 1 is not tried twice
+    REQUIRE(checked.size() == 7);
+    CHECK(checked[0].first == "frame.width");
+    CHECK(checked[6].first == "c");
+    CHECK(spec.points.size() == 7);
+
+    // a refused setting names the file; a grid at the size limit is never expanded
+    const setting_check refuse = [](const std::string&, const std::vector<setting>&) {
+        throw user_error("--set a=1: unknown key \"a\"");
+    };
+    try {
+        (void)parse_sweep_spec("[grid]\na = { from = 1, to = 1000, step = 1 }\nb = { from = 1, to = 1000, step = 1 }\n",
+                               "big.toml", refuse);
+        FAIL("no error");
+    } catch (const user_error& e) {
+        CHECK(std::string(e.what()) == "big.toml: --set a=1: unknown key \"a\"");
+    }
 }
