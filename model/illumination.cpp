@@ -270,12 +270,23 @@ private:
 // table's function at the cell's centre, rounded to the table's entry format. Phong's content
 // depends on theta only; the map has the phi address all the same (IMEM's maps are general).
 // Float mode: the exact function of cos theta.
+// Entry (row, column) = row x 2^bits + column: the row from theta, the column from phi.
+constexpr double light_map_cells = static_cast<double>(1 << light_map_address_bits);
+double light_map_row(double theta) { return std::min(std::floor(theta / pi * light_map_cells), light_map_cells - 1.0); }
+uint32_t light_map_entry(const polar& about_a) {
+    const auto row = static_cast<uint32_t>(std::max(0.0, light_map_row(about_a.theta)));
+    const auto column = static_cast<uint32_t>(
+        std::min(std::floor(wrap_phi(about_a.phi) / two_pi * light_map_cells), light_map_cells - 1.0));
+    return row << light_map_address_bits | column;
+}
+// The word an entry of `row` holds.
+fixed_word light_map_word(const lookup_table& light, double row) {
+    return to_word(light.evaluate(std::cos((row + 0.5) / light_map_cells * pi)), light.entry_format());
+}
 double read_light_map(const lookup_table& light, const polar& about_a, bool float_mode) {
     const double c = std::cos(std::clamp(about_a.theta, 0.0, pi));
     if (float_mode) return light.exact(c);
-    const double cells = static_cast<double>(1 << light_map_address_bits);
-    const double row = std::min(std::floor(about_a.theta / pi * cells), cells - 1.0);
-    return value_of(to_word(light.evaluate(std::cos((row + 0.5) / cells * pi)), light.entry_format()));
+    return value_of(light_map_word(light, light_map_row(about_a.theta)));
 }
 
 // The shell of the map designs: the map reads (diffuse map, specular map), D + S, and the
@@ -293,6 +304,20 @@ public:
         accumulate_path_ = make_op_counts(0, 2, {});
         const lookup_table& d = tables_[table_id::diffuse];
         ambient_ = tables_.config().float_mode ? d.exact(-1.0) : value_of(to_word(d.evaluate(-1.0), d.entry_format()));
+    }
+
+    int light_maps() const override { return 2; }
+    int light_map_reads(const polar& l, const polar* h, const polar& n, uint32_t entries[2]) const override {
+        op_counts uncounted;
+        entries[0] = light_map_entry(address(l, n, uncounted));
+        if (!h) return 1;
+        entries[1] = light_map_entry(address(*h, n, uncounted));
+        return 2;
+    }
+    uint64_t light_map_code(int map, uint32_t entry) const override {
+        const lookup_table& light = tables_[map == 0 ? table_id::diffuse : table_id::specular];
+        const fixed_word w = light_map_word(light, static_cast<double>(entry >> light_map_address_bits));
+        return to_bits(w.raw, light.entry_format());
     }
 
 protected:
@@ -409,6 +434,19 @@ protected:
 };
 
 }  // namespace
+
+uint32_t illumination_algorithm::light_map_entry_bytes() const {
+    const int bits = std::max(tables_[table_id::diffuse].entry_format().bits, tables_[table_id::specular].entry_format().bits);
+    return static_cast<uint32_t>(bits + 7) / 8;
+}
+int illumination_algorithm::light_map_reads(const polar&, const polar*, const polar&, uint32_t[2]) const { return 0; }
+uint64_t illumination_algorithm::light_map_code(int, uint32_t) const {
+    throw model_bug(std::string("illumination '") + name() + "' has no light maps");
+}
+
+bool reads_light_maps(const std::string& name) {
+    return make_illumination(name, numeric_config{}, phong_params{})->light_maps() > 0;
+}
 
 const std::vector<std::string>& illumination_algorithm_names() {
     static const std::vector<std::string> names{"paper",    "kim",  "cartesian", "ernst",

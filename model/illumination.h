@@ -82,6 +82,17 @@ public:
     const table_set& tables() const { return tables_; }
     const phong_params& phong() const { return phong_; }
 
+    // The vector-indexed light maps of the map designs (imem, visa; none for the table designs):
+    // map 0 the diffuse map, map 1 the specular one, each light_map_entries() entries of
+    // `entry_bytes` bytes (the light table's entry code, little-endian).
+    virtual int light_maps() const { return 0; }
+    uint32_t light_map_entry_bytes() const;
+    // The entries one shade(l, h, n) reads, diffuse then specular (h null: diffuse only), into
+    // `entries`; returns how many (0 for the table designs). Counts nothing.
+    virtual int light_map_reads(const polar& l, const polar* h, const polar& n, uint32_t entries[2]) const;
+    // The code stored at `entry` of map `map`: what shade() reads there in bit-accurate mode.
+    virtual uint64_t light_map_code(int map, uint32_t entry) const;
+
 protected:
     // The algorithm itself; `each` non-null counts every operation into it.
     virtual shade_result compute_shade(const polar& l, const polar* h, const polar& n, op_counts* each) = 0;
@@ -117,9 +128,13 @@ std::unique_ptr<illumination_algorithm> make_illumination(const std::string& nam
                                                           const phong_params& phong,
                                                           const illumination_options& options = {});
 
+// Whether the illumination `name` (a make_illumination name) reads light maps (light_maps() > 0).
+bool reads_light_maps(const std::string& name);
+
 // The address width of each angle of the vector-indexed light maps of the `imem` and `visa`
 // illuminations: 2^20 entries (section 5.2: "2^20 x 16 bits and more").
 constexpr int light_map_address_bits = 10;
+constexpr uint32_t light_map_entries = uint32_t{1} << (2 * light_map_address_bits);
 
 // An intensity as an 8-bit output level: round(clamp(I, 0, 1) * 255).
 int to_8bit(double intensity);

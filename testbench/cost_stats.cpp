@@ -80,7 +80,9 @@ void add_cost_stats(pipeline& p, const pipeline_config& c, const unit_costs& cos
     const memory* memories[] = {&p.memory.bvf, &p.memory.texture, &p.memory.framebuffer, &p.memory.depth};
     uint64_t bytes = 0;
     for (const memory* m : memories) bytes += m->bytes_read() + m->bytes_written();
-    const frame_energy e = energy_of(activity_of(p.ops(), p.vru.algorithm().tables(), bytes), costs);
+    // The light maps' reads (memory.light_maps) are costed as map reads at the maps' size, not as memory bytes.
+    const frame_energy e =
+        energy_of(activity_of(p.ops(), p.vru.algorithm().tables(), bytes, c.frame.shading.illumination), costs);
     const uint64_t shaded = p.stats().value("fragments.shaded").count;
     stat_group& eg = g.group("energy");
     eg.add("arithmetic", stat_unit::nanojoules, "energy of the frame's multiplications, additions, divisions and square roots (VRU and IU)",

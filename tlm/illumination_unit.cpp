@@ -2,6 +2,7 @@
 
 #include "model/render/reference_loop.h"
 #include "model/render/shading.h"
+#include "model/errors.h"
 
 #include <algorithm>
 
@@ -13,22 +14,71 @@ illumination_unit::illumination_unit(sc_core::sc_module_name name, const clock_d
     : pipeline_unit(name, clock, timing, input_depth, 0),
       mem("mem"),
       illumination_(scene, shading),
-      frame_width_(scene.width) {}
+      frame_width_(scene.width) {
+    if (illumination_.materials() > 0 && illumination_.material(0).light_maps() > 0) {
+        map_mem = std::make_unique<tlm_utils::simple_initiator_socket<illumination_unit>>("map_mem");
+        map_entry_bytes_ = illumination_.material(0).light_map_entry_bytes();
+        if (map_entry_bytes_ > sizeof map_entry_) throw model_bug("illumination unit: light-map entry wider than 8 bytes");
+    }
+}
+
+uint64_t illumination_unit::light_map_base(size_t material, int map) const {
+    const auto maps = static_cast<uint64_t>(illumination_.material(0).light_maps());  // one algorithm for all
+    return (material * maps + static_cast<uint64_t>(map)) * light_map_entries * map_entry_bytes_;
+}
+
+std::vector<uint8_t> illumination_unit::light_map_image() const {
+    if (!map_mem) return {};
+    std::vector<uint8_t> image(light_map_base(illumination_.materials(), 0));
+    const uint32_t columns = 1u << light_map_address_bits;
+    for (size_t m = 0; m < illumination_.materials(); ++m) {
+        const illumination_algorithm& a = illumination_.material(m);
+        for (int map = 0; map < a.light_maps(); ++map) {
+            uint8_t* out = &image[light_map_base(m, map)];
+            for (uint32_t row = 0; row < columns; ++row) {
+                // Phong's maps hold one code per row (theta); the column (phi) is addressed all the same
+                const uint64_t code = a.light_map_code(map, row << light_map_address_bits);
+                for (uint32_t column = 0; column < columns; ++column)
+                    for (uint32_t b = 0; b < map_entry_bytes_; ++b) *out++ = static_cast<uint8_t>(code >> (8 * b));
+            }
+        }
+    }
+    return image;
+}
+
+cycle_count illumination_unit::read_light_maps(const fragment& f, cycle_count at) {
+    const size_t material = illumination_.material_of(f.object);
+    const illumination_algorithm& a = illumination_.material(material);
+    cycle_count ready = 0;
+    for (int k = 0; k < f.light_count; ++k) {
+        uint32_t entries[2];
+        const int reads = a.light_map_reads(f.l_ref[k], f.specular ? &f.h_ref[k] : nullptr, f.n_perturbed, entries);
+        for (int r = 0; r < reads; ++r) {
+            const uint64_t address = light_map_base(material, r) + uint64_t{entries[r]} * map_entry_bytes_;
+            ready = std::max(ready, port_.read(*map_mem, clock_, address, map_entry_, map_entry_bytes_, at));
+            ++light_map_reads_;
+        }
+    }
+    return ready;
+}
 
 uint64_t illumination_unit::work_items(const fragment_batch& batch) const {
     return batch.fragments.size();
 }
 
-cycle_count illumination_unit::process(fragment_batch& batch, stage_slot&) {
-    for (fragment& f : batch.fragments) {
+cycle_count illumination_unit::process(fragment_batch& batch, stage_slot& slot) {
+    cycle_count ready = 0;
+    for (size_t i = 0; i < batch.fragments.size(); ++i) {
+        fragment& f = batch.fragments[i];
         illumination_algorithm& a = illumination_.for_object(f.object);
         if (batch.shaded_ahead)
             count_illumination(a, f);
         else
             illuminate_fragment(a, f);
+        if (map_mem) ready = std::max(ready, read_light_maps(f, stage_.issue(slot, i)));
     }
     if (tap) tap->shaded(batch);  // fragment tap (traces/fragment_tap.h)
-    return 0;
+    return ready;
 }
 
 cycle_count illumination_unit::deliver(tlm::tlm_generic_payload&, fragment_batch& batch,
@@ -54,6 +104,9 @@ cycle_count illumination_unit::deliver(tlm::tlm_generic_payload&, fragment_batch
 void illumination_unit::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
     register_unit_stats(g, frame_cycles, stat_unit::fragments);
     g.add("pixels_written", stat_unit::pixels, "RGBA8 pixels written to the framebuffer", &pixels_written_);
+    if (map_mem)
+        g.add("light_map_reads", stat_unit::reads, "light-map entries read from memory.light_maps (diffuse and specular)",
+              &light_map_reads_);
 }
 
 

@@ -52,7 +52,8 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
       clock_(config.clock_mhz),
       images_(lay_out(scene, config.frame.texture)),
       replayed_(source != nullptr),
-      memory(pipeline_instance_names::memories, clock_, config, images_.bvf.size(), images_.texture.size(), scene.width, scene.height),
+      memory(pipeline_instance_names::memories, clock_, config, images_.bvf.size(), images_.texture.size(), scene.width, scene.height,
+             reads_light_maps(config.frame.shading.illumination)),
       raster(pipeline_instance_names::raster, clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster,
              source ? std::move(source) : make_fragment_source(scene, config)),
       bvf(pipeline_instance_names::bvf, clock_, config.bvf, config.latency_of(config.bvf_vru), config.frame.texture, config.cache,
@@ -74,6 +75,11 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
     bvf.tex_mem.bind(memory.texture.in);
     vru.out.bind(iu.in);
     iu.mem.bind(memory.framebuffer.in);
+    if ((iu.map_mem != nullptr) != (memory.light_maps != nullptr)) throw model_bug("pipeline: light-map memory without a reader");
+    if (iu.map_mem) {
+        memory.light_maps->contents() = iu.light_map_image();
+        iu.map_mem->bind(memory.light_maps->in);
+    }
 
     tlm::tlm_global_quantum::instance().set(clock_.duration(config.quantum_cycles));
     find_components(*this);
@@ -85,6 +91,9 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
     }
     register_stats(config);
     if (config.cycle_timing) {
+        if (memory.light_maps)
+            throw user_error("sim.timing = \"cycle\" does not model the light-map memory of iu.algorithm = \"" +
+                             config.frame.shading.illumination + "\"; run it with sim.timing = \"lt\"");
         if (replayed_)
             throw user_error("sim.timing = \"cycle\" takes its fragments from the raster core; a replayed "
                              "fragment stream runs with sim.timing = \"lt\"");
@@ -118,13 +127,15 @@ void pipeline::use_reference_stats() {
 
 pipeline_memories::pipeline_memories(sc_core::sc_module_name name, const clock_domain& clock,
                                      const pipeline_config& config, byte_count bvf_bytes, byte_count texture_bytes,
-                                     int width, int height)
+                                     int width, int height, bool light_maps)
     : sc_module(name),
       bvf(pipeline_instance_names::bvf_memory, clock, config.bvf_memory, bvf_bytes),
       texture(pipeline_instance_names::texture_memory, clock, config.texture_memory, texture_bytes),
       framebuffer(pipeline_instance_names::framebuffer, clock, config.framebuffer,
                   static_cast<byte_count>(width) * height * 4),
-      depth(pipeline_instance_names::depth_buffer, clock, config.depth_buffer, static_cast<byte_count>(width) * height * depth_word_bytes, 0xff) {}
+      depth(pipeline_instance_names::depth_buffer, clock, config.depth_buffer, static_cast<byte_count>(width) * height * depth_word_bytes, 0xff) {
+    if (light_maps) this->light_maps = std::make_unique<bumpsim::memory>(pipeline_instance_names::light_maps, clock, config.light_maps, 0);
+}
 
 void pipeline::find_components(const sc_core::sc_object& parent) {
     for (sc_core::sc_object* child : parent.get_child_objects()) {

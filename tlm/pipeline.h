@@ -3,6 +3,7 @@
 //   raster --out--> bvf --out--> vru --out--> iu          (rasterizer, bump_vector_fetch,
 //     |depth        |mem  |tex_mem               |mem    vector_rotation_unit, illumination_unit)
 //   memory.depth  memory.bvf  memory.texture  memory.framebuffer
+//                                               (memory.light_maps <--map_mem-- iu: imem, visa)
 //
 // Every module's SystemC name is its one name (tlm/pipeline_component.h): the report's
 // units.raster and memory.depth, the keys raster.* and memory.depth.*, the trace tracks.
@@ -46,6 +47,7 @@ struct pipeline_instance_names {
     static constexpr const char* texture_memory = "texture";
     static constexpr const char* framebuffer = "framebuffer";
     static constexpr const char* depth_buffer = "depth";
+    static constexpr const char* light_maps = "light_maps";
 };
 
 // The pipeline's memories: the children of one module `memory`, so that a memory can have the
@@ -53,8 +55,10 @@ struct pipeline_instance_names {
 class pipeline_memories : public sc_core::sc_module {
 public:
     pipeline_memories(sc_core::sc_module_name name, const clock_domain& clock, const pipeline_config& config,
-                      byte_count bvf_bytes, byte_count texture_bytes, int width, int height);
+                      byte_count bvf_bytes, byte_count texture_bytes, int width, int height, bool light_maps);
     bumpsim::memory bvf, texture, framebuffer, depth;
+    // The light maps of a light-map illumination (the IU fills it), else null.
+    std::unique_ptr<bumpsim::memory> light_maps;
 };
 
 class pipeline : public sc_core::sc_module {

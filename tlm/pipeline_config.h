@@ -43,6 +43,7 @@ struct pipeline_config {
     memory_config texture_memory{20, 8};
     memory_config framebuffer{10, 16};
     memory_config depth_buffer{10, 16};
+    memory_config light_maps{20, 8};  // only with a light-map illumination (iu.algorithm = imem, visa)
 };
 
 }  // namespace bumpsim

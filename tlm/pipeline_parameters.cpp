@@ -27,7 +27,7 @@ std::vector<hop_entry> hops() {
             {between(names::vru, names::iu), &pipeline_config::vru_iu}};
 }
 
-// The four memories, memory.<name>, what each is, where its configuration sits, and whether it
+// The memories, memory.<name>, what each is, where its configuration sits, and whether it
 // has a bounded request queue (the two the bump vector fetch reads).
 struct memory_entry {
     const char* name;
@@ -40,6 +40,7 @@ const memory_entry memory_entries[] = {
     {names::texture_memory, "color texture memory", &pipeline_config::texture_memory, true},
     {names::framebuffer, "framebuffer memory", &pipeline_config::framebuffer, false},
     {names::depth_buffer, "depth buffer memory", &pipeline_config::depth_buffer, false},
+    {names::light_maps, "light-map memory (iu.algorithm = imem or visa only)", &pipeline_config::light_maps, false},
 };
 
 std::string memory_key(const char* name) { return std::string(names::memories) + "." + name; }

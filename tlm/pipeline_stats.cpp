@@ -80,7 +80,7 @@ void pipeline::register_stats(const pipeline_config& config) {
     };
     stat_group& bw = stats_.group("bandwidth");
     const auto shaded = [rc] { return static_cast<double>(rc->fragments_shaded); };
-    bw.add("total_bytes", stat_unit::bytes, "bytes read and written, all four memories", total_bytes);
+    bw.add("total_bytes", stat_unit::bytes, "bytes read and written, every memory", total_bytes);
     bw.add("bytes_per_fragment", stat_unit::bytes_per_fragment, "bandwidth.total_bytes / fragments.shaded",
            [total_bytes, shaded] { return ratio(static_cast<double>(total_bytes()), shaded()); });
     bw.add("bvf_bytes_per_fragment", stat_unit::bytes_per_fragment, "memory.bvf.bytes_read / fragments.shaded",

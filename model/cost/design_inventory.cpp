@@ -170,7 +170,9 @@ design_inventory inventory_of(const design_choice& d) {
     return inv;
 }
 
-frame_activity activity_of(const op_counts& ops, const table_set& tables, uint64_t memory_bytes) {
+frame_activity activity_of(const op_counts& ops, const table_set& tables, uint64_t memory_bytes,
+                           const std::string& illumination) {
+    const algorithm_facts facts = facts_of("iu", illumination);
     frame_activity a;
     a.datapath_bits = tables.config().datapath_bits;
     a.multiplies = ops.multiplies;
@@ -179,8 +181,11 @@ frame_activity activity_of(const op_counts& ops, const table_set& tables, uint64
     a.square_roots = ops.square_roots;
     for (int t = 0; t < table_count; ++t) {
         const lookup_table& table = tables[static_cast<table_id>(t)];
-        if (ops.table_reads[t] > 0)
-            a.tables.push_back({table.name(), ops.table_reads[t], table.index().bits, table.entry_format().bits});
+        if (ops.table_reads[t] == 0) continue;
+        int address_bits = table.index().bits;
+        for (const auto& [id, map_address_bits] : facts.maps)
+            if (static_cast<int>(id) == t) address_bits = map_address_bits;
+        a.tables.push_back({table.name(), ops.table_reads[t], address_bits, table.entry_format().bits});
     }
     a.memory_bytes = memory_bytes;
     return a;

@@ -39,8 +39,10 @@ bool has_hardware_facts(const std::string& unit, const std::string& algorithm);
 std::vector<rom_instance> roms_of(const std::string& unit, const std::string& algorithm, const op_counts& reads,
                                   const table_set& tables);
 
-// What the datapath of a frame did (operations and table reads, with each table's widths), plus
-// its memory bytes.
-frame_activity activity_of(const op_counts& ops, const table_set& tables, uint64_t memory_bytes);
+// What the datapath of a frame did (operations and table reads, with each table's widths; the
+// reads of the vector-indexed maps of `illumination`, if it has any, at the maps' address
+// width), plus its memory bytes.
+frame_activity activity_of(const op_counts& ops, const table_set& tables, uint64_t memory_bytes,
+                           const std::string& illumination);
 
 }  // namespace bumpsim

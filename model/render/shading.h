@@ -42,6 +42,8 @@ public:
     // Every instance's counts, summed.
     op_counts counts() const;
     size_t materials() const { return algorithms_.size(); }
+    size_t material_of(int object) const { return of_object_[object]; }
+    const illumination_algorithm& material(size_t i) const { return *algorithms_[i]; }
 
 private:
     std::vector<std::unique_ptr<illumination_algorithm>> algorithms_;
