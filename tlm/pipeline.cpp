@@ -91,9 +91,7 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
     }
     register_stats(config);
     if (config.cycle_timing) {
-        if (memory.light_maps)
-            throw user_error("sim.timing = \"cycle\" does not model the light-map memory of iu.algorithm = \"" +
-                             config.frame.shading.illumination + "\"; run it with sim.timing = \"lt\"");
+        check_timing_model(config);
         if (replayed_)
             throw user_error("sim.timing = \"cycle\" takes its fragments from the raster core; a replayed "
                              "fragment stream runs with sim.timing = \"lt\"");
@@ -167,6 +165,12 @@ void pipeline::attach(trace_tap* tap) {
     uint8_t units = 0, memories = 0;
     for (const component& c : components_)
         c.module->trace_to(tap, c.module->role() == component_kind::unit ? units++ : memories++);
+}
+
+void pipeline::check_timing_model(const pipeline_config& c) {
+    if (c.cycle_timing && reads_light_maps(c.frame.shading.illumination))
+        throw user_error("sim.timing = \"cycle\" does not model the light-map memory of iu.algorithm = \"" +
+                         c.frame.shading.illumination + "\"; run it with sim.timing = \"lt\"");
 }
 
 void simulate() { sc_core::sc_start(); }

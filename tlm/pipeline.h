@@ -81,6 +81,9 @@ public:
     // the key for a combination the per-key ranges cannot catch (a cache geometry that does not
     // divide, a tile size that is not a power of two, ...).
     static pipeline_config config_from(const parameter_set& p);
+    // Throws user_error for a design the chosen timing model (sim.timing) cannot time: the
+    // cycle-stepped reference has no light-map memory (iu.algorithm = imem, visa).
+    static void check_timing_model(const pipeline_config& c);
 
     bool finished() const { return raster.finished(); }
     // The LT model's frame cycles, or the cycle-stepped reference's with sim.timing = "cycle".

@@ -129,6 +129,7 @@ pipeline_config pipeline::config_from(const parameter_set& p) {
                          "index_bits) or in [4, 16]");
 
     for (const memory_entry& m : memory_entries) c.*m.config = memory::read_parameters(p, memory_key(m.name), m.request_queue);
+    check_timing_model(c);
     return c;
 }
 
