@@ -11,6 +11,7 @@
 // `bumpsim bench timing` is in testbench/bench_timing.cpp.
 // Rates compare within one run (the machine may be shared); `--json FILE` writes them all.
 #include "testbench/commands.h"
+#include "testbench/bench_support.h"
 #include "model/errors.h"
 #include "model/render/reference_loop.h"
 #include "testbench/config/atomic_file.h"
@@ -50,54 +51,6 @@ struct speed_options {
     int sweep_points = 100;  // 0: no sweep figure
     std::string json;
 };
-
-double seconds_since(steady::time_point t0) {
-    return std::chrono::duration<double>(steady::now() - t0).count();
-}
-
-// A scratch folder for the child processes' outputs, removed at the end.
-struct scratch_dir {
-    fs::path path;
-    scratch_dir() {
-        std::string pattern = (fs::temp_directory_path() / "bumpsim-bench-XXXXXX").string();
-        if (!mkdtemp(pattern.data())) throw user_error("bench: cannot create a folder in " + fs::temp_directory_path().string());
-        path = pattern;
-    }
-    ~scratch_dir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
-struct child_run {
-    double wall_seconds = 0;
-    double peak_mib = 0;  // the child's maximum resident set
-};
-
-// Runs this executable with `args` as a new process (posix_spawn: it pays its own start-up and
-// its memory is its own), waits for it, and fails loudly when it fails.
-child_run run_child(const std::vector<std::string>& args, const fs::path& dir, const std::string& what) {
-    std::vector<std::string> argv = {self_executable()};
-    argv.insert(argv.end(), args.begin(), args.end());
-    const std::string out = (dir / (what + ".stdout")).string(), err = (dir / (what + ".stderr")).string();
-    const auto t0 = steady::now();
-    const pid_t pid = spawn_process(argv, out, err);
-    int status = 0;
-    rusage usage{};
-    if (wait4(pid, &status, 0, &usage) != pid) throw model_bug("bench: wait4 failed for " + what);
-    child_run r;
-    r.wall_seconds = seconds_since(t0);
-    r.peak_mib = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
-    if (!exited_successfully(status))
-        throw user_error("bench: " + what + " failed (" + describe_status(status) + "): " + file_tail(err));
-    return r;
-}
-
-nlohmann::json read_json(const fs::path& path) {
-    std::ifstream in(path);
-    if (!in) throw model_bug("bench: no " + path.string());
-    return nlohmann::json::parse(in);
-}
 
 parameters bench_parameters(const std::string& preset, bool float_mode, int size) {
     config_cli cli;
@@ -277,6 +230,7 @@ void add_bench_command(CLI::App& app, command_runner& run) {
     });
     speed->callback([&run, o] { run = [o] { return run_speed_bench(*o); }; });
     add_bench_timing_command(*bench, run);  // testbench/bench_timing.cpp
+    add_bench_skips_command(*bench, run);   // testbench/bench_skips.cpp
 }
 
 }  // namespace bumpsim

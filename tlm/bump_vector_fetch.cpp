@@ -55,6 +55,7 @@ cycle_count bump_vector_fetch::process(fragment_batch& batch, stage_slot& slot) 
     for (fragment& f : batch.fragments) {
         const scene_object& o = objects_[f.object];
         if (!batch.shaded_ahead) f.base_color = o.color;
+        f.unrotated = bypasses_rotation(o);
         if (o.bump_map < 0 && o.color_texture < 0) continue;
         // the fragment enters at its turn, or later if its reads had to wait for room in a
         // request or miss queue (the stage stalls: every later item is later too)

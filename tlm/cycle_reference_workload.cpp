@@ -78,8 +78,9 @@ workload extract_workload(const scene_data& scene, const pipeline_config& config
         b.fragments = static_cast<uint32_t>(frags.size());
         b.first_run = static_cast<uint32_t>(w.run_bytes.size());
         for (size_t i = 0; i < frags.size(); ++i) {
-            const fragment& f = frags[i];
+            fragment f = frags[i];
             const scene_object& o = scene.objects[f.object];
+            f.unrotated = bypasses_rotation(o);
             fragment_work fw;
             fw.rotations = static_cast<uint32_t>(rotations_of(f));
             fw.fetching = o.bump_map >= 0 || o.color_texture >= 0;

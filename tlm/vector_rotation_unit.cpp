@@ -22,6 +22,10 @@ cycle_count vector_rotation_unit::process(fragment_batch& batch, stage_slot&) {
     // Shaded ahead: the batch's rotations counted at once (the path table times the calls).
     if (batch.shaded_ahead) rotation_->count_calls(work_items(batch));
     for (fragment& f : batch.fragments) {
+        if (f.unrotated) {
+            ++fragments_unrotated_;
+            continue;
+        }
         if (!batch.shaded_ahead) rotate_fragment(*rotation_, f);
         light_rotations_ += f.light_count;
         if (f.specular) half_rotations_ += f.light_count;
@@ -39,6 +43,9 @@ void vector_rotation_unit::register_stats(stat_group& g, const std::function<cyc
     g.add("light_rotations", stat_unit::rotations, "L vectors rotated (lights x fragments)", &light_rotations_);
     g.add("half_rotations", stat_unit::rotations,
           "H vectors rotated (none for materials without a specular term, ks = 0)", &half_rotations_);
+    g.add("fragments_unrotated", stat_unit::fragments,
+          "fragments passed by (objects without a bump map: the IU shades N, L, H as interpolated)",
+          &fragments_unrotated_);
 }
 
 

@@ -2,6 +2,7 @@
 // specular term, into the
 // reference space of each fragment's interpolated normal, with the configured algorithm and
 // its ROM tables (model/rotation.h). Its work items are rotations: a lane does one vector.
+// Fragments of objects without a bump map pass by unrotated (model/render/shading.h).
 #pragma once
 
 #include "model/rotation.h"
@@ -32,6 +33,7 @@ public:
     const rotation_algorithm& algorithm() const { return *rotation_; }
     uint64_t light_rotations() const { return light_rotations_; }
     uint64_t half_rotations() const { return half_rotations_; }
+    uint64_t fragments_unrotated() const { return fragments_unrotated_; }
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const override;
 
 private:
@@ -40,7 +42,7 @@ private:
     cycle_count deliver(tlm::tlm_generic_payload& payload, fragment_batch& batch, cycle_count leave) override;
 
     std::unique_ptr<rotation_algorithm> rotation_;
-    uint64_t light_rotations_ = 0, half_rotations_ = 0;
+    uint64_t light_rotations_ = 0, half_rotations_ = 0, fragments_unrotated_ = 0;
 };
 
 }  // namespace bumpsim

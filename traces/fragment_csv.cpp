@@ -109,12 +109,14 @@ std::vector<double> fragment_row(const fragment& f, const fragment_row_inputs& i
         put_polar(row, f.h[k]);
     }
 
-    // The pipeline's values, the dot products recomputed by the same algorithm.
+    // The pipeline's values, the dot products recomputed by the same algorithm. An unrotated
+    // fragment (no bump map) was shaded from the interpolated N, L, H: those are its values.
     put_polar(row, f.n_perturbed);
     for (int k = 0; k < lights; ++k) {
-        put_polar(row, f.l_ref[k]);
-        put_polar(row, f.h_ref[k]);
-        const shade_result r = in.illumination->shade(f.l_ref[k], f.specular ? &f.h_ref[k] : nullptr, f.n_perturbed);
+        put_polar(row, shading_light(f, k));
+        put_polar(row, shading_half(f, k));
+        const shade_result r =
+            in.illumination->shade(shading_light(f, k), f.specular ? &shading_half(f, k) : nullptr, shading_normal(f));
         row.push_back(r.n_dot_l);
         row.push_back(r.n_dot_h);
     }
@@ -142,8 +144,9 @@ std::vector<double> fragment_row(const fragment& f, const fragment_row_inputs& i
 
     row.push_back(degrees(angle_between(f.n_perturbed, n_ref)));
     for (int k = 0; k < lights; ++k) {
-        row.push_back(degrees(angle_between(f.l_ref[k], l_ref[k])));
-        row.push_back(f.specular ? degrees(angle_between(f.h_ref[k], h_ref[k])) : 0.0);
+        // nothing rotated, no rotation error
+        row.push_back(f.unrotated ? 0.0 : degrees(angle_between(f.l_ref[k], l_ref[k])));
+        row.push_back(f.specular && !f.unrotated ? degrees(angle_between(f.h_ref[k], h_ref[k])) : 0.0);
     }
     row.push_back(f.intensity - intensity);
     int pixel_error = 0;

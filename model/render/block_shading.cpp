@@ -33,6 +33,7 @@ block_shader::block_shader(const scene_data& scene, const frame_options& options
 void block_shader::shade(const frame_textures& maps, std::vector<fragment>& batch) {
     for (fragment& f : batch) {
         const scene_object& obj = objects_[f.object];
+        f.unrotated = bypasses_rotation(obj);
         if (obj.bump_map >= 0) {
             f.n_perturbed = bump_vector_in_reference_frame(
                 sample_normal(maps.bump_maps[obj.bump_map], f.u, f.v, sampling_), f, twist_correction_);

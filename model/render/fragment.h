@@ -30,6 +30,9 @@ struct fragment {
     // bump vector fetch
     polar n_perturbed;  // perturbed normal in reference space ((0, 0) = no bump map)
     rgba8 base_color{255, 255, 255, 255};  // color texture sample or the object's color
+    // The object has no bump map (N' = N): the VRU passes the fragment by and the IU takes N.L
+    // and N.H from the unrotated angles n, l, h (model/render/shading.h).
+    bool unrotated = false;
     // vector rotation unit
     std::array<polar, max_lights> l_ref{};  // L in the reference space of n
     std::array<polar, max_lights> h_ref{};  // H in the reference space of n

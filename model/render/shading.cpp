@@ -12,6 +12,7 @@ bool same_material(const phong_params& a, const phong_params& b) {
 }  // namespace
 
 void rotate_fragment(rotation_algorithm& rotation, fragment& f) {
+    if (f.unrotated) return;
     for (int k = 0; k < f.light_count; ++k) {
         f.l_ref[k] = rotation.rotate(f.l[k], f.n);
         if (f.specular) f.h_ref[k] = rotation.rotate(f.h[k], f.n);
@@ -22,7 +23,7 @@ void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
     double intensity = 0.0;
     for (int k = 0; k < f.light_count; ++k) {
         const shade_result r =
-            illumination.shade(f.l_ref[k], f.specular ? &f.h_ref[k] : nullptr, f.n_perturbed);
+            illumination.shade(shading_light(f, k), f.specular ? &shading_half(f, k) : nullptr, shading_normal(f));
         intensity = k == 0 ? r.intensity : illumination.accumulate_light(intensity, r.intensity);
     }
     f.intensity = intensity;
@@ -33,7 +34,13 @@ void count_illumination(illumination_algorithm& illumination, const fragment& f)
     illumination.count_calls(f.specular, f.light_count, f.light_count - 1u);
 }
 
-uint64_t rotations_of(const fragment& f) { return static_cast<uint64_t>(f.light_count) * (f.specular ? 2 : 1); }
+uint64_t rotations_of(const fragment& f) {
+    return f.unrotated ? 0 : static_cast<uint64_t>(f.light_count) * (f.specular ? 2 : 1);
+}
+
+const polar& shading_normal(const fragment& f) { return f.unrotated ? f.n : f.n_perturbed; }
+const polar& shading_light(const fragment& f, int k) { return f.unrotated ? f.l[k] : f.l_ref[k]; }
+const polar& shading_half(const fragment& f, int k) { return f.unrotated ? f.h[k] : f.h_ref[k]; }
 
 illumination_bank::illumination_bank(const scene_data& scene, const shading_options& options) {
     std::vector<phong_params> distinct;

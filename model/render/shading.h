@@ -22,12 +22,22 @@ struct shading_options {
     illumination_options illumination_extras;
 };
 
-// Every light's L (and, when f.specular, H) into the reference space of the interpolated normal.
+// An object without a bump map needs no rotation: its perturbed normal is N itself, and N.L
+// and N.H are the same angular dot products as N'.L' and N'.H' in N's reference space. The
+// BVF (and the threads that shade ahead) mark its fragments `unrotated`.
+inline bool bypasses_rotation(const scene_object& o) { return o.bump_map < 0; }
+
+// Every light's L (and, when f.specular, H) into the reference space of the interpolated normal;
+// nothing for an unrotated fragment.
 void rotate_fragment(rotation_algorithm& rotation, fragment& f);
-// The vector rotations a fragment needs: lights x (1 + specular).
+// The vector rotations a fragment needs: lights x (1 + specular), 0 when unrotated.
 uint64_t rotations_of(const fragment& f);
+// What the IU shades with: N', L', H' in reference space, or N, L, H for an unrotated fragment.
+const polar& shading_normal(const fragment& f);
+const polar& shading_light(const fragment& f, int k);
+const polar& shading_half(const fragment& f, int k);
 // Phong through the light tables for every light (ambient once), times the base color:
-// f.intensity and f.pixel.
+// f.intensity and f.pixel. An unrotated fragment is shaded from n, l, h directly.
 void illuminate_fragment(illumination_algorithm& illumination, fragment& f);
 // The operations illuminate_fragment counts, without computing: for fragments shaded ahead by
 // other threads (model/render/block_shading.h). Rotations: rotation_algorithm::count_calls of

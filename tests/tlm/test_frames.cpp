@@ -270,8 +270,10 @@ TEST_CASE("two lights: each light's L and H rotated and shaded, ambient once, ma
     // twice the cycles
     CHECK(static_cast<double>(p2->frame_cycles()) / p1->frame_cycles() == Approx(2.0).epsilon(0.05));
 
-    // per object: the matte occluder's fragments need no H
-    CHECK(stat(*pm, "units.vru.light_rotations") == 2 * f);
+    // per object: the matte occluder's fragments need no H; having no bump map, they are not
+    // rotated at all (model/render/shading.h)
+    CHECK(stat(*pm, "units.vru.light_rotations") == 2 * (f - half));
+    CHECK(stat(*pm, "units.vru.fragments_unrotated") == half);
     CHECK(stat(*pm, "units.vru.half_rotations") == 2 * (f - half));
     CHECK(stat(*pm, "tables.specular.accesses") == 2 * (f - half));
     CHECK(pm->iu.algorithms().materials() == 2);
@@ -312,7 +314,7 @@ TEST_CASE("occluded fragments cost their depth test only", "[frame][skip]") {
     CHECK(stat(*p, "units.iu.fragments") == f);
     CHECK(stat(*p, "fragments.bump_fetched") == half);      // the visible right half only
     CHECK(stat(*p, "memory.bvf.bytes_read") == half * 2);
-    CHECK(stat(*p, "units.vru.light_rotations") == f);
+    CHECK(stat(*p, "units.vru.light_rotations") == half);  // the occluder has no bump map: not rotated
 }
 
 TEST_CASE("a texel cache: fills whole lines hits plus misses = texel reads same image", "[frame][cache]") {
