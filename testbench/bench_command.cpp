@@ -11,6 +11,7 @@
 // `bumpsim bench timing` is in testbench/bench_timing.cpp.
 // Rates compare within one run (the machine may be shared); `--json FILE` writes them all.
 #include "testbench/commands.h"
+#include "testbench/bench_skips.h"
 #include "testbench/bench_support.h"
 #include "model/errors.h"
 #include "model/render/reference_loop.h"

@@ -10,7 +10,7 @@
 //     (their depth test only; there is no hierarchical depth test, docs/pipeline.md).
 // The time of a run is its elaboration + simulation from report.json's `host` (tables and maps
 // are built in the elaboration).
-#include "testbench/commands.h"
+#include "testbench/bench_skips.h"
 #include "model/numeric/polar.h"
 #include "testbench/bench_support.h"
 
