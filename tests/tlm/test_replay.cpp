@@ -86,6 +86,7 @@ std::map<std::pair<int, int>, fragment> shaded_by_core(const scene_data& s, cons
                 depth[(blk.y0 + y) * s.width + blk.x0 + x] = words[y * blk.width + x];
         for (fragment& f : fs) {
             const scene_object& o = s.objects[f.object];
+            f.unrotated = bypasses_rotation(o);
             if (o.bump_map >= 0)
                 f.n_perturbed = bump_vector_in_reference_frame(
                     sample_normal(maps.bump_maps[o.bump_map], f.u, f.v, c.frame.texture.sampling), f,
@@ -247,18 +248,20 @@ TEST_CASE("the fragment CSV holds the numeric core's values for every fragment o
             const std::string l = "l" + std::to_string(k), h = "h" + std::to_string(k);
             CHECK(row.at(l + "_theta_deg") == degrees(f.l[k].theta));
             CHECK(row.at(h + "_phi_deg") == degrees(f.h[k].phi));
-            CHECK(row.at(l + "_rot_phi_deg") == degrees(f.l_ref[k].phi));
-            CHECK(row.at(l + "_rot_theta_deg") == degrees(f.l_ref[k].theta));
-            CHECK(row.at(h + "_rot_theta_deg") == degrees(f.h_ref[k].theta));
-            const shade_result r = illumination->shade(f.l_ref[k], &f.h_ref[k], f.n_perturbed);
+            // the occluder has no bump map: not rotated, shaded from the interpolated L and H
+            CHECK(f.unrotated == (f.object == 1));
+            CHECK(row.at(l + "_rot_phi_deg") == degrees(shading_light(f, k).phi));
+            CHECK(row.at(l + "_rot_theta_deg") == degrees(shading_light(f, k).theta));
+            CHECK(row.at(h + "_rot_theta_deg") == degrees(shading_half(f, k).theta));
+            const shade_result r = illumination->shade(shading_light(f, k), &shading_half(f, k), shading_normal(f));
             CHECK(row.at("n_dot_l" + std::to_string(k)) == r.n_dot_l);
             CHECK(row.at("n_dot_h" + std::to_string(k)) == r.n_dot_h);
             const polar l_exact = reference_rotation->rotate(f.l[k], f.n);
             const polar h_exact = reference_rotation->rotate(f.h[k], f.n);
             CHECK(row.at("ref_" + l + "_rot_phi_deg") == degrees(l_exact.phi));
             CHECK(row.at("ref_" + h + "_rot_theta_deg") == degrees(h_exact.theta));
-            CHECK(row.at("err_" + l + "_rot_deg") == degrees(angle_between(f.l_ref[k], l_exact)));
-            CHECK(row.at("err_" + h + "_rot_deg") == degrees(angle_between(f.h_ref[k], h_exact)));
+            CHECK(row.at("err_" + l + "_rot_deg") == (f.unrotated ? 0.0 : degrees(angle_between(f.l_ref[k], l_exact))));
+            CHECK(row.at("err_" + h + "_rot_deg") == (f.unrotated ? 0.0 : degrees(angle_between(f.h_ref[k], h_exact))));
             const shade_result e = reference->shade(l_exact, &h_exact, n_exact);
             CHECK(row.at("ref_n_dot_l" + std::to_string(k)) == e.n_dot_l);
             CHECK(row.at("ref_n_dot_h" + std::to_string(k)) == e.n_dot_h);
