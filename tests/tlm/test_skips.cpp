@@ -58,6 +58,9 @@ TEST_CASE("an object without a bump map is not rotated and the IU work is counte
     const pipeline_config c = test::small_config();
     auto p_none = std::make_unique<pipeline>("none", none, c);
     auto p_flat = std::make_unique<pipeline>("flat", flat, c);
+    pipeline_config ahead = c;  // shaded ahead by host threads: the units only count
+    ahead.threads = 2;
+    auto p_ahead = std::make_unique<pipeline>("ahead", none, ahead);
     simulate();
     REQUIRE(p_none->finished());
     REQUIRE(p_flat->finished());
@@ -84,8 +87,17 @@ TEST_CASE("an object without a bump map is not rotated and the IU work is counte
         CHECK(stat(*p_none, s) == stat(*p_flat, s));
     // the VRU was the bottleneck (4 rotations per fragment on 2 lanes): the frame is shorter
     CHECK(p_none->frame_cycles() < p_flat->frame_cycles());
-    // the same pixels as the plain loop
+    // the same pixels as the plain loop, and the same image and counts when shaded ahead
     CHECK(p_none->image() == render_reference(none, c.frame).rgba);
+    REQUIRE(p_ahead->finished());
+    CHECK(p_ahead->image() == p_none->image());
+    for (const char* s : {"units.vru.fragments_unrotated", "units.vru.items", "units.vru.light_rotations"})
+        CHECK(stat(*p_ahead, s) == stat(*p_none, s));
+    for (const char* k : op_kinds) {
+        CHECK(stat(*p_ahead, std::string("ops.vru.") + k) == stat(*p_none, std::string("ops.vru.") + k));
+        CHECK(stat(*p_ahead, std::string("ops.iu.") + k) == stat(*p_none, std::string("ops.iu.") + k));
+    }
+    CHECK(p_ahead->frame_cycles() == p_none->frame_cycles());
 }
 
 TEST_CASE("an object without a bump map looks as with a flat map where the rotation is exact", "[frame][skip]") {
