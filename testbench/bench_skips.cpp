@@ -1,6 +1,7 @@
 // `bumpsim bench skips`: what the work a scene does not need costs, on demand (host times are
 // not deterministic). Each case is two `bumpsim run` processes on the same machine in one run
-// (one host thread each, the best of --repeats), the frame with the work and the frame without:
+// (one host thread each, the least CPU time of --repeats), the frame with the work and the frame
+// without:
 //   - objects without bump maps (`scene.bump_map = false`: no fetch, no rotation) against the
 //     same scene with its maps (target >= 2x);
 //   - a plane covering 10 % of the screen against one covering all of it (target >= 5x: empty
@@ -8,8 +9,10 @@
 //   - `material.ks = 0` (no H interpolated, rotated or shaded) against the scene's ks (>= 1.6x);
 //   - a wall with a plane hidden behind it against the wall alone: what occluded fragments cost
 //     (their depth test only; there is no hierarchical depth test, docs/pipeline.md).
-// The time of a run is its elaboration + simulation from report.json's `host` (tables and maps
-// are built in the elaboration).
+// Two times per run, each the least of the repeats: the CPU time of the whole process (user +
+// system: start-up, scene, maps, tables, simulation, image), which a loaded machine disturbs
+// less, and the elaboration + simulation from report.json's `host` (wall time, without the
+// process's fixed start-up, scene and image costs).
 #include "testbench/bench_skips.h"
 #include "model/numeric/polar.h"
 #include "testbench/bench_support.h"
@@ -63,7 +66,8 @@ struct frame_side {
 };
 
 struct side_figure {
-    double seconds = 1e300;  // the fastest run's elaboration + simulation
+    double cpu = 1e300;  // the least CPU time of a run (user + system, the whole process)
+    double simulation = 1e300;  // the least elaboration + simulation (wall) of a run, from report.json
     uint64_t fragments = 0;  // shaded
     uint64_t generated = 0;  // depth-tested
 };
@@ -81,9 +85,11 @@ side_figure time_side(const skips_options& o, const frame_side& side, const fs::
     args.push_back(out.string());
     side_figure f;
     for (int i = 0; i < o.repeats; ++i) {
-        run_child(args, dir, name);
+        const child_run c = run_child(args, dir, name);
         const nlohmann::json r = read_json(out / "report.json");
-        f.seconds = std::min(f.seconds, r["host"]["seconds"].get<double>() + r["host"]["elaboration_seconds"].get<double>());
+        f.cpu = std::min(f.cpu, c.cpu_seconds);
+        f.simulation =
+            std::min(f.simulation, r["host"]["seconds"].get<double>() + r["host"]["elaboration_seconds"].get<double>());
         f.fragments = r["fragments"]["shaded"].get<uint64_t>();
         f.generated = r["fragments"]["generated"].get<uint64_t>();
         fs::remove_all(out);
@@ -111,22 +117,21 @@ int run_skips_bench(const skips_options& o) {
         {"ks = 0 (fig11a)", {"fig11a", {}}, {"fig11a", {"material.ks=0"}}, 1.6},
         {"a plane hidden behind a wall", {hidden.string(), {}}, {full.string(), {}}, 0.0},
     };
-    std::printf("bumpsim bench skips: %d x %d, host.threads = 1, best of %d runs; seconds = elaboration + "
-                "simulation\n\n",
+    std::printf("bumpsim bench skips: %d x %d, host.threads = 1, least of %d runs; cpu = CPU time of the whole "
+                "`bumpsim run` process, sim = its elaboration + simulation (wall)\n\n",
                 o.size, o.size, o.repeats);
-    std::printf("  %-36s %12s %12s %9s %12s %12s %9s %7s %7s\n", "case", "depth tests", "shaded", "seconds",
-                "depth tests", "shaded", "seconds", "ratio", "target");
-    std::printf("  %-36s %34s %34s\n", "", "-- with the work --", "-- without --");
+    std::printf("  %-36s %10s %10s %7s %7s %10s %7s %7s %9s %9s %7s\n", "case", "tests", "shaded", "cpu", "sim",
+                "shaded", "cpu", "sim", "ratio cpu", "ratio sim", "target");
+    std::printf("  %-36s %-36s %-25s\n", "", "  ------- with the work -------", "  ---- without ----");
     for (size_t i = 0; i < cases.size(); ++i) {
         const skip_case& c = cases[i];
         const side_figure w = time_side(o, c.with, dir.path, "with" + std::to_string(i));
         const side_figure wo = time_side(o, c.without, dir.path, "without" + std::to_string(i));
         const std::string target = c.target > 0 ? ">= " + std::to_string(c.target).substr(0, 3) : "-";
-        std::printf("  %-36s %12llu %12llu %9.3f %12llu %12llu %9.3f %7.2f %7s\n", c.name.c_str(),
-                    static_cast<unsigned long long>(w.generated), static_cast<unsigned long long>(w.fragments),
-                    w.seconds, static_cast<unsigned long long>(wo.generated),
-                    static_cast<unsigned long long>(wo.fragments), wo.seconds, w.seconds / wo.seconds,
-                    target.c_str());
+        std::printf("  %-36s %10llu %10llu %7.3f %7.3f %10llu %7.3f %7.3f %9.2f %9.2f %7s\n", c.name.c_str(),
+                    static_cast<unsigned long long>(w.generated), static_cast<unsigned long long>(w.fragments), w.cpu,
+                    w.simulation, static_cast<unsigned long long>(wo.fragments), wo.cpu, wo.simulation,
+                    w.cpu / wo.cpu, w.simulation / wo.simulation, target.c_str());
         std::fflush(stdout);
     }
     return 0;

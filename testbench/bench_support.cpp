@@ -39,6 +39,8 @@ child_run run_child(const std::vector<std::string>& args, const fs::path& dir, c
     child_run r;
     r.wall_seconds = seconds_since(t0);
     r.peak_mib = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
+    r.cpu_seconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                    1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
     if (!exited_successfully(status))
         throw user_error("bench: " + what + " failed (" + describe_status(status) + "): " + file_tail(err));
     return r;

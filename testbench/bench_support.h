@@ -25,6 +25,7 @@ struct scratch_dir {
 struct child_run {
     double wall_seconds = 0;
     double peak_mib = 0;  // the child's maximum resident set
+    double cpu_seconds = 0;  // the child's user + system time (less sensitive to a loaded machine)
 };
 
 // Runs this executable with `args` as a new process (posix_spawn: it pays its own start-up and
