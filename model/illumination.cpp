@@ -33,8 +33,9 @@ class table_illumination : public illumination_algorithm {
 public:
     // `dot_h_path`: the counts of dot_h when a unit computes N'.H' otherwise than N'.L'.
     table_illumination(const numeric_config& c, const phong_params& p, const op_counts& dot_path,
-                       const op_counts* dot_h_path = nullptr)
-        : illumination_algorithm(c, p), ambient_(dark_entry(tables_)) {
+                       const op_counts* dot_h_path = nullptr,
+                       light_table_range light_range = light_table_range::whole)
+        : illumination_algorithm(c, p, light_range), ambient_(dark_entry(tables_)) {
         shade_path_ = dot_path;
         shade_path_ += make_op_counts(0, 0, {{table_id::diffuse, 1}});
         shade_path_with_h_ = shade_path_;
@@ -152,17 +153,24 @@ V cartesian_dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n, int en
     return dp.add(dp.add(dp.mul(x.x, y.x, v), dp.mul(x.y, y.y, v), v), dp.mul(x.z, y.z, v), v);
 }
 
-// Cartesian dot products, as in an SGI / Peercy pipeline, and the light tables.
+// Cartesian dot products, as in an SGI / Peercy pipeline, and the light tables; as
+// `cartesian-positive` the light tables cover N'.A' in [0, 1] only (light_table_range::positive).
 class cartesian_illumination final : public table_illumination<cartesian_illumination> {
 public:
-    cartesian_illumination(const numeric_config& c, const phong_params& p)
-        : table_illumination(c, p, make_op_counts(3, 2, {})) {}
-    const char* name() const override { return "cartesian"; }
+    cartesian_illumination(const numeric_config& c, const phong_params& p,
+                           light_table_range light_range = light_table_range::whole)
+        : table_illumination(c, p, make_op_counts(3, 2, {}), nullptr, light_range), light_range_(light_range) {}
+    const char* name() const override {
+        return light_range_ == light_table_range::positive ? "cartesian-positive" : "cartesian";
+    }
 
     template <class Dp, class V = typename Dp::value>
     V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         return cartesian_dot(dp, a, n, tables_.config().entry_bits);
     }
+
+private:
+    light_table_range light_range_;
 };
 
 // Ernst et al. 1998 ("Gouraud bump mapping"): Phong computed straightforwardly, Cartesian.
@@ -412,7 +420,8 @@ protected:
 
 const std::vector<std::string>& illumination_algorithm_names() {
     static const std::vector<std::string> names{"paper",    "kim",  "cartesian", "ernst",
-                                                "truga001", "imem", "visa",      "reference"};
+                                                "truga001", "imem", "visa",      "cartesian-positive",
+                                                "reference"};
     return names;
 }
 
@@ -425,6 +434,8 @@ std::unique_ptr<illumination_algorithm> make_algorithm(const std::string& name, 
         return std::make_unique<paper_illumination>(config, phong, options.printed_e8_sign);
     if (name == "kim") return std::make_unique<kim_illumination>(config, phong);
     if (name == "cartesian") return std::make_unique<cartesian_illumination>(config, phong);
+    if (name == "cartesian-positive")
+        return std::make_unique<cartesian_illumination>(config, phong, light_table_range::positive);
     if (name == "ernst") return std::make_unique<ernst_illumination>(config, phong);
     if (name == "truga001") return std::make_unique<truga001_illumination>(config, phong);
     if (name == "imem") return std::make_unique<imem_illumination>(config, phong);
@@ -439,7 +450,7 @@ std::unique_ptr<illumination_algorithm> make_algorithm(const std::string& name, 
         return std::make_unique<reference_illumination>(exact, phong);
     }
     throw model_bug("unknown illumination algorithm '" + name +
-                                "' (one of: paper, kim, cartesian, ernst, truga001, imem, visa, reference)");
+                                "' (one of: paper, kim, cartesian, ernst, truga001, imem, visa, cartesian-positive, reference)");
 }
 
 }  // namespace

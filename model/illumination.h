@@ -30,8 +30,9 @@ struct illumination_options {
 
 class illumination_algorithm {
 public:
-    illumination_algorithm(const numeric_config& config, const phong_params& phong)
-        : tables_(config, phong), phong_(phong) {}
+    illumination_algorithm(const numeric_config& config, const phong_params& phong,
+                           light_table_range light_range = light_table_range::whole)
+        : tables_(config, phong, light_range), phong_(phong) {}
     // iu.specular_gate (illumination_options::specular_gate), set once after construction.
     void set_specular_gate(bool on) { specular_gate_ = on; }
     bool specular_gate() const { return specular_gate_; }

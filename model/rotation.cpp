@@ -176,7 +176,7 @@ protected:
 
 const std::vector<std::string>& rotation_algorithm_names() {
     static const std::vector<std::string> names{"paper", "exact-angular", "cartesian", "blinn",
-                                                "texram", "reference"};
+                                                "texram", "angular-xyz", "reference"};
     return names;
 }
 
@@ -188,13 +188,14 @@ std::unique_ptr<rotation_algorithm> make_rotation(const std::string& name,
     if (name == "cartesian") return std::make_unique<cartesian_rotation>(config);
     if (name == "blinn") return std::make_unique<blinn_rotation>(config);
     if (name == "texram") return std::make_unique<texram_rotation>(config);
+    if (name == "angular-xyz") return std::make_unique<angular_xyz_rotation>(config);
     if (name == "reference") {
         numeric_config exact = config;
         exact.float_mode = true;
         return std::make_unique<reference_rotation>(exact);
     }
     throw model_bug("unknown rotation algorithm '" + name +
-                                "' (one of: paper, exact-angular, cartesian, blinn, texram, reference)");
+                                "' (one of: paper, exact-angular, cartesian, blinn, texram, angular-xyz, reference)");
 }
 
 }  // namespace bumpsim

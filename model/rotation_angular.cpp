@@ -151,6 +151,39 @@ V from_half_turn(V angle) {
     return offset(negate_if(true, angle), 0.5);
 }
 
+
+// x' = T.A, y' = B.A, z' = N.A by product-to-sum (the formulas above): 2 multiplies, 12 adds,
+// sin 4 and cos 6 reads. Shared by exact-angular and angular-xyz.
+template <class V>
+struct reference_components {
+    V x, y, z;
+};
+
+template <class Dp, class V = typename Dp::value>
+reference_components<V> components_in_frame(Dp& dp, const angular_inputs<V>& in) {
+    const auto& f = dp.formats();
+    const V dphi = dp.sub(in.phi_a, in.phi_n, f.angle);
+    const V x_angle = dp.add(in.theta_a, dphi, f.angle);
+    const V y_angle = dp.sub(in.theta_a, dphi, f.angle);
+    const V sum_p = dp.add(in.theta_n, in.theta_a, f.angle);   // thN + thA
+    const V diff_m = dp.sub(in.theta_n, in.theta_a, f.angle);  // thN - thA
+    // sin thA cos dphi and sin thA sin dphi, as in the paper's unit
+    const V sa_cd = half(dp.add(dp.read(table_id::sin, x_angle), dp.read(table_id::sin, y_angle), f.value));
+    const V y_ref = half(dp.sub(dp.read(table_id::cos, y_angle), dp.read(table_id::cos, x_angle), f.value));
+    // cos thA sin thN = 1/2 [sin(thN + thA) + sin(thN - thA)]
+    const V ca_sn = half(dp.add(dp.read(table_id::sin, sum_p), dp.read(table_id::sin, diff_m), f.value));
+    const V cos_n = dp.read(table_id::cos, in.theta_n);
+    const V x_ref = dp.sub(dp.mul(sa_cd, cos_n, f.value), ca_sn, f.value);
+
+    const V cos_m = dp.read(table_id::cos, diff_m);  // cos(thA - thN)
+    const V cos_p = dp.read(table_id::cos, sum_p);   // cos(thA + thN)
+    const V cos_d = dp.read(table_id::cos, dphi);
+    const V even = dp.add(cos_m, cos_p, f.value);
+    const V odd = dp.sub(cos_m, cos_p, f.value);
+    const V z_ref = half(dp.add(even, dp.mul(odd, cos_d, f.value), f.value));
+    return {x_ref, y_ref, z_ref};
+}
+
 }  // namespace
 
 // Per call: 5 multiplies, 16 adds; table reads sin 4, cos 6, recip 2, atan_octant 2,
@@ -165,40 +198,48 @@ polar exact_angular_rotation::compute(const polar& a, const polar& n, const pola
     return with_datapath(tables_, each, [&](auto dp) { return run(dp, a, n); });
 }
 
+
 template <class Dp>
 polar exact_angular_rotation::run(Dp& dp, const polar& a, const polar& n) const {
     using value = typename Dp::value;
-    const auto& f = dp.formats();
     const auto in = read_inputs(dp, a, n);
-
-    const value dphi = dp.sub(in.phi_a, in.phi_n, f.angle);
-    const value x_angle = dp.add(in.theta_a, dphi, f.angle);
-    const value y_angle = dp.sub(in.theta_a, dphi, f.angle);
-    const value sum_p = dp.add(in.theta_n, in.theta_a, f.angle);   // thN + thA
-    const value diff_m = dp.sub(in.theta_n, in.theta_a, f.angle);  // thN - thA
-    // sin thA cos dphi and sin thA sin dphi, as in the paper's unit
-    const value sa_cd = half(dp.add(dp.read(table_id::sin, x_angle), dp.read(table_id::sin, y_angle), f.value));
-    const value y_ref = half(dp.sub(dp.read(table_id::cos, y_angle), dp.read(table_id::cos, x_angle), f.value));
-    // cos thA sin thN = 1/2 [sin(thN + thA) + sin(thN - thA)]
-    const value ca_sn = half(dp.add(dp.read(table_id::sin, sum_p), dp.read(table_id::sin, diff_m), f.value));
-    const value cos_n = dp.read(table_id::cos, in.theta_n);
-    const value x_ref = dp.sub(dp.mul(sa_cd, cos_n, f.value), ca_sn, f.value);
-
-    const value cos_m = dp.read(table_id::cos, diff_m);  // cos(thA - thN)
-    const value cos_p = dp.read(table_id::cos, sum_p);   // cos(thA + thN)
-    const value cos_d = dp.read(table_id::cos, dphi);
-    const value even = dp.add(cos_m, cos_p, f.value);
-    const value odd = dp.sub(cos_m, cos_p, f.value);
-    const value z_ref = half(dp.add(even, dp.mul(odd, cos_d, f.value), f.value));
+    const auto [x_ref, y_ref, z_ref] = components_in_frame(dp, in);
 
     const auto azimuth = octant_atan2(dp, y_ref, x_ref);
     const value phi_out = wrap_unsigned_turns(negate_if(
         is_negative(y_ref), is_negative(x_ref) ? from_half_turn(azimuth.angle) : azimuth.angle));
     // rho = max(|x'|, |y'|) / cos(psi), psi in [0, 45 deg]: a ROM of 1/cos over [1, sqrt 2] only.
-    const value rho = dp.mul(azimuth.big, dp.read(table_id::sec_octant, azimuth.psi), f.value);
+    const value rho = dp.mul(azimuth.big, dp.read(table_id::sec_octant, azimuth.psi), dp.formats().value);
     const auto polar_angle = octant_atan2(dp, rho, z_ref);
     const value theta_out = is_negative(z_ref) ? from_half_turn(polar_angle.angle) : polar_angle.angle;
     return to_output(value_of(phi_out), value_of(theta_out));
+}
+
+// angular-xyz (docs/numeric_core.md): exact-angular's x', y', z' and no atan2: A' leaves the unit
+// as its Cartesian components in N's frame, for Cartesian dot products in the IU. Per call:
+// 2 multiplies, 12 adds; sin 4, cos 6 reads.
+namespace {
+
+// The quarter-wave sin & cos ROM of 2^N (+1) entries over [0, 90] deg, read through the quadrant
+// (the top two address bits: a mirrored address and a conditional negation, wiring) holds the
+// words of a full-turn table of 2^(N + 2) entries: the model reads that table, the cost model
+// counts 2^N entries (model/cost/design_inventory.cpp). Capped at the 16-bit address limit.
+numeric_config quarter_wave(numeric_config c) {
+    c.index_bits = std::min(c.index_bits + 2, 16);
+    return c;
+}
+
+}  // namespace
+
+angular_xyz_rotation::angular_xyz_rotation(const numeric_config& config) : rotation_algorithm(quarter_wave(config)) {
+    path_counts_ = make_op_counts(2, 12, {{table_id::sin, 4}, {table_id::cos, 6}});
+}
+
+polar angular_xyz_rotation::compute(const polar& a, const polar& n, const polar*, op_counts* each) {
+    return with_datapath(tables_, each, [&](auto dp) {
+        const auto c = components_in_frame(dp, read_inputs(dp, a, n));
+        return to_polar({value_of(c.x), value_of(c.y), value_of(c.z)});  // conversion outside the unit
+    });
 }
 
 }  // namespace bumpsim

@@ -41,4 +41,15 @@ private:
     polar run(Dp& dp, const polar& a, const polar& n) const;
 };
 
+// exact-angular's x', y', z' (2 multipliers), without its two atan2: the vector leaves the unit
+// Cartesian, for Cartesian dot products (docs/numeric_core.md, "angular-xyz").
+class angular_xyz_rotation final : public rotation_algorithm {
+public:
+    explicit angular_xyz_rotation(const numeric_config& config);
+    const char* name() const override { return "angular-xyz"; }
+
+protected:
+    polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) override;
+};
+
 }  // namespace bumpsim

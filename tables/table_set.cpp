@@ -60,7 +60,8 @@ double reciprocal_limit(int entry_bits) { return std::ldexp(1.0, (entry_bits + 1
 
 }  // namespace
 
-table_set::table_set(const numeric_config& config, const phong_params& phong) : config_(config) {
+table_set::table_set(const numeric_config& config, const phong_params& phong, light_table_range light_range)
+    : config_(config) {
     config_.validate();
     const int n = config_.index_bits;
     const int e = config_.entry_bits;
@@ -115,14 +116,16 @@ table_set::table_set(const numeric_config& config, const phong_params& phong) : 
     const double dmax = ambient + phong.light_intensity * phong.kd;
     const double smax = phong.light_intensity * phong.ks;
     const double ii = phong.light_intensity, kd = phong.kd, ks = phong.ks, sh = phong.shininess;
+    const bool positive = light_range == light_table_range::positive;
+    const double light_lo = positive ? 0.0 : -1.0;
     put(table_id::diffuse, "Ia ka + Ii kd max(0, x)",
         [=](double x) { return ambient + ii * kd * std::max(0.0, x); },
-        index_map::linear(nl, -1.0, 1.0), fmt::for_range(e, std::max(dmax, 1.0), false),
-        "x = N'.L' in [-1, 1]");
+        index_map::linear(nl, light_lo, 1.0), fmt::for_range(e, std::max(dmax, 1.0), false),
+        positive ? "x = N'.L' in [0, 1] (below 0: the entry at 0)" : "x = N'.L' in [-1, 1]");
     put(table_id::specular, "Ii ks max(0, x)^n",
         [=](double x) { return ii * ks * std::pow(std::max(0.0, x), sh); },
-        index_map::linear(nl, -1.0, 1.0), fmt::for_range(e, std::max(smax, 1.0), false),
-        "x = N'.H' in [-1, 1]");
+        index_map::linear(nl, light_lo, 1.0), fmt::for_range(e, std::max(smax, 1.0), false),
+        positive ? "x = N'.H' in [0, 1] (below 0: the entry at 0)" : "x = N'.H' in [-1, 1]");
 }
 
 void table_set::reset_accesses() {

@@ -63,9 +63,16 @@ struct numeric_config {
     std::string describe() const;  // "float" or e.g. "10-bit tables, 16-bit entries, 32-bit datapath"
 };
 
+// The domain of the diffuse and specular tables: N'.A' over [-1, 1] (the paper's), or over [0, 1]
+// only (max(0, x) is constant below 0; the saturating linear address sends every negative x to
+// the entry at 0), which halves the step at the same address width (docs/numeric_core.md,
+// "angular-xyz").
+enum class light_table_range { whole, positive };
+
 class table_set {
 public:
-    table_set(const numeric_config& config, const phong_params& phong = {});
+    table_set(const numeric_config& config, const phong_params& phong = {},
+              light_table_range light_range = light_table_range::whole);
 
     const lookup_table& operator[](table_id id) const { return *tables_[static_cast<int>(id)]; }
     const numeric_config& config() const { return config_; }

@@ -15,6 +15,7 @@ add_library(bumpsim_run STATIC
   fragment_capture.cpp     # --fragments-csv, --record-fragments of a run (docs/replay.md)
   frame_progress.cpp       # progress line of run, compare, replay on a terminal
   cost_stats.cpp           # cost.* parameters and report.json's cost section
+  error_decomposition.cpp  # the error taken apart: compare --decompose, bench accuracy
 )
 target_include_directories(bumpsim_run PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # frame_progress: a host thread
@@ -37,6 +38,7 @@ add_executable(bumpsim
   bench_command.cpp      # bumpsim bench (speed), on demand
   cost_command.cpp       # bumpsim cost (docs/cost_model.md)
   bench_timing.cpp       # bumpsim bench timing: LT against the cycle-stepped reference
+  bench_accuracy.cpp     # bumpsim bench accuracy: error against run time and cost
   stress_command.cpp     # bumpsim stress: numerical stress of the units, on demand
   sc_main_stub.cpp
 )

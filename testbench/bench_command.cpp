@@ -8,7 +8,8 @@
 //   - the pipeline's fragment rate at 256^2, 1024^2 and 4096^2 and its peak memory at each;
 //   - sweep points per second (100 points of 256 x 256, `bumpsim sweep`);
 //   - the start-up time of one process (`bumpsim --help`).
-// `bumpsim bench timing` is in testbench/bench_timing.cpp.
+// `bumpsim bench timing` is in testbench/bench_timing.cpp, `bumpsim bench accuracy` in
+// testbench/bench_accuracy.cpp.
 // Rates compare within one run (the machine may be shared); `--json FILE` writes them all.
 #include "testbench/commands.h"
 #include "model/errors.h"
@@ -277,6 +278,7 @@ void add_bench_command(CLI::App& app, command_runner& run) {
     });
     speed->callback([&run, o] { run = [o] { return run_speed_bench(*o); }; });
     add_bench_timing_command(*bench, run);  // testbench/bench_timing.cpp
+    add_bench_accuracy_command(*bench, run);  // testbench/bench_accuracy.cpp
 }
 
 }  // namespace bumpsim

@@ -3,6 +3,7 @@
 // (false colour), DIR/montage.png (a | b | diff), DIR/a_report.json, DIR/b_report.json and,
 // written last, DIR/compare.json (docs/compare.md).
 #include "testbench/cost_stats.h"
+#include "testbench/error_decomposition.h"
 #include "testbench/config/atomic_file.h"
 #include "model/errors.h"
 #include "testbench/commands.h"
@@ -200,33 +201,7 @@ void list_presets(std::ostream& out) {
 
 // --decompose (docs/compare.md, "The error taken apart"): the design of --a at its own settings,
 // the same design in float mode, `reference` and `ideal`, in one simulation; each part of the
-// error is one pair of them.
-enum decompose_side { design, design_float, reference_side, ideal_side, decompose_sides };
-const char* const decompose_side_names[decompose_sides] = {"design", "design_float", "reference", "ideal"};
-
-struct error_part {
-    const char* name;
-    const char* what;
-    decompose_side a, b;
-};
-const error_part error_parts[] = {
-    {"total", "the design against the per-pixel ideal", design, ideal_side},
-    {"interpolation", "reference against ideal: L and H interpolated per vertex, N in angles", reference_side,
-     ideal_side},
-    {"algorithm", "the design in float mode against reference", design_float, reference_side},
-    {"quantisation", "the design bit-accurate against the design in float mode", design, design_float},
-};
-
-nlohmann::ordered_json level_errors_json(const level_errors& e) {
-    nlohmann::ordered_json j;
-    j["psnr_db"] = e.psnr_db ? nlohmann::ordered_json(*e.psnr_db) : nlohmann::ordered_json(nullptr);
-    j["mean_error"] = e.mean;
-    j["p99_9_error"] = e.p99_9;
-    j["max_error"] = e.max;
-    j["within_1_level"] = e.within_1_level;
-    return j;
-}
-
+// error is one pair of them (testbench/error_decomposition.h).
 int run_decompose(const compare_options& o) {
     if (o.b_given) throw user_error("compare --decompose: the design is --a; --b is not used (the other sides are "
                                     "the design in float mode, reference and ideal)");
@@ -235,8 +210,8 @@ int run_decompose(const compare_options& o) {
         sides[i].name = decompose_side_names[i];
         sides[i].option = i <= design_float ? "--a" : "--decompose";
         sides[i].spec = i <= design_float ? o.a : decompose_side_names[i];
+        sides[i].extra = decompose_side_extra(static_cast<decompose_side>(i));
     }
-    sides[design_float].extra = {"numeric.float_mode=true"};
     for (side& s : sides) resolve(s, o);
     const auto size_of = [](const side& s) {
         return std::to_string(s.scene.width) + " x " + std::to_string(s.scene.height);

@@ -27,6 +27,9 @@ struct algorithm_facts {
     std::vector<path_ops> paths;    // its input-to-output paths, one per output
     // Tables read as vector-indexed maps (IMEM's, Visa+'s light maps), with their address bits.
     std::vector<std::pair<table_id, int>> maps = {};
+    // sin and cos ROMs holding a quarter turn (angular-xyz): 2 address bits fewer than the
+    // full-turn tables the model reads, the same words.
+    bool quarter_wave = false;
 };
 
 std::optional<algorithm_facts> rotation_facts(const std::string& name) {
@@ -40,6 +43,12 @@ std::optional<algorithm_facts> rotation_facts(const std::string& name) {
                 4,
                 {{4, 7, 0, 0, 6},    // theta': ..., x', comparator, recip, ratio, atan, sec, rho, comparator, recip, ratio, atan, complement
                  {2, 6, 0, 0, 3}}};  // phi': dphi, X, sin, sum, product, x', comparator, recip, ratio, atan, complement
+    if (name == "angular-xyz")  // exact-angular's sin & cos reads, quarter-wave; its x' path, no atan2
+        return algorithm_facts{{{table_id::sin, table_id::cos, 4, "sin & cos"}},
+                4,
+                {{1, 4, 0, 0, 1}},  // x': dphi, X, sin, sum, product, x'
+                {},
+                true};
     if (name == "cartesian")  // three matrix rows and A; transform, squares, sqrt, divide
         return algorithm_facts{{}, 12, {{2, 4, 1, 1, 0}}};
     if (name == "blinn")  // frame rows and A; product, two sums
@@ -57,7 +66,7 @@ std::optional<algorithm_facts> illumination_facts(const std::string& name) {
         return algorithm_facts{{}, 6,
                 {{2, 2, 0, 0, 2},    // sin thA, sin sin, times cos dphi, sum, light table, D + S
                  {1, 3, 0, 0, 2}}};  // dphi, cos dphi, product, sum, light table, D + S
-    if (name == "cartesian")  // product, two sums, light table, D + S
+    if (name == "cartesian" || name == "cartesian-positive")  // product, two sums, light table, D + S
         return algorithm_facts{{}, 9, {{1, 3, 0, 0, 1}}};
     if (name == "ernst")
         return algorithm_facts{{}, 9,
@@ -157,6 +166,10 @@ std::vector<rom_instance> roms_of(const std::string& unit, const std::string& al
             const table_id id = static_cast<table_id>(t);
             roms.push_back(rom_of(tables[id], table_name(id), 1, static_cast<uint32_t>(left.table_reads[t])));
         }
+    if (facts.quarter_wave)
+        for (rom_instance& r : roms)
+            if (r.name == "sin & cos" || r.name == table_name(table_id::sin) || r.name == table_name(table_id::cos))
+                r.address_bits -= 2;
     return roms;
 }
 

@@ -53,6 +53,11 @@ const std::vector<preset>& presets() {
          "(normalisations, cross products), Cartesian dot products and texels",
          {"vru.algorithm=texram", "iu.algorithm=cartesian", "bvf.format=cartesian",
           "raster.interpolation=cartesian"}},
+        {"angular-xyz",
+         "beyond the paper: exact-angular's x', y', z' by product-to-sum (2 multipliers per vector, no atan2), "
+         "quarter-wave sin & cos ROMs, Cartesian dot products with light tables over [0, 1]; Cartesian texels, "
+         "angles interpolated as in the paper (docs/numeric_core.md)",
+         {"vru.algorithm=angular-xyz", "iu.algorithm=cartesian-positive", "bvf.format=cartesian"}},
         {"reference",
          "double precision: reference rotation and illumination, exact functions, unquantised "
          "arithmetic, 16 + 16-bit polar texels",

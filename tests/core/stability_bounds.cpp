@@ -182,6 +182,9 @@ error_bound rotation_bound(const std::string& algorithm, const numeric_config& c
     if (c.float_mode) return float_exact;
     if (algorithm == "blinn") return in_radians(cartesian_deg);
     if (algorithm == "exact-angular") return in_radians(at(exact_angular_deg, c));
+    // exact-angular's x', y', z' read at 4x the angle resolution (quarter-wave ROMs), no atan2:
+    // below exact-angular's bound at every width.
+    if (algorithm == "angular-xyz") return in_radians(at(exact_angular_deg, c));
     if (algorithm == "cartesian") return in_radians(cartesian_deg);
     throw std::invalid_argument("no rotation bound for " + algorithm);
 }
@@ -196,7 +199,8 @@ error_bound dot_bound(const std::string& algorithm, const numeric_config& c) {
     if (algorithm == "imem") return times(imem_dot_k, step);
     if (algorithm == "paper") return times(paper_dot_k, step);
     if (algorithm == "kim") return times(kim_dot_k, step);
-    if (algorithm == "cartesian" || algorithm == "ernst") return cartesian_dot;  // one dot product text
+    if (algorithm == "cartesian" || algorithm == "ernst" || algorithm == "cartesian-positive")
+        return cartesian_dot;  // one dot product text
     throw std::invalid_argument("no dot-product bound for " + algorithm);
 }
 

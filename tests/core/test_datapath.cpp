@@ -133,11 +133,11 @@ TEST_CASE("to_8bit rounds and clamps", "[illumination]") {
 TEST_CASE("factories know their names and reject others", "[datapath]") {
     const numeric_config c;
     CHECK(rotation_algorithm_names() ==
-          std::vector<std::string>{"paper", "exact-angular", "cartesian", "blinn", "texram", "reference"});
+          std::vector<std::string>{"paper", "exact-angular", "cartesian", "blinn", "texram", "angular-xyz", "reference"});
     for (const std::string& name : rotation_algorithm_names()) CHECK(make_rotation(name, c)->name() == name);
     CHECK_THROWS_AS(make_rotation("sgi", c), bumpsim::model_bug);
     CHECK(illumination_algorithm_names() == std::vector<std::string>{"paper", "kim", "cartesian", "ernst", "truga001",
-                                                                     "imem", "visa", "reference"});
+                                                                     "imem", "visa", "cartesian-positive", "reference"});
     for (const std::string& name : illumination_algorithm_names())
         CHECK(make_illumination(name, c, phong_params{})->name() == name);
     CHECK_THROWS_AS(make_illumination("gouraud", c, phong_params{}), bumpsim::model_bug);
