@@ -110,7 +110,7 @@ const char* const figure_columns[] = {"psnr_db", "mean", "p99_9", "max", "within
 
 std::string figures_csv(const level_errors& e) {
     char text[160];
-    std::snprintf(text, sizeof text, "%s,%.6f,%d,%d,%.6f",
+    std::snprintf(text, sizeof text, "%s,%.9g,%d,%d,%.9g",
                   e.psnr_db ? std::to_string(*e.psnr_db).c_str() : "", e.mean, e.p99_9, e.max, e.within_1_level);
     return text;
 }

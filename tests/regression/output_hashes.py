@@ -21,7 +21,7 @@ import tempfile
 
 SCENES = ["fig11a", "fig11b", "fig12a", "fig12b", "fig13", "fig14", "fig15"]
 PRESETS = ["paper", "exact-angular", "cartesian", "kim", "reference", "blinn", "imem", "truga001", "visa",
-           "texram"]
+           "texram", "angular-xyz"]
 INDEX_BITS = [6, 8, 10, 12, 14]
 MODES = {"float": "true", "bits": "false"}
 HERE = os.path.dirname(os.path.abspath(__file__))

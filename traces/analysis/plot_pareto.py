@@ -10,7 +10,7 @@ design's own error without the interpolation of L and H), the run time the mean 
 per frame, the cost the area of VRU + IU (mul32 areas, docs/cost_model.md). Left panel: error
 against run time; right: error against area; the Pareto front of each (no other point both
 faster or cheaper and more accurate) drawn as a line and its points labelled. --table prints
-the front of the run-time panel as a Markdown table (README, "Run time against error"), with
+the front of each panel as a Markdown table (README, "Run time against error"), with
 the worst share of pixels within 1 level over the scenes. Uses Debian's python3-matplotlib
 (Agg backend); the PNG is written atomically (plot_sweep.save_atomically). Exit status 2 for
 bad input.
@@ -120,11 +120,11 @@ def draw(points, error):
     return fig
 
 
-def print_table(points, error):
+def print_table(points, cost):
     print("| design | tables | s / frame | area (mul32) | multipliers / fragment | ROM kbit | mean error "
           "(levels) | worst scene within 1 level |")
     print("|---|---|--:|--:|--:|--:|--:|--:|")
-    for p in pareto_front(points, "seconds"):
+    for p in pareto_front(points, cost):
         tables = "float" if p["width"] == "float" else p["width"] + "-bit"
         print("| %s | %s | %.4f | %.2f | %.0f | %.0f | %.4f | %.2f %% |" % (
             p["design"], tables, p["seconds"], p["area"], p["multiplies"], p["rom_bits"] / 1024.0,
@@ -149,7 +149,9 @@ def main(argv):
         print("plot_pareto.py: %s: cannot write: %s" % (a.out, e.strerror), file=sys.stderr)
         return 2
     if a.table:
-        print_table(points, a.error)
+        for cost, what in (("seconds", "run time"), ("area", "area")):
+            print("\nPareto front, error against %s:\n" % what)
+            print_table(points, cost)
     return 0
 
 
