@@ -324,3 +324,30 @@ TEST_CASE("index maps: the integer address of a word equals the address of its v
         }
     }
 }
+
+TEST_CASE("light tables over [0, 1]: half the step, every negative dot product reads the entry at 0",
+          "[tables][light]") {
+    const numeric_config c = table_config(10, 16);
+    const table_set whole(c, test_phong), positive(c, test_phong, light_table_range::positive);
+    for (table_id id : {table_id::diffuse, table_id::specular}) {
+        INFO(table_name(id));
+        const lookup_table& w = whole[id];
+        const lookup_table& p = positive[id];
+        CHECK(p.entries().size() == w.entries().size());  // the same ROM
+        const size_t n = p.entries().size();
+        // Below 0 max(0, x) is constant: the saturating address gives the entry at 0.
+        for (double x : {-1.0, -0.5, -1e-9})
+            CHECK(p.entries()[p.index().address_of(x)] == p.entries()[p.index().address_of(0.0)]);
+        CHECK(p.entries()[p.index().address_of(-0.7)] == w.entries()[w.index().address_of(-0.7)]);
+        // On [0, 1] the grid is twice as fine: the worst error against the function halves (or better).
+        double worst_whole = 0, worst_positive = 0;
+        for (int k = 0; k <= 20000; ++k) {
+            const double x = k / 20000.0;
+            const double exact = w.evaluate(x);
+            worst_whole = std::max(worst_whole, std::fabs(w.entries()[w.index().address_of(x)] - exact));
+            worst_positive = std::max(worst_positive, std::fabs(p.entries()[p.index().address_of(x)] - exact));
+        }
+        CHECK(worst_positive < 0.6 * worst_whole);
+        CHECK(n == 1024);
+    }
+}

@@ -128,3 +128,27 @@ TEST_CASE("cost: ROMs take the tables' widths, and the paper's shared ROMs") {
     CHECK(area_of(none.vru, unit_costs{}).total() == 0.0);
     CHECK(area_of(none.iu, unit_costs{}).total() == 0.0);
 }
+
+TEST_CASE("cost: angular-xyz holds the paper's multipliers + 2 and quarter-wave sin & cos ROMs") {
+    design_choice d;
+    d.rotation = "angular-xyz";
+    d.illumination = "cartesian-positive";
+    d.numeric.index_bits = 10;
+    const design_inventory inv = inventory_of(d);
+    design_choice paper;
+    const design_inventory p = inventory_of(paper);
+    CHECK(inv.vru.multipliers + inv.iu.multipliers == p.vru.multipliers + p.iu.multipliers + 2);
+    CHECK(inv.vru.multipliers == 4);  // 2 per lane, L and H
+    CHECK(inv.vru.dividers + inv.vru.square_roots + inv.iu.dividers + inv.iu.square_roots == 0);
+    // The model reads full-turn tables at 12 bits; the ROMs hold a quarter turn at 10.
+    CHECK(make_rotation("angular-xyz", d.numeric)->tables()[table_id::sin].index().bits == 12);
+    bool sin_cos = false;
+    for (const rom_instance& r : inv.vru.roms) {
+        INFO(r.name);
+        CHECK(r.address_bits == 10);
+        sin_cos = sin_cos || r.name == "sin & cos";
+    }
+    CHECK(sin_cos);
+    // Light tables: 10-bit, as the paper's.
+    for (const rom_instance& r : inv.iu.roms) CHECK(r.address_bits == 10);
+}
