@@ -49,6 +49,7 @@ const modelled_design modelled_designs[] = {
     {"SGI", "cartesian", "cartesian", "cartesian"},   {"IMEM", "imem", "exact-angular", "imem"},
     {"Kim", "kim", "exact-angular", "kim"},           {"Ernst", "ernst", "cartesian", "ernst"},
     {"Ours", "paper", "paper", "paper"},              {"exact-angular", "exact-angular", "exact-angular", "paper"},
+    {"angular-xyz", "angular-xyz", "angular-xyz", "cartesian-positive"},
     {"Blinn", "blinn", "blinn", "cartesian"},         {"Truga001", "truga001", "cartesian", "truga001"},
     {"Visa+", "visa", "cartesian", "visa"},           {"Texram", "texram", "texram", "cartesian"},
 };
@@ -86,6 +87,7 @@ std::vector<table1_row> table1_rows(const numeric_config& n) {
     const design_inventory ernst = modelled("Ernst", n);
     const design_inventory ours = modelled("Ours", n);
     const design_inventory exact = modelled("exact-angular", n);
+    const design_inventory xyz = modelled("angular-xyz", n);
     const design_inventory imem = modelled("IMEM", n);
     const design_inventory blinn = modelled("Blinn", n);
     const design_inventory truga = modelled("Truga001", n);
@@ -133,6 +135,11 @@ std::vector<table1_row> table1_rows(const numeric_config& n) {
                     std::nullopt, std::nullopt, false,
                     {"not in the paper: the exact rotation with the paper's building blocks (docs/numeric_core.md): "
                      "15 reads per vector, 11 ROMs (four sin & cos)"}, "", "", ""});
+    rows.push_back({"angular-xyz", "", "Cartesian", "model: vru=angular-xyz x2, iu=cartesian-positive", xyz.vru, xyz.iu,
+                    std::nullopt, std::nullopt, false,
+                    {"not in the paper: exact-angular's x', y', z' without its atan2 (2 mul per vector), quarter-wave "
+                     "sin & cos ROMs, Cartesian dot products with light tables over [0, 1] (docs/numeric_core.md)"},
+                    "", "", ""});
     rows.push_back({"Blinn", "[11]", "Cartesian", "model: vru=blinn x2, iu=cartesian", blinn.vru, blinn.iu,
                     std::nullopt, std::nullopt, false,
                     {"setup: Blinn perturbs N in object space (eq. 1; the paper's text: 20 multiplies and 8 adds); "

@@ -212,7 +212,9 @@ error_bound level_bound(const std::string& algorithm, const numeric_config& c) {
     if (algorithm == "kim") return at(kim_levels, c);
     // ernst: cartesian's dot products and specular table, its diffuse term computed instead of
     // read: within cartesian's bounds.
-    if (algorithm == "cartesian" || algorithm == "ernst") return at(cartesian_levels, c);
+    // cartesian-positive: cartesian's dot products, its light tables twice as fine over [0, 1].
+    if (algorithm == "cartesian" || algorithm == "ernst" || algorithm == "cartesian-positive")
+        return at(cartesian_levels, c);
     throw std::invalid_argument("no level bound for " + algorithm);
 }
 

@@ -64,7 +64,7 @@ TEST_CASE("table1: SGI is the paper's row less one normalisation, Kim's illumina
 
 TEST_CASE("table1: every design has its rows, each difference from the paper explained") {
     const auto rows = table1_rows();
-    const char* expected[] = {"SGI", "IMEM", "Kim", "Ernst", "Ours", "exact-angular", "Blinn", "Truga001", "Visa+", "Texram"};
+    const char* expected[] = {"SGI", "IMEM", "Kim", "Ernst", "Ours", "exact-angular", "angular-xyz", "Blinn", "Truga001", "Visa+", "Texram"};
     REQUIRE(rows.size() == std::size(expected));
     for (size_t i = 0; i < rows.size(); ++i) {
         const table1_row& r = rows[i];
