@@ -37,6 +37,18 @@ add_subdirectory(traces)     # the trace tap and trace writers, fragment records
 add_subdirectory(testbench)  # CLI, configuration, scenes, reports: the bumpsim executable
 include(cmake/install.cmake)  # cmake --install: headers, libraries, find_package(bumpsim)
 
+# Every CTest timeout is given through bumpsim_test_timeout(VAR SECONDS), which multiplies it by
+# BUMPSIM_TEST_TIMEOUT_SCALE: ./setup.sh sanitize sets 5, as ASan + UBSan run the tests several
+# times slower (tests/fuzz/README.md, "Sanitizer build").
+set(BUMPSIM_TEST_TIMEOUT_SCALE 1 CACHE STRING "Multiplier of every test's CTest timeout (a positive integer)")
+if(NOT BUMPSIM_TEST_TIMEOUT_SCALE MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "BUMPSIM_TEST_TIMEOUT_SCALE must be a positive integer, not '${BUMPSIM_TEST_TIMEOUT_SCALE}'")
+endif()
+function(bumpsim_test_timeout out_var seconds)
+  math(EXPR scaled "${seconds} * ${BUMPSIM_TEST_TIMEOUT_SCALE}")
+  set(${out_var} ${scaled} PARENT_SCOPE)
+endfunction()
+
 if(BUMPSIM_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

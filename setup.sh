@@ -38,9 +38,11 @@ if [ "$mode" = fuzz ]; then shift || true; exec tests/fuzz/run_fuzzers.sh "${1:-
 build_dir="${BUMPSIM_BUILD_DIR:-build}"
 cmake_args=(-DCMAKE_BUILD_TYPE=Release)
 # ASan + UBSan (gcc), asserts kept, every UB report fatal. LeakSanitizer is off: it crashes
-# scanning SystemC's coroutine stacks, and SystemC keeps its kernel objects until exit.
+# scanning SystemC's coroutine stacks, and SystemC keeps its kernel objects until exit. The
+# tests run several times slower there: every CTest timeout x 5 (BUMPSIM_TEST_TIMEOUT_SCALE).
 sanitize_dir="${BUMPSIM_SANITIZE_DIR:-build-sanitize}"
 sanitize_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
+  -DBUMPSIM_TEST_TIMEOUT_SCALE=5
   "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
   "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"

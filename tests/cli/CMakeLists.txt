@@ -20,7 +20,8 @@ foreach(t IN LISTS cli_tests)
   add_test(NAME cli.${t}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:bumpsim>
             ${CMAKE_CURRENT_BINARY_DIR}/work/${t} ${t})
-  set_tests_properties(cli.${t} PROPERTIES TIMEOUT 120 LABELS cli)
+  bumpsim_test_timeout(timeout 120)
+  set_tests_properties(cli.${t} PROPERTIES TIMEOUT ${timeout} LABELS cli)
 endforeach()
 # Hostile input: also run under the sanitizer build by `./setup.sh test` (tests/fuzz/README.md).
 set(hostile_cli_tests

@@ -5,4 +5,5 @@ add_executable(test_config
   config_test_support.cpp
 )
 target_link_libraries(test_config PRIVATE bumpsim_config Catch2::Catch2)
-catch_discover_tests(test_config PROPERTIES TIMEOUT 60)
+bumpsim_test_timeout(timeout 60)
+catch_discover_tests(test_config PROPERTIES TIMEOUT ${timeout})

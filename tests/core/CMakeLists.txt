@@ -20,4 +20,5 @@ add_executable(bumpsim_core_tests
 )
 target_include_directories(bumpsim_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_core_tests PRIVATE bumpsim_model Catch2::Catch2)
-catch_discover_tests(bumpsim_core_tests TEST_PREFIX "core/" PROPERTIES TIMEOUT 120)
+bumpsim_test_timeout(timeout 120)
+catch_discover_tests(bumpsim_core_tests TEST_PREFIX "core/" PROPERTIES TIMEOUT ${timeout})

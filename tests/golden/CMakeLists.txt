@@ -8,4 +8,5 @@ target_link_libraries(bumpsim_golden_tests PRIVATE bumpsim_run bumpsim_test_supp
 target_compile_definitions(bumpsim_golden_tests PRIVATE
   BUMPSIM_EXE="$<TARGET_FILE:bumpsim>" GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(bumpsim_golden_tests bumpsim)
-catch_discover_tests(bumpsim_golden_tests TEST_PREFIX "golden/" PROPERTIES TIMEOUT 60)
+bumpsim_test_timeout(timeout 60)
+catch_discover_tests(bumpsim_golden_tests TEST_PREFIX "golden/" PROPERTIES TIMEOUT ${timeout})

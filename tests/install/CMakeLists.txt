@@ -9,4 +9,5 @@ add_test(NAME install/embed_example
     -DCXX=${CMAKE_CXX_COMPILER}
     "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"  # the sanitizer build's runtime (./setup.sh sanitize)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_example.cmake)
-set_tests_properties(install/embed_example PROPERTIES TIMEOUT 600)
+bumpsim_test_timeout(timeout 600)
+set_tests_properties(install/embed_example PROPERTIES TIMEOUT ${timeout})

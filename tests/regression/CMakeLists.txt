@@ -14,5 +14,6 @@ foreach(slice IN LISTS hash_slices)
   add_test(NAME regression.hashes_${name}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output_hashes.py $<TARGET_FILE:bumpsim>
             ${CMAKE_CURRENT_SOURCE_DIR}/output_hashes.txt --jobs 1 --only "${only}")
-  set_tests_properties(regression.hashes_${name} PROPERTIES TIMEOUT 300 LABELS regression)
+  bumpsim_test_timeout(timeout 300)
+  set_tests_properties(regression.hashes_${name} PROPERTIES TIMEOUT ${timeout} LABELS regression)
 endforeach()

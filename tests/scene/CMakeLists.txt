@@ -11,7 +11,8 @@ add_executable(test_surface
 )
 target_include_directories(test_surface PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_surface PRIVATE bumpsim_surface Catch2::Catch2)
-catch_discover_tests(test_surface TEST_PREFIX "surface/" PROPERTIES TIMEOUT 60)
+bumpsim_test_timeout(timeout 60)
+catch_discover_tests(test_surface TEST_PREFIX "surface/" PROPERTIES TIMEOUT ${timeout})
 
 add_executable(test_scene
   main.cpp
@@ -24,7 +25,8 @@ add_executable(test_scene
 )
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_scene PRIVATE bumpsim_test_support bumpsim_scene PkgConfig::OIIO Catch2::Catch2)
-catch_discover_tests(test_scene TEST_PREFIX "scene/" PROPERTIES TIMEOUT 60)
+bumpsim_test_timeout(timeout 60)
+catch_discover_tests(test_scene TEST_PREFIX "scene/" PROPERTIES TIMEOUT ${timeout})
 
 # test_scene_file: scene files and the built-in scenes (testbench/scene/scene_file.h, scene_builder.h;
 # bumpsim_run, hence SystemC's sc_main stub).
@@ -37,4 +39,5 @@ add_executable(test_scene_file
 target_include_directories(test_scene_file PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_scene_file PRIVATE bumpsim_test_support bumpsim_run Catch2::Catch2)
 target_compile_definitions(test_scene_file PRIVATE SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
-catch_discover_tests(test_scene_file TEST_PREFIX "scene_file/" PROPERTIES TIMEOUT 60)
+bumpsim_test_timeout(timeout 60)
+catch_discover_tests(test_scene_file TEST_PREFIX "scene_file/" PROPERTIES TIMEOUT ${timeout})

@@ -9,7 +9,8 @@ target_link_libraries(sweep_fake_worker PRIVATE nlohmann_json::nlohmann_json)
 add_executable(test_sweep_spec main.cpp sweep_test_files.cpp test_sweep_spec.cpp test_sweep_shard.cpp)
 target_link_libraries(test_sweep_spec PRIVATE bumpsim_test_support bumpsim_sweep Catch2::Catch2)
 target_link_options(test_sweep_spec PRIVATE -Wl,--as-needed)
-catch_discover_tests(test_sweep_spec TEST_PREFIX "sweep/" PROPERTIES TIMEOUT 60)
+bumpsim_test_timeout(timeout 60)
+catch_discover_tests(test_sweep_spec TEST_PREFIX "sweep/" PROPERTIES TIMEOUT ${timeout})
 
 # The runner, merge and command line, with the fake worker and the real bumpsim.
 add_executable(test_sweep
@@ -25,13 +26,15 @@ target_compile_definitions(test_sweep PRIVATE
   FAKE_WORKER="$<TARGET_FILE:sweep_fake_worker>" BUMPSIM_EXE="$<TARGET_FILE:bumpsim>"
   BUMPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_sweep sweep_fake_worker bumpsim)
-catch_discover_tests(test_sweep TEST_PREFIX "sweep/" PROPERTIES TIMEOUT 60)
+bumpsim_test_timeout(timeout 60)
+catch_discover_tests(test_sweep TEST_PREFIX "sweep/" PROPERTIES TIMEOUT ${timeout})
 
 # The plot script on a fixed results.csv (Debian's python3-matplotlib and python3-numpy).
 add_test(NAME sweep/plot_script
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep.py
           ${PROJECT_SOURCE_DIR}/traces/analysis/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plot_script)
-set_tests_properties(sweep/plot_script PROPERTIES TIMEOUT 60)
+bumpsim_test_timeout(timeout 60)
+set_tests_properties(sweep/plot_script PROPERTIES TIMEOUT ${timeout})
 
 # The documented Slurm job array (docs/sweeps.md) on a one-node Slurm started on localhost:
 # munged, slurmctld and slurmd from Debian's slurm-wlm and munge (setup.sh installs them), a
@@ -40,4 +43,5 @@ set_tests_properties(sweep/plot_script PROPERTIES TIMEOUT 60)
 add_test(NAME sweep/slurm_job_array
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_job_array.sh $<TARGET_FILE:bumpsim>
           ${CMAKE_CURRENT_BINARY_DIR}/slurm_job_array)
-set_tests_properties(sweep/slurm_job_array PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+bumpsim_test_timeout(timeout 300)
+set_tests_properties(sweep/slurm_job_array PROPERTIES TIMEOUT ${timeout} SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
