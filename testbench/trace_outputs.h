@@ -14,7 +14,7 @@
 #include "traces/trace_writers.h"
 #include "tlm/pipeline.h"
 #include "traces/trace_tap.h"
-#include "traces/trace_vcd.h"
+#include "traces/trace_vcd.h"  // write_vcd
 
 #include <memory>
 #include <string>
@@ -50,18 +50,13 @@ public:
     void attach(pipeline& p);
     void write();
 
-    const vcd_tap* vcd() const { return vcd_.get(); }
-
 private:
     trace_options options_;
     trace_header header_;
     std::unique_ptr<atomic_output_file> vcd_file_, perfetto_file_;
     std::vector<std::unique_ptr<atomic_output_file>> stl_files_;  // one per memory, in trace_sources order
-    std::string vcd_scratch_;  // private directory SystemC writes the VCD into ("" when none)
-    std::unique_ptr<removed_on_interrupt> vcd_scratch_guard_, vcd_scratch_file_guard_;
-    trace_recorder recorder_;
-    trace_fanout fanout_;
-    std::unique_ptr<vcd_tap> vcd_;  // declared last: closed before the scratch directory goes
+    trace_recorder recorder_;  // every trace is written from it after the frame
+    pipeline* pipeline_ = nullptr;  // attached to
 };
 
 }  // namespace bumpsim

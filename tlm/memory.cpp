@@ -39,12 +39,12 @@ void memory::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
         return;
     }
     const cycle_count issued = clock_.at(delay);
-    cycle_count accepted = issued;
-    const cycle_count complete = channel_.access(issued, length, &accepted);
+    cycle_count accepted = issued, started = issued;
+    const cycle_count complete = channel_.access(issued, length, &accepted, &started);
     if (memory_acceptance* a = p.get_extension<memory_acceptance>()) a->accepted = accepted;
     delay = clock_.delay_until(complete);
     if (tap_)  // trace tap (docs/traces.md)
-        tap_->on_memory({tap_id_, p.is_write(), length, address, issued, complete});
+        tap_->on_memory({tap_id_, p.is_write(), length, address, issued, complete, started});
     p.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 

@@ -158,6 +158,11 @@ void pipeline::attach(trace_tap* tap) {
         c.module->trace_to(tap, c.module->role() == component_kind::unit ? units++ : memories++);
 }
 
+void pipeline::end_trace() {
+    const cycle_count end = frame_cycles();
+    for (const component& c : components_) c.module->trace_frame_end(end);
+}
+
 void simulate() { sc_core::sc_start(); }
 
 }  // namespace bumpsim

@@ -99,6 +99,9 @@ public:
     // Report every batch and memory request to `tap` (nullptr: none); before simulate()
     // (traces/trace_tap.h, docs/traces.md). The tap's begin() is given trace_sources().
     void attach(trace_tap* tap);
+    // After the simulation: the attached tap receives what was still open at the frame's end
+    // (each unit's idle time after its last batch).
+    void end_trace();
     // The traced units and memories, named and ordered as in the SystemC hierarchy.
     const bumpsim::trace_sources& trace_sources() const { return sources_; }
 

@@ -24,6 +24,9 @@ public:
     // Report every event to `tap` (nullptr: none) as source `source` of its kind (an index of
     // trace_sources::units or ::memories); before sc_start() (docs/traces.md).
     virtual void trace_to(trace_tap* tap, uint8_t source) = 0;
+    // After the frame (at cycle `frame_end`): report what is still open (a unit: the idle
+    // time after its last batch, traces/trace_tap.h stall_record).
+    virtual void trace_frame_end(cycle_count /*frame_end*/) {}
 
 protected:
     ~pipeline_component() = default;

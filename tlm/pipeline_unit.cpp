@@ -25,21 +25,55 @@ void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_t
     hold_while_blocked(std::max(accepted * stage_.timing().lanes, stage_.next_free_ticks()));
     stage_slot slot = stage_.occupy(accepted, items);
     const cycle_count ready = process(batch, slot);
-    for (uint64_t j = 0; j < n; ++j)  // fragment j enters the stage with item j x items / n
-        fifo_.started(stage_.issue(slot, n ? j * items / n : 0));
+    const uint32_t lanes = stage_.timing().lanes;
+    if (tap_) tap_->on_fifo({tap_id_, accepted, static_cast<int64_t>(n)});
+    int64_t leaving = 0;  // fragments leaving the FIFO at cycle `left` (traced as one change)
+    cycle_count left = 0;
+    for (uint64_t j = 0; j < n; ++j) {  // fragment j enters the stage with item j x items / n
+        const cycle_count c = stage_.issue(slot, n ? j * items / n : 0);
+        fifo_.started(c);
+        if (tap_) {
+            if (leaving && c != left) {
+                tap_->on_fifo({tap_id_, left, -leaving});
+                leaving = 0;
+            }
+            left = c;
+            ++leaving;
+        }
+    }
+    if (tap_ && leaving) tap_->on_fifo({tap_id_, left, -leaving});
     const cycle_count leave = std::max(slot.finish, ready) + stage_.timing().latency;
-    stalls_.batch(slot.start_ticks, slot.end_ticks, ready, slot.stalled_ticks());
+    const stall_account::gap idle = stalls_.batch(slot.start_ticks, slot.end_ticks, ready, slot.stalled_ticks());
     ++batches_;
     fragments_ += n;
     fragments_done_.store(fragments_, std::memory_order_relaxed);
     if (tap_)  // trace tap (docs/traces.md)
-        tap_->on_batch({tap_id_, batch.block, static_cast<uint32_t>(n), items, arrival,
-                        slot.start_ticks / stage_.timing().lanes, stage_.next_free(), slot.finish, ready, leave});
+        trace_batch(tap_, tap_id_, lanes, idle, slot,
+                    {tap_id_, batch.block, static_cast<uint32_t>(n), items, arrival, slot.start_ticks / lanes,
+                     stage_.next_free(), slot.finish, ready, leave});
     offered_ = leave;
     const cycle_count taken = deliver(payload, batch, leave);
     blocking_.sent(offered_, taken);  // back-pressure when the next unit's FIFO was full
     delay = clock_.delay_until(accepted);
     payload.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void pipeline_unit::trace_frame_end(cycle_count frame_end) {
+    if (tap_) trace_gap(tap_, tap_id_, stage_.timing().lanes, stalls_.last_gap(frame_end));
+}
+
+void trace_gap(trace_tap* tap, uint8_t unit, uint32_t lanes, const stall_account::gap& g) {
+    if (g.to > g.from) tap->on_stall({unit, g.from / lanes, g.blocked_to / lanes, g.memory_to / lanes, g.to / lanes});
+}
+
+void trace_batch(trace_tap* tap, uint8_t unit, uint32_t lanes, const stall_account::gap& before,
+                 const stage_slot& slot, batch_record b) {
+    trace_gap(tap, unit, lanes, before);
+    const uint64_t busy_end = slot.end_ticks - slot.stalled_ticks();
+    b.busy_end = busy_end / lanes;
+    tap->on_batch(b);
+    if (slot.stalled_ticks())  // the items' waits inside the batch, shown at the end of its occupancy
+        tap->on_stall({unit, b.busy_end, b.busy_end, slot.end_ticks / lanes, slot.end_ticks / lanes});
 }
 
 void pipeline_unit::hold_while_blocked(uint64_t start_ticks) {

@@ -44,6 +44,7 @@ public:
         tap_ = tap;
         tap_id_ = source;
     }
+    void trace_frame_end(cycle_count frame_end) override;
 
 protected:
     // `input_depth`: the input FIFO's depth in fragments (0 = unbounded); `output_hop_latency`:
@@ -89,6 +90,13 @@ private:
 // The stall breakdown (tlm/timing.h stall_account) and an input FIFO's occupancy, as statistics.
 void register_stall_stats(stat_group& g, const stall_account& s, const std::function<cycle_count()>& frame_cycles);
 void register_fifo_stats(stat_group& g, const batch_fifo& f, const std::function<cycle_count()>& frame_cycles);
+
+// A batch to a trace tap (docs/traces.md): the idle gap `before` it and its own stalls
+// (traces/trace_tap.h stall_record), then the batch with its busy_end; times in whole cycles
+// (ticks of 1 / lanes cycle rounded down).
+void trace_gap(trace_tap* tap, uint8_t unit, uint32_t lanes, const stall_account::gap& g);
+void trace_batch(trace_tap* tap, uint8_t unit, uint32_t lanes, const stall_account::gap& before,
+                 const stage_slot& slot, batch_record b);
 
 // Send a batch through a batch socket at cycle `at`; returns the cycle the target accepted it.
 // `offered` (optional) receives the cycle it reached the target (`at`, or now if later).

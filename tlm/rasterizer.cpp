@@ -77,11 +77,12 @@ void rasterizer::run() {
         }
 
         const cycle_count leave = std::max(slot.finish, depth_ready) + stage_.timing().latency;
-        stalls_.batch(slot.start_ticks, slot.end_ticks, depth_ready);
+        const stall_account::gap idle = stalls_.batch(slot.start_ticks, slot.end_ticks, depth_ready);
+        const uint32_t lanes = stage_.timing().lanes;
         if (tap_)  // trace tap (docs/traces.md)
-            tap_->on_batch({tap_id_, b, static_cast<uint32_t>(batch.fragments.size()),
-                            r.depth_tests, t, slot.start_ticks / stage_.timing().lanes, stage_.next_free(),
-                            slot.finish, depth_ready, leave});
+            trace_batch(tap_, tap_id_, lanes, idle, slot,
+                        {tap_id_, b, static_cast<uint32_t>(batch.fragments.size()), r.depth_tests, t,
+                         slot.start_ticks / lanes, stage_.next_free(), slot.finish, depth_ready, leave});
         if (!batch.fragments.empty()) {
             cycle_count offered = 0;
             const cycle_count taken = send_batch(out, clock_, payload, leave + hop_latency_, &offered);
@@ -102,6 +103,10 @@ void rasterizer::run() {
     frame_end_ = std::max(frame_end_, stage_.next_free());
     blocks_done_.store(block_total_, std::memory_order_relaxed);
     finished_ = true;
+}
+
+void rasterizer::trace_frame_end(cycle_count frame_end) {
+    if (tap_) trace_gap(tap_, tap_id_, stage_.timing().lanes, stalls_.last_gap(frame_end));
 }
 
 void rasterizer::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {

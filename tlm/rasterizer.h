@@ -71,6 +71,7 @@ public:
         tap_ = tap;
         tap_id_ = source;
     }
+    void trace_frame_end(cycle_count frame_end) override;
 
 private:
     void run();

@@ -144,36 +144,50 @@ class stall_account {
 public:
     explicit stall_account(uint32_t lanes) : lanes_(lanes) {}
 
+    // An idle gap [from, to) split in ticks: blocked [from, blocked_to), waiting for memory
+    // [blocked_to, memory_to), starved [memory_to, to) (what a trace shows, traces/trace_tap.h).
+    struct gap {
+        uint64_t from, blocked_to, memory_to, to;
+    };
+
     // The stage may not start new work before cycle c (back-pressure).
     void hold(cycle_count c) { hold_ticks_ = std::max(hold_ticks_, c * lanes_); }
     // A batch occupied the stage over ticks [start, end), of which `stalled` ticks its items
     // waited to enter (a full request or miss queue: waiting for memory); its memory data were
-    // in at cycle `ready`.
-    void batch(uint64_t start_ticks, uint64_t end_ticks, cycle_count ready, uint64_t stalled = 0) {
-        split(start_ticks, totals_);
+    // in at cycle `ready`. Returns the idle gap before it.
+    gap batch(uint64_t start_ticks, uint64_t end_ticks, cycle_count ready, uint64_t stalled = 0) {
+        const gap g = split(start_ticks);
+        add(g, totals_);
         totals_[0] += end_ticks - start_ticks - stalled;
         totals_[2] += stalled;
         end_ticks_ = end_ticks;
         ready_ticks_ = std::max(ready_ticks_, ready * lanes_);
+        return g;
     }
+    // The idle gap after the last batch of a frame that ended at cycle `frame_end`.
+    gap last_gap(cycle_count frame_end) const { return split(std::max(frame_end * lanes_, end_ticks_)); }
     // The breakdown of a frame that ended at cycle `frame_end`.
     stall_breakdown at(cycle_count frame_end) const {
         uint64_t t[4] = {totals_[0], totals_[1], totals_[2], totals_[3]};
-        split(std::max(frame_end * lanes_, end_ticks_), t);
+        add(last_gap(frame_end), t);
         const double l = lanes_;
         return {t[0] / l, t[1] / l, t[2] / l, t[3] / l};
     }
+    uint32_t lanes() const { return lanes_; }
 
 private:
-    // Add the idle gap from the last batch's end to `to` to t[1..3].
-    void split(uint64_t to, uint64_t* t) const {
-        const uint64_t gap = to > end_ticks_ ? to - end_ticks_ : 0;
-        const uint64_t blocked = std::min(gap, hold_ticks_ > end_ticks_ ? hold_ticks_ - end_ticks_ : 0);
-        const uint64_t from = end_ticks_ + blocked;
-        const uint64_t memory = std::min(gap - blocked, ready_ticks_ > from ? ready_ticks_ - from : 0);
-        t[1] += blocked;
-        t[2] += memory;
-        t[3] += gap - blocked - memory;
+    // The idle gap from the last batch's end to `to`.
+    gap split(uint64_t to) const {
+        const uint64_t end = std::min(end_ticks_, to), gap_ticks = to - end;
+        const uint64_t blocked = std::min(gap_ticks, hold_ticks_ > end ? hold_ticks_ - end : 0);
+        const uint64_t from = end + blocked;
+        const uint64_t memory = std::min(gap_ticks - blocked, ready_ticks_ > from ? ready_ticks_ - from : 0);
+        return {end, from, from + memory, to};
+    }
+    static void add(const gap& g, uint64_t* t) {
+        t[1] += g.blocked_to - g.from;
+        t[2] += g.memory_to - g.blocked_to;
+        t[3] += g.to - g.memory_to;
     }
     uint32_t lanes_;
     uint64_t hold_ticks_ = 0, end_ticks_ = 0, ready_ticks_ = 0;
@@ -201,7 +215,9 @@ public:
 
     // The cycle the data of a request of `bytes` arriving at `arrival` are complete;
     // `accepted` (optional) receives the cycle the request queue took it.
-    cycle_count access(cycle_count arrival, byte_count bytes, cycle_count* accepted = nullptr) {
+    // `started` (optional) the cycle its transfer started.
+    cycle_count access(cycle_count arrival, byte_count bytes, cycle_count* accepted = nullptr,
+                       cycle_count* started = nullptr) {
         if (queue_depth_ && requests_ >= queue_depth_)
             arrival = std::max(arrival, starts_[requests_ % queue_depth_] + 1);
         if (accepted) *accepted = arrival;
@@ -213,6 +229,7 @@ public:
         if (max_outstanding_) completions_[requests_ % max_outstanding_] = complete;
         if (queue_depth_) starts_[requests_ % queue_depth_] = start / bytes_per_cycle_;
         account(arrival, start / bytes_per_cycle_, complete);
+        if (started) *started = start / bytes_per_cycle_;
         ++requests_;
         return complete;
     }

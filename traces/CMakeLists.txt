@@ -4,7 +4,7 @@
 # Analysis scripts are in analysis/.
 add_library(bumpsim_traces STATIC
   trace_tap.cpp       # the tap interface, fan-out, recorder
-  trace_vcd.cpp       # VCD waveforms through sc_trace
+  trace_vcd.cpp       # VCD waveforms, written from the recorded events
   trace_writers.cpp   # Perfetto JSON and .stl
   fragment_csv.cpp    # --fragments-csv
   fragment_record.cpp # --record-fragments and the replay source

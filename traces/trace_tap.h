@@ -46,6 +46,25 @@ struct batch_record {
     cycle_count finish = 0;  // the last item has entered (rounded up)
     cycle_count ready = 0;   // the memory data it needed are in (0: none needed)
     cycle_count leave = 0;   // the batch leaves the unit (before the socket hop)
+    cycle_count busy_end = 0;  // end of the stage's busy time: `end` less the cycles its items
+                               // waited for room in a request or miss queue (stall_record)
+};
+
+// Where an idle stretch [from, to) of a unit's stage went, as units.<u>.stalls in report.json
+// counts it (tlm/timing.h stall_account): blocked [from, blocked_to), waiting for memory
+// [blocked_to, memory_to), starved [memory_to, to). A unit reports the gap before each batch
+// when the batch starts, the time its items waited inside a batch (as waiting for memory, at
+// the end of the batch's occupancy) and, at the frame's end, the gap after its last batch.
+struct stall_record {
+    uint8_t unit = 0;
+    cycle_count from = 0, blocked_to = 0, memory_to = 0, to = 0;
+};
+
+// Fragments entering (delta > 0) or leaving for the stage (delta < 0) a unit's input FIFO.
+struct fifo_record {
+    uint8_t unit = 0;
+    cycle_count cycle = 0;
+    int64_t delta = 0;
 };
 
 // One generic-payload request to a memory.
@@ -56,6 +75,7 @@ struct memory_record {
     uint64_t address = 0;      // byte offset in the memory
     cycle_count issued = 0;    // arrival at the memory
     cycle_count complete = 0;  // the data are complete (latency included)
+    cycle_count started = 0;   // its transfer started (in flight from here to complete)
 };
 
 class trace_tap {
@@ -65,6 +85,8 @@ public:
     virtual void begin(const trace_sources&) {}
     virtual void on_batch(const batch_record& b) = 0;
     virtual void on_memory(const memory_record& r) = 0;
+    virtual void on_stall(const stall_record&) {}
+    virtual void on_fifo(const fifo_record&) {}
 };
 
 // Several taps on one pipeline (e.g. a VCD player and a recorder).
@@ -74,6 +96,8 @@ public:
     void begin(const trace_sources& s) override;
     void on_batch(const batch_record& b) override;
     void on_memory(const memory_record& r) override;
+    void on_stall(const stall_record& r) override;
+    void on_fifo(const fifo_record& r) override;
 
 private:
     std::vector<trace_tap*> taps_;
@@ -85,32 +109,46 @@ public:
     void begin(const trace_sources& s) override { sources_ = s; }
     void on_batch(const batch_record& b) override { batches_.push_back(b); }
     void on_memory(const memory_record& r) override { requests_.push_back(r); }
+    void on_stall(const stall_record& r) override { stalls_.push_back(r); }
+    void on_fifo(const fifo_record& r) override { fifo_.push_back(r); }
     const trace_sources& sources() const { return sources_; }
     const std::vector<batch_record>& batches() const { return batches_; }
     const std::vector<memory_record>& requests() const { return requests_; }
+    const std::vector<stall_record>& stalls() const { return stalls_; }
+    const std::vector<fifo_record>& fifo_changes() const { return fifo_; }
 
 private:
     trace_sources sources_;
     std::vector<batch_record> batches_;
     std::vector<memory_record> requests_;
+    std::vector<stall_record> stalls_;
+    std::vector<fifo_record> fifo_;
 };
 
 // What the waveforms show, as changes of per-source signals: the one definition of busy,
-// queue, ... that the VCD player and the Perfetto counters share.
+// queue, ... that the VCD and the Perfetto counters share.
 //   level signals (a count of intervals open at a cycle): busy [start, end), mem_wait
-//   [finish, ready), queue [arrival, start), in_flight [start, leave); outstanding
-//   [issued, complete);
+//   [finish, ready), queue [arrival, start), in_flight [start, leave); fifo: fragments in the
+//   unit's input FIFO (fifo_record); stalls.busy [start, busy_end), stalls.blocked,
+//   stalls.waiting_for_memory, stalls.starved (stall_record): at every cycle of the frame
+//   exactly one of the four is 1, and their totals are report.json's units.<u>.stalls;
+//   memory outstanding [issued, complete), in_flight [started, complete);
 //   running counters (incremented at one cycle): batches and fragments when a batch leaves
 //   (batches: only batches with fragments, as units.<u>.batches counts), bytes when a request
 //   is issued.
-enum class unit_signal : uint8_t { busy, mem_wait, queue, in_flight, batches, fragments };
-enum class memory_signal : uint8_t { outstanding, bytes_read, bytes_written };
-constexpr int unit_signal_count = 6;
-constexpr int memory_signal_count = 3;
-const char* unit_signal_name(unit_signal s);
+enum class unit_signal : uint8_t {
+    busy, mem_wait, queue, in_flight, batches, fragments, fifo,
+    stall_busy, stall_blocked, stall_memory, stall_starved
+};
+enum class memory_signal : uint8_t { outstanding, bytes_read, bytes_written, in_flight };
+constexpr int unit_signal_count = 11;
+constexpr int memory_signal_count = 4;
+const char* unit_signal_name(unit_signal s);  // "busy", ..., "stalls.busy", ...
 const char* memory_signal_name(memory_signal s);
 inline bool is_level(unit_signal s) { return s != unit_signal::batches && s != unit_signal::fragments; }
-inline bool is_level(memory_signal s) { return s == memory_signal::outstanding; }
+inline bool is_level(memory_signal s) { return s == memory_signal::outstanding || s == memory_signal::in_flight; }
+// Signals that are 0 or 1 (one bit in the VCD).
+inline bool is_bit(unit_signal s) { return s == unit_signal::busy || s >= unit_signal::stall_busy; }
 
 struct signal_change {
     cycle_count cycle;
@@ -118,13 +156,15 @@ struct signal_change {
     int64_t delta;
 };
 
-// The changes of one record, at most 10 (no change for an empty interval).
+// The changes of one record, at most 12 (no change for an empty interval).
 struct signal_changes {
-    std::array<signal_change, 10> list;
+    std::array<signal_change, 12> list;
     int count = 0;
     void add(cycle_count c, uint8_t s, int64_t d) { list[count++] = {c, s, d}; }
 };
 signal_changes changes_of(const batch_record& b);
 signal_changes changes_of(const memory_record& r);
+signal_changes changes_of(const stall_record& r);
+signal_changes changes_of(const fifo_record& r);
 
 }  // namespace bumpsim

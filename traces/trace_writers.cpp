@@ -120,6 +120,14 @@ void write_perfetto_json(std::ostream& out, const trace_recorder& rec, const tra
             end = std::max(end, c.list[i].cycle + 1);
         }
     }
+    auto add_unit = [&](uint8_t u, const signal_changes& c) {
+        for (int i = 0; i < c.count; ++i) {
+            unit_changes[u].push_back(c.list[i]);
+            end = std::max(end, c.list[i].cycle + 1);
+        }
+    };
+    for (const stall_record& s : rec.stalls()) add_unit(s.unit, changes_of(s));
+    for (const fifo_record& f : rec.fifo_changes()) add_unit(f.unit, changes_of(f));
     for (const memory_record& r : rec.requests()) {
         const signal_changes c = changes_of(r);
         for (int i = 0; i < c.count; ++i) {
@@ -144,25 +152,45 @@ void write_perfetto_json(std::ostream& out, const trace_recorder& rec, const tra
                     << ",\"leave\":" << b.leave << "}}";
 
     // Counters per window, then zeros at the end (every interval has closed by then).
-    const std::vector<bool> unit_level = {true, true, true, true, false, false};
+    std::vector<bool> unit_level(unit_signal_count), memory_level(memory_signal_count);
+    for (int s = 0; s < unit_signal_count; ++s) unit_level[s] = is_level(static_cast<unit_signal>(s));
+    for (int s = 0; s < memory_signal_count; ++s) memory_level[s] = is_level(static_cast<memory_signal>(s));
+    auto at = [](const std::vector<double>& v, unit_signal s) { return v[static_cast<size_t>(s)]; };
     for (int u = 0; u < units; ++u) {
         const std::string name = std::string(unit_group) + "." + sources.units[u].name;
         const bool has_queue = sources.units[u].has_input;
         const auto windows = per_window(std::move(unit_changes[u]), unit_level, end);
         auto args = [&](const std::vector<double>& v) {
-            json a = {{"utilization", v[0]}, {"mem_wait", v[1]}, {"in_flight", v[3]}, {"fragments_per_cycle", v[5]}};
-            if (has_queue) a["queue"] = v[2];
+            json a = {{"utilization", at(v, unit_signal::busy)}, {"mem_wait", at(v, unit_signal::mem_wait)},
+                      {"in_flight", at(v, unit_signal::in_flight)},
+                      {"fragments_per_cycle", at(v, unit_signal::fragments)}};
+            if (has_queue) {
+                a["queue"] = at(v, unit_signal::queue);
+                a["fifo"] = at(v, unit_signal::fifo);
+            }
             return a;
         };
+        // The stall breakdown: the fraction of each window in each state (they add up to 1).
+        auto stalls = [&](const std::vector<double>& v) {
+            return json{{"busy", at(v, unit_signal::stall_busy)}, {"blocked", at(v, unit_signal::stall_blocked)},
+                        {"waiting_for_memory", at(v, unit_signal::stall_memory)},
+                        {"starved", at(v, unit_signal::stall_starved)}};
+        };
+        const std::vector<double> zeros(unit_signal_count, 0.0);
         for (size_t k = 0; k < windows.size(); ++k) emit(counter(name, k * perfetto_window_cycles, args(windows[k])));
-        emit(counter(name, end, args(std::vector<double>(unit_signal_count, 0.0))));
+        emit(counter(name, end, args(zeros)));
+        for (size_t k = 0; k < windows.size(); ++k)
+            emit(counter(name + ".stalls", k * perfetto_window_cycles, stalls(windows[k])));
+        emit(counter(name + ".stalls", end, stalls(zeros)));
     }
-    const std::vector<bool> memory_level = {true, false, false};
     for (int m = 0; m < memories; ++m) {
         const std::string name = std::string(memory_group) + "." + sources.memories[m];
         const auto windows = per_window(std::move(memory_changes[m]), memory_level, end);
         auto args = [](const std::vector<double>& v) {
-            return json{{"outstanding", v[0]}, {"read_bytes_per_cycle", v[1]}, {"write_bytes_per_cycle", v[2]}};
+            return json{{"outstanding", v[static_cast<size_t>(memory_signal::outstanding)]},
+                        {"in_flight", v[static_cast<size_t>(memory_signal::in_flight)]},
+                        {"read_bytes_per_cycle", v[static_cast<size_t>(memory_signal::bytes_read)]},
+                        {"write_bytes_per_cycle", v[static_cast<size_t>(memory_signal::bytes_written)]}};
         };
         for (size_t k = 0; k < windows.size(); ++k) emit(counter(name, k * perfetto_window_cycles, args(windows[k])));
         emit(counter(name, end, args(std::vector<double>(memory_signal_count, 0.0))));

@@ -34,8 +34,10 @@ constexpr cycle_count perfetto_window_cycles = 256;
 // cycle (stated in the metadata). One thread per unit with a complete ("X") slice per batch:
 // the stage's occupancy [start, end), which never overlaps within a unit, so slices never
 // partly overlap; counters ("C") per window: per unit utilization, mem_wait, queue,
-// in_flight (mean over the window) and fragments_per_cycle; per memory read and write bytes
-// per cycle (by issue cycle) and outstanding requests (mean).
+// in_flight (mean over the window), fifo (mean fragments in the input FIFO) and
+// fragments_per_cycle, and units.<u>.stalls: the fraction of the window busy, blocked, waiting
+// for memory and starved; per memory read and write bytes per cycle (by issue cycle),
+// outstanding and in_flight requests (mean).
 void write_perfetto_json(std::ostream& out, const trace_recorder& rec, const trace_header& h);
 
 // The requests of memory `m` (an index of rec.sources().memories) in DRAMSys's .stl

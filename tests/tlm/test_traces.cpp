@@ -234,6 +234,89 @@ TEST_CASE("the VCD declares every signal, toggles busy and ends on the report's 
     }
 }
 
+// The time integral of a VCD signal, in cycles x value (5 time units per cycle at 200 MHz).
+double vcd_integral(const vcd_data& v, const std::string& name) {
+    INFO(name);
+    REQUIRE(v.changes.count(name));
+    const auto& c = v.changes.at(name);
+    double sum = 0;
+    for (size_t k = 0; k + 1 < c.size(); ++k) sum += static_cast<double>(c[k].second) * (c[k + 1].first - c[k].first) / 5.0;
+    CHECK(c.back().second == 0);  // every interval has closed by the last change
+    return sum;
+}
+
+double real_field(const json& report, const std::string& dotted) {
+    return test::report_field(report, dotted).get<double>();
+}
+
+const char* const stall_states[] = {"busy", "blocked", "waiting_for_memory", "starved"};
+
+// Units whose stage keeps whole cycles (one lane) trace the report's stall breakdown exactly;
+// with several lanes each boundary of a traced interval is rounded down to a cycle.
+double stall_tolerance(const json& report, const std::string& u) {
+    return field(report, "configuration." + u + ".lanes") == 1 ? 0.0
+                                                               : static_cast<double>(field(report, "units." + u + ".batches")) + 2;
+}
+
+TEST_CASE("the VCD's stall states, FIFO occupancy and requests in flight agree with the report", "[traces][vcd]") {
+    test::scratch_dir dir;
+    // A bounded FIFO and a short request queue and miss queue, so that every state occurs.
+    const std::string extra = " --set hop.bvf_vru.depth=4 --set hop.raster_bvf.depth=8 --set memory.bvf.max_outstanding=2"
+                              " --set memory.bvf.queue_depth=1 --set cache.miss_queue=1";
+    const test::command_result r = test::run_command_line(std::string(BUMPSIM_EXE) + " " + frame_args + extra +
+                                                              " --out " + dir / "o" + " --vcd " + dir / "o.vcd",
+                                                          dir.path());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const json report = json::parse(test::read_text(dir / "o/report.json"));
+    const vcd_data v = parse_vcd(test::read_text(dir / "o.vcd"));
+    const double frame = static_cast<double>(field(report, "frame.cycles"));
+    std::map<std::string, double> state_totals;
+    for (const std::string u : units) {
+        INFO("unit " << u);
+        const std::string p = "units." + u + ".";
+        double all = 0;
+        for (const std::string s : stall_states) {
+            INFO("state " << s);
+            CHECK(v.width.at(p + "stalls." + s) == 1);
+            const double traced = vcd_integral(v, p + "stalls." + s);
+            CHECK(std::abs(traced - real_field(report, p + "stalls." + s)) <= stall_tolerance(report, u));
+            state_totals[s] += traced;
+            all += traced;
+        }
+        CHECK(all == frame);  // one state at a time, over the whole frame
+        // exactly one state is 1 at every change
+        std::set<uint64_t> times;
+        for (const std::string s : stall_states)
+            for (const auto& c : v.changes.at(p + "stalls." + s)) times.insert(c.first);
+        for (uint64_t time : times) {
+            int ones = 0;
+            for (const std::string s : stall_states) {
+                const auto& c = v.changes.at(p + "stalls." + s);
+                auto it = std::upper_bound(c.begin(), c.end(), std::make_pair(time, ~uint64_t{0}));
+                ones += it != c.begin() && std::prev(it)->second == 1;
+            }
+            if (time / 5 < field(report, "frame.cycles")) CHECK(ones == 1);
+        }
+        if (u == "raster") continue;
+        CHECK(vcd_integral(v, p + "fifo") / frame == Approx(real_field(report, p + "input_fifo.mean_occupancy")));
+        uint64_t most = 0;
+        for (const auto& c : v.changes.at(p + "fifo")) most = std::max(most, c.second);
+        CHECK(most <= field(report, p + "input_fifo.max_occupancy"));
+        CHECK(most > 0);
+    }
+    for (const std::string s : {"blocked", "waiting_for_memory"}) CHECK(state_totals[s] > 0);  // the bounds bind
+    for (const std::string m : memories) {
+        INFO("memory " << m);
+        const std::string p = "memory." + m + ".";
+        CHECK(vcd_integral(v, p + "in_flight") / frame == Approx(real_field(report, p + "in_flight.mean")));
+        uint64_t most = 0;
+        for (const auto& c : v.changes.at(p + "in_flight")) most = std::max(most, c.second);
+        CHECK(most == field(report, p + "in_flight.max"));
+    }
+    CHECK(field(report, "memory.bvf.in_flight.max") <= 2);  // max_outstanding
+}
+
 TEST_CASE("the Perfetto trace is valid JSON whose slices nest on every track", "[traces][perfetto]") {
     test::scratch_dir dir;
     const traced_run t = run(dir, "on", true);
@@ -285,6 +368,20 @@ TEST_CASE("the Perfetto trace is valid JSON whose slices nest on every track", "
         CHECK(nested == 0);  // the occupancies of one stage are sequential
         CHECK(fragments[tid] == unit_fragments(t.report, u));
         if (u != "raster") CHECK(s.size() == field(t.report, "units." + u + ".batches"));
+    }
+    // The stall counters: each state's fraction x window length adds up to the report's cycles.
+    for (const std::string u : units) {
+        INFO("unit " << u);
+        const auto& cs = counters["units." + u + ".stalls"];
+        REQUIRE(cs.size() >= 2);
+        for (const std::string s : stall_states) {
+            double cycles = 0;
+            for (size_t k = 0; k + 1 < cs.size(); ++k)
+                cycles += (*cs[k])["args"][s].get<double>() *
+                          ((*cs[k + 1])["ts"].get<double>() - (*cs[k])["ts"].get<double>());
+            CHECK(std::abs(cycles - real_field(t.report, "units." + u + ".stalls." + s)) <=
+                  stall_tolerance(t.report, u) + 1e-6);
+        }
     }
     // Bandwidth counters: rate x window length adds up to the report's bytes.
     for (const std::string m : memories) {
@@ -410,11 +507,10 @@ struct time_check_tap : trace_tap {
 
 }  // namespace
 
-TEST_CASE("no module reports an event behind SystemC time, and the VCD player clamps none",
+TEST_CASE("no module reports an event behind SystemC time, and several pipelines trace apart",
           "[traces][vcd]") {
     // Several pipelines in one simulation (their rasterizers sync at different times), a short
     // quantum (many syncs), lanes, spans, a cache and occlusion.
-    test::scratch_dir dir;
     scene_data quad = test::full_screen_quad({64, 48, true, true});
     test::add_occluder(quad);
     std::vector<pipeline_config> configs(3, test::small_config());
@@ -427,17 +523,16 @@ TEST_CASE("no module reports an event behind SystemC time, and the VCD player cl
     configs[2].frame.texture.sampling = sampling_mode::bilinear;
     configs[2].quantum_cycles = 100;
     std::vector<std::unique_ptr<pipeline>> ps;
-    std::vector<std::unique_ptr<vcd_tap>> vcds;
+    std::vector<trace_recorder> recs(configs.size());
     std::vector<time_check_tap> checks(configs.size());
     std::vector<trace_fanout> fans(configs.size());
     for (size_t i = 0; i < configs.size(); ++i) {
         const std::string n = "p" + std::to_string(i);
         ps.push_back(std::make_unique<pipeline>(n.c_str(), quad, configs[i]));
-        vcds.push_back(std::make_unique<vcd_tap>(("vcd" + n).c_str(), ps[i]->clock(), dir / n,
-                                                 std::vector<std::string>{"test"}));
+
         checks[i].clock = &ps[i]->clock();
         fans[i].add(&checks[i]);
-        fans[i].add(vcds[i].get());
+        fans[i].add(&recs[i]);
         ps[i]->attach(&fans[i]);
     }
     simulate();
@@ -446,9 +541,10 @@ TEST_CASE("no module reports an event behind SystemC time, and the VCD player cl
         REQUIRE(ps[i]->finished());
         CHECK(checks[i].events > 100);
         CHECK(checks[i].behind == 0);
-        CHECK(vcds[i]->late_changes() == 0);
-        vcds[i]->close();
-        const vcd_data v = parse_vcd(test::read_text(dir / ("p" + std::to_string(i) + ".vcd")));
+        ps[i]->end_trace();
+        std::ostringstream text;
+        write_vcd(text, recs[i], trace_header{"test", ps[i]->clock().mhz(), json::object()});
+        const vcd_data v = parse_vcd(text.str());
         CHECK(v.final_value("units.iu.fragments") == ps[i]->stats().value("units.iu.fragments").count);
         CHECK(v.final_value("memory.framebuffer.bytes_written") ==
               ps[i]->stats().value("memory.framebuffer.bytes_written").count);
