@@ -15,10 +15,11 @@ struct pipeline_config {
     double clock_mhz = 200.0;
     cycle_count hop_latency = 1;       // cycles per fragment-batch socket hop (every hop's default)
     // The three hops, each with its latency and the depth of the FIFO at its end (the next
-    // unit's input), in fragments; 0 = unbounded.
+    // unit's input), in fragments; 0 = unbounded. The default depth covers a sender's refill at
+    // one fragment per cycle (docs/pipeline.md, "Defaults of the finite resources").
     struct hop {
         int64_t latency = -1;  // cycles; -1 = hop_latency
-        uint32_t depth = 0;
+        uint32_t depth = 32;
     };
     hop raster_bvf, bvf_vru, vru_iu;
     cycle_count latency_of(const hop& h) const { return h.latency < 0 ? hop_latency : static_cast<cycle_count>(h.latency); }
@@ -39,10 +40,13 @@ struct pipeline_config {
     unit_timing vru{12, 1, 2};    // interval per rotation; two lanes: L and H side by side
     unit_timing iu{8, 1, 1};      // interval per fragment
 
-    memory_config bvf_memory{20, 8};
-    memory_config texture_memory{20, 8};
-    memory_config framebuffer{10, 16};
-    memory_config depth_buffer{10, 16};
+    // Latency, bytes per cycle, requests in flight at most (at least latency + 1 for one
+    // request per cycle: docs/pipeline.md, "Defaults of the finite resources"), request queue
+    // (0 = unbounded).
+    memory_config bvf_memory{20, 8, 32};
+    memory_config texture_memory{20, 8, 32};
+    memory_config framebuffer{10, 16, 32};
+    memory_config depth_buffer{10, 16, 32};
 };
 
 }  // namespace bumpsim
