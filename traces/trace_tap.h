@@ -1,6 +1,6 @@
 // Tracing as a tap you switch on (STYLE.md 12). A module with a tap attached reports each of
-// its events as it computes it; without one it pays a null-pointer test per batch or memory
-// request, nothing else (no virtual call, no record). The writers (VCD waveforms, Perfetto
+// its events as it computes it; without one it pays a null-pointer test per batch, fragment
+// (its input FIFO) or memory request, nothing else (no virtual call, no record). The writers (VCD waveforms, Perfetto
 // trace events, DRAMSys .stl memory traces: docs/traces.md) are taps or read a recorder.
 //
 // Times are absolute cycles of the pipeline clock. The model is loosely timed: a module computes
