@@ -173,6 +173,11 @@ void pipeline::check_timing_model(const pipeline_config& c) {
                          c.frame.shading.illumination + "\"; run it with sim.timing = \"lt\"");
 }
 
+void pipeline::end_trace() {
+    const cycle_count end = frame_cycles();
+    for (const component& c : components_) c.module->trace_frame_end(end);
+}
+
 void simulate() { sc_core::sc_start(); }
 
 }  // namespace bumpsim
