@@ -37,6 +37,7 @@ add_executable(bumpsim
   bench_command.cpp      # bumpsim bench (speed), on demand
   cost_command.cpp       # bumpsim cost (docs/cost_model.md)
   bench_timing.cpp       # bumpsim bench timing: LT against the cycle-stepped reference
+  bench_sample.cpp       # bumpsim bench sample: sampled frames against the whole frame
   stress_command.cpp     # bumpsim stress: numerical stress of the units, on demand
   sc_main_stub.cpp
 )

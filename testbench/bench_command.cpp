@@ -277,6 +277,7 @@ void add_bench_command(CLI::App& app, command_runner& run) {
     });
     speed->callback([&run, o] { run = [o] { return run_speed_bench(*o); }; });
     add_bench_timing_command(*bench, run);  // testbench/bench_timing.cpp
+    add_bench_sample_command(*bench, run);  // testbench/bench_sample.cpp
 }
 
 }  // namespace bumpsim

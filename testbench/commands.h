@@ -25,6 +25,7 @@ void add_cost_command(CLI::App& app, command_runner& run);     // hardware cost,
 void add_bench_command(CLI::App& app, command_runner& run);    // benchmarks, on demand
 void add_stress_command(CLI::App& app, command_runner& run);   // numerical stress, on demand
 void add_bench_timing_command(CLI::App& bench, command_runner& run);  // bench timing: LT vs the cycle reference
+void add_bench_sample_command(CLI::App& bench, command_runner& run);  // bench sample: sampled frames vs whole
 
 // What `bumpsim` with no subcommand runs: the main job on its built-in default.
 int run_default_job();

@@ -15,6 +15,7 @@ add_library(bumpsim_tlm STATIC
   pipeline.cpp
   pipeline_stats.cpp
   pipeline_parameters.cpp  # the configuration keys of the pipeline and its instances
+  frame_sampler.cpp  # sampled frames: per-tile figures, the extrapolated totals (sim.sample)
   cycle_reference.cpp  # the cycle-stepped timing reference (sim.timing = cycle)
   cycle_reference_workload.cpp  # its workload, from the functional core
 )

@@ -34,8 +34,11 @@ void place(std::vector<encoded_texture> maps, std::vector<uint8_t>& image, std::
 }  // namespace
 
 std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config) {
-    if (config.threads <= 1) return std::make_unique<raster_core_source>(scene, config.frame.raster);
-    return std::make_unique<shading_ahead>(scene, config.frame, config.threads);
+    frame_options frame = config.frame;
+    if (config.sample.enabled())  // a sampled frame: only the drawn tiles' blocks
+        frame.raster.kept_blocks = frame_sampler::kept_blocks(config.sample, scene.width, scene.height, frame.raster);
+    if (config.threads <= 1) return std::make_unique<raster_core_source>(scene, frame.raster);
+    return std::make_unique<shading_ahead>(scene, frame, config.threads);
 }
 
 pipeline::memory_images pipeline::lay_out(const scene_data& scene, const texture_options& options) {
@@ -84,6 +87,12 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
             sources_.memories.push_back(c.name);
     }
     register_stats(config);
+    if (config.sample.enabled()) {
+        if (replayed_)
+            throw user_error("sim.sample < 1 (a sampled frame) takes its fragments from the raster core; a replayed "
+                             "fragment stream runs whole (sim.sample = 1)");
+        start_sampling(scene, config);
+    }
     if (config.cycle_timing) {
         if (replayed_)
             throw user_error("sim.timing = \"cycle\" takes its fragments from the raster core; a replayed "
@@ -91,6 +100,28 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
         reference_ = run_cycle_reference(scene, config);
         use_reference_stats();
     }
+}
+
+void pipeline::start_sampling(const scene_data& scene, const pipeline_config& config) {
+    const auto total = [this](const char* path) { return [this, path] { return stats_.value(path).as_double(); }; };
+    using known = frame_sampler::known;
+    std::vector<frame_sampler::quantity> q = {
+        {"frame_cycles", stat_unit::cycles, "frame.cycles of the whole frame",
+         [this] { return static_cast<double>(raster.progress()); }, known::depth_tests, true},
+        {"fragments_generated", stat_unit::fragments, "fragments.generated of the whole frame",
+         total("fragments.generated"), known::depth_tests},
+        {"fragments_shaded", stat_unit::fragments, "fragments.shaded of the whole frame", total("fragments.shaded"),
+         known::visible_fragments},
+        {"table_accesses", stat_unit::reads, "ops.table_accesses of the whole frame", total("ops.table_accesses"),
+         known::visible_fragments},
+        {"total_bytes", stat_unit::bytes, "bandwidth.total_bytes of the whole frame", total("bandwidth.total_bytes"),
+         known::visible_fragments},
+        {"bvf_bytes_read", stat_unit::bytes, "memory.bvf.bytes_read of the whole frame", total("memory.bvf.bytes_read"),
+         known::visible_fragments},
+    };
+    sampler_ = std::make_unique<frame_sampler>(config.sample, scene, config.frame.raster, std::move(q));
+    raster.on_block_done([s = sampler_.get()](int block) { s->block_done(block); });
+    sampler_->register_stats(stats_.group("sample"), [this] { return finished(); });
 }
 
 void pipeline::use_reference_stats() {

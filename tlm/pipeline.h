@@ -17,6 +17,7 @@
 #include "model/render/scene_data.h"
 #include "tlm/bump_vector_fetch.h"
 #include "tlm/cycle_reference.h"
+#include "tlm/frame_sampler.h"
 #include "tlm/illumination_unit.h"
 #include "tlm/memory.h"
 #include "tlm/parameter_set.h"
@@ -90,6 +91,8 @@ public:
     int height() const { return height_; }
     // Host threads that shade ahead of the timing simulation (1: none; config.threads).
     int host_threads() const { return host_threads_; }
+    // A sampled frame's sampler (sim.sample < 1), else null.
+    frame_sampler* sampler() const { return sampler_.get(); }
 
     stat_group& stats() { return stats_; }
     const stat_group& stats() const { return stats_; }
@@ -137,6 +140,9 @@ private:
     // sim.timing = "cycle": frame.cycles (and what is derived from it), the stall breakdowns,
     // the FIFOs' mean and max occupancy and the memories' most requests in flight from the reference.
     void use_reference_stats();
+    // sim.sample < 1: the sampler fed by the rasterizer after each block, and its `sample` section.
+    void start_sampling(const scene_data& scene, const pipeline_config& config);
+    std::unique_ptr<frame_sampler> sampler_;
 
     int width_, height_;
     int host_threads_;

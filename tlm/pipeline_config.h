@@ -5,6 +5,7 @@
 #pragma once
 
 #include "model/render/reference_loop.h"
+#include "model/render/tile_sample.h"
 #include "tlm/memory.h"
 #include "tlm/texel_cache.h"
 #include "tlm/timing.h"
@@ -30,6 +31,8 @@ struct pipeline_config {
     // sim.timing = "cycle": the timing figures come from the cycle-stepped reference
     // (tlm/cycle_reference.h) instead of the LT model; the image and every count are the same.
     bool cycle_timing = false;
+    // sim.sample < 1: a sampled frame, only the tiles drawn simulated (tlm/frame_sampler.h).
+    tile_sample_options sample;
 
     frame_options frame;  // rasterizer, texture formats and sampling, algorithms and numerics
     cache_config cache;   // one per texel stream (bump vectors, color)

@@ -4,6 +4,7 @@
 #include "tlm/pipeline.h"
 
 #include "model/errors.h"
+#include "tlm/frame_sampler.h"
 
 #include <algorithm>
 #include <string>
@@ -73,6 +74,7 @@ void pipeline::declare_parameters(parameter_set& p) {
     p.declare_choice("sim.timing", "lt", {"lt", "cycle"},
                      "timing model of the report's timing figures: the loosely-timed model, or the cycle-stepped "
                      "reference (tlm/cycle_reference.h; slower; the same image and counts)");
+    frame_sampler::declare_parameters(p, d.sample);
 }
 
 void pipeline::declare_module_parameters(parameter_set& p) {
@@ -109,6 +111,10 @@ pipeline_config pipeline::config_from(const parameter_set& p) {
     c.threads = static_cast<int>(p.get_int("host.threads"));
     if (c.threads == 0) c.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     c.cycle_timing = p.get_string("sim.timing") == "cycle";
+    c.sample = frame_sampler::read_parameters(p);
+    if (c.sample.enabled() && c.cycle_timing)
+        throw user_error("sim.sample < 1 (a sampled frame) runs with sim.timing = \"lt\": the cycle-stepped reference "
+                         "simulates the whole frame");
 
     rasterizer::read_parameters(p, names::raster, c.frame.raster, c.raster);
     bump_vector_fetch::read_parameters(p, names::bvf, c.frame.texture, c.bvf);

@@ -91,6 +91,7 @@ void rasterizer::run() {
         }
         payload.release();
         blocks_done_.store(uint64_t(b) + 1, std::memory_order_relaxed);
+        if (block_done_) block_done_(b);
 
         quantum_keeper_.set(clock_.delay_until(stage_.next_free()));
         if (quantum_keeper_.need_sync()) {

@@ -25,6 +25,8 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 
+#include <algorithm>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -66,6 +68,11 @@ public:
     size_t payloads_allocated() const { return pool_.allocated(); }
     component_kind role() const override { return component_kind::unit; }
     void register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const override;
+    // Call `f` with each block's index once the block has gone down the pipeline (null: none);
+    // before sc_start() (a sampled frame's per-tile figures, tlm/frame_sampler.h).
+    void on_block_done(std::function<void(int block)> f) { block_done_ = std::move(f); }
+    // The cycle by which all the work handed out so far completes (frame_end() at the end).
+    cycle_count progress() const { return std::max(frame_end_, stage_.next_free()); }
     // Report every block to `tap` (nullptr: none) as unit `source`; before sc_start() (docs/traces.md).
     void trace_to(trace_tap* tap, uint8_t source) override {
         tap_ = tap;
@@ -104,6 +111,7 @@ private:
     std::atomic<uint64_t> blocks_done_{0};
     trace_tap* tap_ = nullptr;
     uint8_t tap_id_ = 0;
+    std::function<void(int)> block_done_;
 };
 
 }  // namespace bumpsim

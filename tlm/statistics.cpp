@@ -41,6 +41,8 @@ const char* unit_text(stat_unit u) {
         case stat_unit::mul32_delays: return "mul32 delays";
         case stat_unit::nanojoules: return "nJ";
         case stat_unit::picojoules_per_fragment: return "pJ/fragment";
+        case stat_unit::tiles: return "tiles";
+        case stat_unit::seed: return "seed";
     }
     throw model_bug("unit_text: unknown unit " + std::to_string(static_cast<int>(u)));
 }

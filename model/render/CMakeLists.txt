@@ -6,6 +6,7 @@ add_library(bumpsim_render STATIC
   shading.cpp
   block_shading.cpp      # sampling, rotation, illumination of a batch; the threads that shade ahead
   reference_loop.cpp
+  tile_sample.cpp        # sampled frames: the tiles drawn, the stratified estimate (sim.sample)
 )
 find_package(Threads REQUIRED)
 target_link_libraries(bumpsim_render PUBLIC bumpsim_model bumpsim_surface Threads::Threads)

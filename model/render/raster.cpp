@@ -275,6 +275,9 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
         throw model_bug("raster_core: bad options");
     blocks_x_ = (width_ + options.block_width - 1) / options.block_width;
     blocks_y_ = (height_ + options.block_height - 1) / options.block_height;
+    if (options.kept_blocks && options.kept_blocks->size() != static_cast<size_t>(block_count()))
+        throw model_bug("raster_core: kept_blocks has " + std::to_string(options.kept_blocks->size()) +
+                        " flags for " + std::to_string(block_count()) + " blocks");
 
     counts_.triangles = scene.triangles.size();
     setups_.reserve(scene.triangles.size());
@@ -337,25 +340,28 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
     return process_block(index, depth, out, winner_, counts_);
 }
 
-block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out,
-                                        std::vector<int32_t>& winner, raster_counts& counts) const {
+namespace {
+
+// Whether pixel (x, y)'s centre is inside triangle s (top-left rule), its edge functions in `e`.
+bool inside(const setup& s, int subpixel_bits, int x, int y, int64_t (&e)[3]) {
+    const int64_t half = int64_t{1} << (subpixel_bits - 1);
+    const int64_t X = (int64_t{x} << subpixel_bits) + half, Y = (int64_t{y} << subpixel_bits) + half;
+    bool in = true;
+    for (int i = 0; i < 3; ++i) {
+        e[i] = s.a[i] * X + s.b[i] * Y + s.c[i];
+        in = in && (e[i] > 0 || (e[i] == 0 && s.owns[i]));
+    }
+    return in;
+}
+
+}  // namespace
+
+block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int32_t>& winner,
+                                     raster_counts& counts) const {
     const raster_block blk = block(index);
     const int sp = options_.subpixel_bits;
-    const int64_t half = int64_t{1} << (sp - 1);
     winner.assign(static_cast<size_t>(blk.width) * blk.height, -1);
     block_result r;
-
-    auto edges = [&](const setup& s, int x, int y, int64_t (&e)[3]) {
-        const int64_t X = (int64_t{x} << sp) + half, Y = (int64_t{y} << sp) + half;
-        bool inside = true;
-        for (int i = 0; i < 3; ++i) {
-            e[i] = s.a[i] * X + s.b[i] * Y + s.c[i];
-            inside = inside && (e[i] > 0 || (e[i] == 0 && s.owns[i]));
-        }
-        return inside;
-    };
-
-    // Pass 1: depth test every binned triangle over the block.
     for (uint32_t k = bin_start_[index]; k < bin_start_[index + 1]; ++k) {
         const setup& s = setups_[bins_[k]];
         const int xa = std::max(s.x0, blk.x0), xb = std::min(s.x1, blk.x0 + blk.width - 1);
@@ -363,7 +369,7 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
         for (int y = ya; y <= yb; ++y)
             for (int x = xa; x <= xb; ++x) {
                 int64_t e[3];
-                if (!edges(s, x, y, e)) continue;
+                if (!inside(s, sp, x, y, e)) continue;
                 double w[3];
                 s.screen_weights(e, w);
                 const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
@@ -378,6 +384,15 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
                 }
             }
     }
+    return r;
+}
+
+block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out,
+                                        std::vector<int32_t>& winner, raster_counts& counts) const {
+    const raster_block blk = block(index);
+    const int sp = options_.subpixel_bits;
+    // Pass 1: depth test every binned triangle over the block.
+    block_result r = depth_pass(index, depth, winner, counts);
 
     // Pass 2: the visible fragments, perspective-correct.
     const interpolation_mode mode = options_.interpolation;
@@ -387,7 +402,7 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             if (winner[i] < 0) continue;
             const setup& s = setups_[winner[i]];
             int64_t e[3];
-            edges(s, x, y, e);
+            inside(s, sp, x, y, e);
             double w[3];
             s.screen_weights(e, w);
             double p[3];

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct raster_options {
     bool per_fragment_vectors = false;
     int subpixel_bits = 8;      // vertex snapping, 1..8
     bool cull_backfaces = true;
+    // A sampled frame (sim.sample, model/render/tile_sample.h): one flag per block, the blocks to
+    // rasterize; the others count as blocks without triangles. Null: every block.
+    std::shared_ptr<const std::vector<bool>> kept_blocks;
 };
 
 struct raster_counts {
@@ -89,7 +93,11 @@ public:
     int block_count() const { return blocks_x_ * blocks_y_; }
     raster_block block(int index) const;
     // Whether any triangle's bounding box touches the block (blocks without cost nothing).
-    bool block_has_triangles(int index) const { return bin_start_[index] != bin_start_[index + 1]; }
+    // In a sampled frame (raster_options::kept_blocks) a block not kept has none.
+    bool block_has_triangles(int index) const {
+        return bin_start_[index] != bin_start_[index + 1] &&
+               (!options_.kept_blocks || (*options_.kept_blocks)[static_cast<size_t>(index)]);
+    }
 
     // Depth-test every triangle of the block against `depth` (the block's words, row-major,
     // block.width per row; read and updated), then append its visible fragments to `out` in
@@ -99,6 +107,11 @@ public:
     // core is not changed, so that threads may process different blocks at once.
     block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out,
                                std::vector<int32_t>& winner, raster_counts& counts) const;
+
+    // Pass 1 of process_block alone: the depth tests of every binned triangle over the block,
+    // `winner` (one word per block pixel) the visible triangle or -1; no fragment is formed.
+    // Also what a sampled frame learns of every tile beforehand (tlm/frame_sampler.h).
+    block_result depth_pass(int index, uint32_t* depth, std::vector<int32_t>& winner, raster_counts& counts) const;
 
     const raster_counts& counts() const { return counts_; }
 

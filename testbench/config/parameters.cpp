@@ -429,6 +429,9 @@ nlohmann::json parameters::effective_json() const {
     nlohmann::json out = nlohmann::json::object();
     for (const parameter* p : ordered()) {
         if (is_host_setting(p->key)) continue;
+        // The sampled-frame keys only in a sampled run's configuration: a whole frame's report
+        // stays as it was before they existed (tlm/frame_sampler.h).
+        if (p->key.rfind("sim.sample", 0) == 0 && get_real("sim.sample") >= 1.0) continue;
         std::string pointer = "/" + p->key;
         std::replace(pointer.begin(), pointer.end(), '.', '/');
         std::visit([&](const auto& v) { out[nlohmann::json::json_pointer(pointer)] = v; },

@@ -11,6 +11,7 @@ add_executable(bumpsim_tlm_tests
   test_timing.cpp       # finite FIFOs and outstanding requests against closed forms
   test_cycle_reference.cpp  # LT against the cycle-stepped reference
   test_run_command.cpp  # bumpsim run / config --dump as child processes
+  test_sample.cpp       # sampled frames (sim.sample): the draw, the estimator, a sampled pipeline
 )
 target_include_directories(bumpsim_tlm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_tlm_tests PRIVATE bumpsim_tlm bumpsim_run Catch2::Catch2)

@@ -1,0 +1,84 @@
+// Sampled frames (sim.sample): which screen tiles a sampled run simulates, and the estimate of
+// a whole-frame total, with its 95 % confidence interval, from the tiles it simulated. Plain
+// C++; the pipeline's side (per-tile figures, the report's `sample` section) is
+// tlm/frame_sampler.h, the estimator is stated in docs/pipeline.md ("Sampled frames").
+//
+// The screen is cut into square tiles of `tile_size` pixels, numbered row-major. The tiles,
+// in that order, are cut into strata of about 2 / fraction consecutive tiles (a band of the
+// screen each), and each stratum gives its share of the round(fraction x tiles) tiles (2 or
+// 3), drawn without replacement with a seeded generator. A stratified sample: every region of
+// the screen is represented, and the variance can be estimated within each stratum.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace bumpsim {
+
+struct tile_sample_options {
+    double fraction = 1.0;  // of the screen tiles; 1 = off (every tile, no estimate)
+    uint64_t seed = 1;
+    int tile_size = 16;     // pixels
+    bool enabled() const { return fraction < 1.0; }
+};
+
+struct tile_stratum {
+    int first = 0, size = 0;   // tiles [first, first + size) in row-major order
+    std::vector<int> chosen;   // the drawn tiles, ascending
+};
+
+class tile_sample {
+public:
+    // Draws round(fraction x tiles) tiles (at least 2, at most all) of a tile_count-tile screen.
+    tile_sample(int tile_count, double fraction, uint64_t seed);
+
+    int tile_count() const { return tile_count_; }
+    int chosen_count() const { return chosen_count_; }
+    bool chosen(int tile) const { return chosen_[static_cast<size_t>(tile)] != 0; }
+    const std::vector<tile_stratum>& strata() const { return strata_; }
+
+private:
+    int tile_count_ = 0, chosen_count_ = 0;
+    std::vector<tile_stratum> strata_;
+    std::vector<uint8_t> chosen_;
+};
+
+// The screen's tiles and which tile a block (the rasterizer's batch) belongs to: the tile
+// holding the block's top-left pixel.
+struct tile_grid {
+    tile_grid(int width, int height, int tile_size);
+    int tiles_x = 0, tiles_y = 0, tile_size = 1;
+    int count() const { return tiles_x * tiles_y; }
+    int tile_at(int x, int y) const { return (y / tile_size) * tiles_x + x / tile_size; }
+};
+
+struct interval_estimate {
+    double estimate = 0, low = 0, high = 0;
+};
+
+// A figure known for every tile before sampling (a sampled frame's depth pass: each tile's
+// depth tests and visible fragments), that the quantity to estimate roughly follows.
+struct tile_auxiliary {
+    std::function<double(int tile)> x;
+    double total = 0;  // over every tile
+};
+
+// The estimate of a frame total sum_i y(i) over every tile, from y of the chosen tiles only.
+// Without an auxiliary, the stratified estimate: sum over strata h of N_h ybar_h (N_h tiles,
+// n_h chosen, ybar_h their mean), unbiased, of variance sum_h w_h s_h^2 with w_h = N_h^2 (1 -
+// n_h / N_h) / n_h and s_h^2 the stratum's sample variance of y. With one, the combined
+// regression estimate: that, plus b (X - sum_h N_h xbar_h), X the auxiliary's known total and
+// b the pooled within-stratum slope of y on x (weighted by w_h); its variance the same sum with
+// the residuals y - ybar_h - b (x - xbar_h) in place of y (nearly unbiased: O(1/n)). The
+// interval is the estimate +- t(0.975, df) sqrt(variance), df = sum (n_h - 1), one less with
+// an auxiliary; its low end no lower than the sum over the chosen tiles (y >= 0: the other
+// tiles add nothing negative). `fixed`, a part known whole (not extrapolated), is added to all three.
+interval_estimate estimate_total(const tile_sample& s, const std::function<double(int tile)>& y, double fixed = 0,
+                                 const tile_auxiliary* auxiliary = nullptr);
+
+// The 0.975 quantile of Student's t with `df` degrees of freedom (df >= 1; exact to 3
+// decimals for df <= 5, the Cornish-Fisher expansion beyond, within 1e-3).
+double t_quantile_975(int df);
+
+}  // namespace bumpsim

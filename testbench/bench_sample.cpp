@@ -1,0 +1,214 @@
+// `bumpsim bench sample`: sampled frames (sim.sample) against the whole frame, on demand (host
+// times are not deterministic). For each of the seven built-in scenes:
+//   - accuracy: the whole frame and one sampled frame per seed (1 .. --seeds) in one process
+//     (this command again with --scene, a child per scene: SystemC elaborates once per
+//     process; host.threads = 1, which changes no figure), each sampled estimate against the
+//     whole frame's figure: the error in percent and whether the 95 % interval holds it;
+//   - speed: `bumpsim run` of the whole frame and of the sampled frame of seed 1, each its
+//     own process (default host.threads): the simulation's host time (host.seconds) and with
+//     the elaboration (host.elaboration_seconds, which the sampled frame's depth pass adds to).
+// Prints a table per figure; `--json FILE` writes every seed's figures.
+#include "testbench/commands.h"
+#include "model/errors.h"
+#include "testbench/config/atomic_file.h"
+#include "testbench/pipeline_parameters.h"
+#include "testbench/scene/scene_catalog.h"
+#include "testbench/sweep/sweep_process.h"
+#include "tlm/pipeline.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct sample_bench_options {
+    int seeds = 100;
+    double fraction = 0.1;
+    int tile = 16;
+    std::string scene;  // one scene's accuracy in this process (the children); "" = all, as children
+    std::string json;
+};
+
+// The sampled quantities and the whole frame's statistic each estimates.
+const std::pair<const char*, const char*> estimated[] = {
+    {"frame_cycles", "frame.cycles"},          {"fragments_shaded", "fragments.shaded"},
+    {"table_accesses", "ops.table_accesses"},  {"total_bytes", "bandwidth.total_bytes"},
+    {"bvf_bytes_read", "memory.bvf.bytes_read"},
+};
+
+std::vector<std::string> base_sets(const sample_bench_options& o) {
+    return {"sim.sample=" + std::to_string(o.fraction), "sim.sample_tile=" + std::to_string(o.tile)};
+}
+
+// One scene: the whole frame and a sampled one per seed in one simulation; the figures as JSON.
+nlohmann::json scene_accuracy(const sample_bench_options& o) {
+    std::vector<std::unique_ptr<scene_data>> scenes;
+    std::vector<std::unique_ptr<pipeline>> runs;
+    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    for (int seed = 0; seed <= o.seeds; ++seed) {  // seed 0: the whole frame
+        parameters params;
+        declare_pipeline_parameters(params);
+        params.set("host.threads=1");
+        if (seed > 0) {
+            for (const std::string& s : base_sets(o)) params.set(s);
+            params.set("sim.sample_seed=" + std::to_string(seed));
+        }
+        scenes.push_back(std::make_unique<scene_data>(resolve_scene(o.scene, params)));
+        runs.push_back(std::make_unique<pipeline>(("p" + std::to_string(seed)).c_str(), *scenes.back(),
+                                                  pipeline_config_from(params)));
+    }
+    simulate();
+    nlohmann::json j;
+    for (const auto& [name, path] : estimated) j["truth"][name] = runs[0]->stats().value(path).as_double();
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+        pipeline& p = *runs[static_cast<size_t>(seed)];
+        if (!p.finished()) throw model_bug("bench sample: a pipeline did not finish its frame");
+        nlohmann::json s;
+        for (const auto& [name, path] : estimated) {
+            const std::string g = std::string("sample.") + name + ".";
+            s[name] = {p.stats().value(g + "estimate").as_double(), p.stats().value(g + "low").as_double(),
+                       p.stats().value(g + "high").as_double()};
+        }
+        j["seeds"].push_back(s);
+    }
+    return j;
+}
+
+nlohmann::json read_json(const fs::path& path) {
+    std::ifstream in(path);
+    if (!in) throw model_bug("bench sample: no " + path.string());
+    return nlohmann::json::parse(in);
+}
+
+void run_child(const std::vector<std::string>& args, const fs::path& dir, const std::string& what) {
+    std::vector<std::string> argv = {self_executable()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const std::string err = (dir / (what + ".stderr")).string();
+    const int status = run_process(argv, (dir / (what + ".stdout")).string(), err);
+    if (!exited_successfully(status))
+        throw user_error("bench sample: " + what + " failed (" + describe_status(status) + "): " + file_tail(err));
+}
+
+// host.seconds and host.elaboration_seconds of a `bumpsim run` with `sets`.
+std::pair<double, double> run_seconds(const std::string& scene, const std::vector<std::string>& sets,
+                                      const fs::path& dir, const std::string& what) {
+    std::vector<std::string> args = {"run", "--scene", scene, "--out", (dir / what).string()};
+    for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
+    run_child(args, dir, what);
+    const nlohmann::json r = read_json(dir / what / "report.json");
+    return {r["host"]["seconds"].get<double>(), r["host"]["elaboration_seconds"].get<double>()};
+}
+
+int run_sample_bench(const sample_bench_options& o) {
+    if (!o.scene.empty()) {  // a child: one scene's accuracy, to --json
+        atomic_output_file out(o.json);
+        out.stream() << scene_accuracy(o).dump() << "\n";
+        out.commit();
+        return 0;
+    }
+    std::unique_ptr<atomic_output_file> json_out;  // first: a bad path fails before the minutes of runs
+    if (!o.json.empty()) json_out = std::make_unique<atomic_output_file>(o.json);
+    std::string pattern = (fs::temp_directory_path() / "bumpsim-bench-sample-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw user_error("bench sample: cannot create a folder in " + fs::temp_directory_path().string());
+    const fs::path dir = pattern;
+    struct remove_dir {
+        fs::path p;
+        ~remove_dir() {
+            std::error_code ec;
+            fs::remove_all(p, ec);
+        }
+    } cleanup{dir};
+
+    const auto t0 = std::chrono::steady_clock::now();
+    nlohmann::ordered_json all;
+    std::printf("Sampled frames: %.0f %% of %d x %d-pixel tiles, %d seeds per scene, against the whole frame\n\n",
+                100 * o.fraction, o.tile, o.tile, o.seeds);
+    std::printf("| scene | whole frame s | sampled s | speed-up | with elaboration | frame.cycles | mean error %% "
+                "| max error %% | interval holds it | mean half-width %% | bytes: max error %%, held | "
+                "table accesses: max error %%, held |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& scene : scene_names()) {
+        if (scene.rfind("fig", 0) != 0) continue;  // the seven figures (plane and sphere are aliases)
+        const fs::path child_json = dir / (scene + ".json");
+        run_child({"bench", "sample", "--scene", scene, "--seeds", std::to_string(o.seeds), "--fraction",
+                   std::to_string(o.fraction), "--tile", std::to_string(o.tile), "--json", child_json.string()},
+                  dir, scene);
+        const nlohmann::json j = read_json(child_json);
+        const auto whole = run_seconds(scene, {}, dir, scene + "_whole");
+        std::vector<std::string> sampled_sets = base_sets(o);
+        sampled_sets.push_back("sim.sample_seed=1");
+        const auto sampled = run_seconds(scene, sampled_sets, dir, scene + "_sampled");
+
+        struct figure {
+            double mean_error = 0, max_error = 0, mean_half = 0;
+            int held = 0;
+        };
+        const auto summarise = [&](const char* name) {
+            figure f;
+            const double truth = j["truth"][name].get<double>();
+            for (const nlohmann::json& s : j["seeds"]) {
+                const double e = s[name][0].get<double>(), lo = s[name][1].get<double>(), hi = s[name][2].get<double>();
+                const double err = truth > 0 ? 100.0 * std::abs(e - truth) / truth : 0.0;
+                f.mean_error += err / o.seeds;
+                f.max_error = std::max(f.max_error, err);
+                f.mean_half += (truth > 0 ? 100.0 * (hi - lo) / 2 / truth : 0.0) / o.seeds;
+                f.held += lo <= truth && truth <= hi ? 1 : 0;
+            }
+            return f;
+        };
+        const figure cycles = summarise("frame_cycles"), bytes = summarise("total_bytes"),
+                     tables = summarise("table_accesses");
+        std::printf("| %s | %.3f | %.3f | %.1fx | %.1fx | %.0f | %.2f | %.2f | %d / %d | %.2f | %.2f, %d | %.2f, %d |\n",
+                    scene.c_str(), whole.first, sampled.first, sampled.first > 0 ? whole.first / sampled.first : 0.0,
+                    whole.first + whole.second > 0 && sampled.first + sampled.second > 0
+                        ? (whole.first + whole.second) / (sampled.first + sampled.second) : 0.0,
+                    j["truth"]["frame_cycles"].get<double>(), cycles.mean_error, cycles.max_error, cycles.held,
+                    o.seeds, cycles.mean_half, bytes.max_error, bytes.held, tables.max_error, tables.held);
+        std::fflush(stdout);
+        nlohmann::ordered_json& s = all["scenes"][scene];
+        s["whole_seconds"] = whole.first;
+        s["whole_elaboration_seconds"] = whole.second;
+        s["sampled_seconds"] = sampled.first;
+        s["sampled_elaboration_seconds"] = sampled.second;
+        s["accuracy"] = j;
+    }
+    std::printf("\nbench sample: %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (json_out) {
+        json_out->stream() << all.dump(1) << "\n";
+        json_out->commit();
+    }
+    return 0;
+}
+
+}  // namespace
+
+void add_bench_sample_command(CLI::App& bench, command_runner& run) {
+    auto o = std::make_shared<sample_bench_options>();
+    CLI::App* cmd = bench.add_subcommand(
+        "sample", "Sampled frames (sim.sample) against the whole frame on the seven built-in scenes: speed-up, "
+                  "error of the estimates over many seeds and how often their 95 % interval holds the truth");
+    cmd->add_option("--seeds", o->seeds, "sampled frames per scene (seeds 1 .. N)")->check(CLI::Range(1, 10000))->capture_default_str();
+    cmd->add_option("--fraction", o->fraction, "sim.sample: the fraction of tiles")->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+    cmd->add_option("--tile", o->tile, "sim.sample_tile: tile edge, pixels")->check(CLI::Range(1, 4096))->capture_default_str();
+    cmd->add_option("--scene", o->scene, "one scene's accuracy only, written to --json (what each child runs)");
+    cmd->add_option("--json", o->json, "also write every figure as JSON to FILE")->type_name("FILE");
+    cmd->callback([&run, o] {
+        if (!o->scene.empty() && o->json.empty()) throw user_error("bench sample: --scene needs --json FILE");
+        run = [o] { return run_sample_bench(*o); };
+    });
+}
+
+}  // namespace bumpsim

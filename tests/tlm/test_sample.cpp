@@ -1,0 +1,239 @@
+// Sampled frames (sim.sample): the tiles drawn and the stratified estimate on their own
+// (model/render/tile_sample.h), a sampled pipeline against the whole frame in one simulation,
+// and `bumpsim run` with the keys as a user sets them (child processes).
+#include "model/render/tile_sample.h"
+#include "test_scenes.h"
+#include "tests/support/child_process.h"
+#include "tests/support/scratch_files.h"
+#include "tlm/pipeline.h"
+
+#include <nlohmann/json.hpp>
+#include <systemc>
+#undef CHECK
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <set>
+#include <string>
+
+using namespace bumpsim;
+
+namespace {
+
+// A synthetic frame total with a known answer: y over 500 tiles, smooth with a bump and noise.
+double synthetic(int t) { return 100.0 + 80.0 * std::sin(t * 0.05) + (t * 7919 % 13) + (t > 300 && t < 340 ? 400 : 0); }
+
+uint64_t stat(const pipeline& p, const std::string& path) { return p.stats().value(path).count; }
+
+}  // namespace
+
+TEST_CASE("the tiles drawn: stratified, distinct, 2 or 3 per stratum, the same for a seed", "[sample]") {
+    const tile_sample a(1024, 0.1, 7), b(1024, 0.1, 7), c(1024, 0.1, 8);
+    CHECK(a.chosen_count() == 102);
+    CHECK(a.strata().size() == 51);
+    int next = 0, chosen = 0;
+    for (const tile_stratum& h : a.strata()) {
+        CHECK(h.first == next);  // the strata cut the tiles in order, without gaps
+        next = h.first + h.size;
+        CHECK((h.chosen.size() == 2 || h.chosen.size() == 3));
+        CHECK(std::set<int>(h.chosen.begin(), h.chosen.end()).size() == h.chosen.size());
+        for (int t : h.chosen) {
+            CHECK(t >= h.first);
+            CHECK(t < h.first + h.size);
+            CHECK(a.chosen(t));
+        }
+        chosen += static_cast<int>(h.chosen.size());
+    }
+    CHECK(next == 1024);
+    CHECK(chosen == 102);
+    bool same = true, other = false;
+    for (size_t h = 0; h < a.strata().size(); ++h) {
+        same = same && a.strata()[h].chosen == b.strata()[h].chosen;
+        other = other || a.strata()[h].chosen != c.strata()[h].chosen;
+    }
+    CHECK(same);
+    CHECK(other);
+    // at least 2 tiles, at most all
+    CHECK(tile_sample(1000, 1e-9, 1).chosen_count() == 2);
+    CHECK(tile_sample(5, 0.99, 1).chosen_count() == 5);
+}
+
+TEST_CASE("Student's t quantile", "[sample]") {
+    CHECK(t_quantile_975(1) == Approx(12.706).epsilon(1e-4));
+    CHECK(t_quantile_975(6) == Approx(2.447).margin(1e-3));
+    CHECK(t_quantile_975(10) == Approx(2.228).margin(1e-3));
+    CHECK(t_quantile_975(30) == Approx(2.042).margin(1e-3));
+    CHECK(t_quantile_975(1000) == Approx(1.962).margin(1e-3));
+}
+
+TEST_CASE("the stratified estimate is unbiased on a synthetic frame with a known answer", "[sample]") {
+    const int n_tiles = 500;
+    double truth = 0;
+    for (int t = 0; t < n_tiles; ++t) truth += synthetic(t);
+    // The exact variance of the estimate (the strata's population variances), for the bound.
+    const tile_sample shape(n_tiles, 0.1, 1);
+    double variance = 0;
+    for (const tile_stratum& h : shape.strata()) {
+        double mean = 0, ss = 0;
+        for (int t = h.first; t < h.first + h.size; ++t) mean += synthetic(t) / h.size;
+        for (int t = h.first; t < h.first + h.size; ++t) ss += (synthetic(t) - mean) * (synthetic(t) - mean);
+        const double n = static_cast<double>(h.chosen.size());
+        variance += double(h.size) * h.size * (1 - n / h.size) * (ss / (h.size - 1)) / n;
+    }
+    const int seeds = 4000;
+    double sum = 0;
+    int covered = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        const tile_sample s(n_tiles, 0.1, static_cast<uint64_t>(seed));
+        const interval_estimate e = estimate_total(s, synthetic);
+        sum += e.estimate;
+        covered += e.low <= truth && truth <= e.high ? 1 : 0;
+        REQUIRE(e.low <= e.estimate);
+        REQUIRE(e.estimate <= e.high);
+    }
+    const double mean = sum / seeds, standard_error = std::sqrt(variance / seeds);
+    INFO("truth " << truth << ", mean of the estimates " << mean << ", standard error " << standard_error);
+    CHECK(std::abs(mean - truth) < 4 * standard_error);
+    CHECK(std::sqrt(variance) > 0.005 * truth);  // the case is not trivially exact
+    INFO("covered " << covered << " of " << seeds);
+    CHECK(covered >= 0.92 * seeds);
+    CHECK(covered <= 0.99 * seeds);
+    // A part known whole is added as it is; y constant within every stratum: exact, no width.
+    const tile_sample s(n_tiles, 0.1, 3);
+    const interval_estimate flat = estimate_total(s, [](int) { return 5.0; }, 11.0);
+    CHECK(flat.estimate == Approx(5.0 * n_tiles + 11.0));
+    CHECK(flat.low == Approx(flat.estimate));
+    CHECK(flat.high == Approx(flat.estimate));
+}
+
+TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole frame", "[sample][frame]") {
+    scene_data quad = test::full_screen_quad({64, 64});
+    test::add_occluder(quad);
+    pipeline_config whole_config = test::small_config();
+    pipeline_config sampled_config = whole_config;
+    sampled_config.sample = {0.25, 5, 8};
+    auto whole = std::make_unique<pipeline>("whole", quad, whole_config);
+    auto sampled = std::make_unique<pipeline>("sampled", quad, sampled_config);
+    simulate();
+    REQUIRE(whole->finished());
+    REQUIRE(sampled->finished());
+    REQUIRE(whole->sampler() == nullptr);
+    frame_sampler& s = *sampled->sampler();
+    const tile_grid grid(64, 64, 8);
+    REQUIRE(s.sample().chosen_count() == 16);  // of 64 tiles of 8 x 8
+
+    // Only the drawn tiles are rasterized and drawn, and as the whole frame draws them.
+    const std::vector<uint8_t>& a = whole->image();
+    const std::vector<uint8_t>& b = sampled->image();
+    size_t drawn_same = 0, undrawn_clear = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const size_t i = (static_cast<size_t>(y) * 64 + x) * 4;
+            const bool equal = std::equal(&a[i], &a[i] + 4, &b[i]);
+            if (s.sample().chosen(grid.tile_at(x, y)))
+                drawn_same += equal ? 1 : 0;
+            else
+                undrawn_clear += !equal ? 1 : 0;
+        }
+    CHECK(drawn_same == 16 * 64);
+    CHECK(undrawn_clear == 48 * 64);
+    CHECK(stat(*sampled, "fragments.shaded") == 16 * 64);
+    CHECK(stat(*whole, "fragments.shaded") == 64 * 64);
+
+    // The tiles' contributions add up to the sampled run's own totals.
+    const char* counted[] = {"fragments.generated", "fragments.shaded", "ops.table_accesses",
+                             "bandwidth.total_bytes", "memory.bvf.bytes_read"};
+    const std::vector<interval_estimate>& e = s.estimates();
+    for (size_t q = 1; q < 6; ++q) {
+        double sum = 0;
+        for (int t = 0; t < grid.count(); ++t) sum += s.tile_value(q, t);
+        INFO(counted[q - 1]);
+        CHECK(sum == Approx(static_cast<double>(stat(*sampled, counted[q - 1]))));
+        // each tile shades 64 fragments: the shaded total is exact, without width
+        const double truth = static_cast<double>(stat(*whole, counted[q - 1]));
+        CHECK(e[q].low <= truth + 0.5);
+        CHECK(truth <= e[q].high + 0.5);
+    }
+    CHECK(e[2].estimate == Approx(64 * 64));
+    CHECK(e[2].high - e[2].low == Approx(0).margin(1e-6));
+    // frame cycles: the whole frame's within 2 %, inside the interval
+    const double cycles = static_cast<double>(whole->frame_cycles());
+    INFO("whole " << cycles << ", estimate " << e[0].estimate << " [" << e[0].low << ", " << e[0].high << "]");
+    CHECK(std::abs(e[0].estimate - cycles) < 0.02 * cycles);
+    CHECK(e[0].low <= cycles);
+    CHECK(cycles <= e[0].high);
+    CHECK(sampled->frame_cycles() < 0.4 * cycles);
+    // the report's section
+    CHECK(stat(*sampled, "sample.tiles") == 16);
+    CHECK(stat(*sampled, "sample.tiles_total") == 64);
+    CHECK(stat(*sampled, "sample.fragments_shaded.estimate") == 64 * 64);
+    CHECK(sampled->stats().value("sample.fraction").real == 0.25);
+}
+
+namespace {
+
+struct cli {
+    test::scratch_dir dir;
+    test::command_result run(const std::string& args) {
+        return test::run_command_line(std::string(BUMPSIM_EXE) + " run --scene fig13 --set frame.width=96 "
+                                      "--set frame.height=64 --set scene.map_size=64 " + args, dir.path());
+    }
+    nlohmann::json report(const std::string& out) {
+        nlohmann::json j = nlohmann::json::parse(test::read_text(dir / (out + "/report.json")));
+        j.erase("host");
+        for (auto it = j["legend"].begin(); it != j["legend"].end();)
+            it = it.key().rfind("host.", 0) == 0 ? j["legend"].erase(it) : std::next(it);
+        return j;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("sim.sample = 1 is today's report; a sampled run is the same for a seed", "[sample][cli]") {
+    cli c;
+    REQUIRE(c.run("--out " + c.dir / "plain").status == 0);
+    REQUIRE(c.run("--set sim.sample=1 --set sim.sample_seed=9 --out " + c.dir / "one").status == 0);
+    const nlohmann::json plain = c.report("plain");
+    CHECK(plain == c.report("one"));
+    CHECK_FALSE(plain.contains("sample"));
+    CHECK_FALSE(plain["configuration"]["sim"].contains("sample"));
+    CHECK(test::read_text(c.dir / "plain/frame.png") == test::read_text(c.dir / "one/frame.png"));
+
+    const test::command_result s1 = c.run("--set sim.sample=0.3 --set sim.sample_seed=4 --out " + c.dir / "s1");
+    REQUIRE(s1.status == 0);
+    REQUIRE(c.run("--set sim.sample=0.3 --set sim.sample_seed=4 --out " + c.dir / "s2").status == 0);
+    REQUIRE(c.run("--set sim.sample=0.3 --set sim.sample_seed=5 --out " + c.dir / "s3").status == 0);
+    const nlohmann::json a = c.report("s1"), b = c.report("s2"), other = c.report("s3");
+    CHECK(a == b);
+    CHECK(test::read_text(c.dir / "s1/frame.png") == test::read_text(c.dir / "s2/frame.png"));
+    CHECK(a["sample"]["seed"] == 4);
+    CHECK(a["configuration"]["sim"]["sample"] == 0.3);
+    CHECK(a["sample"]["tiles"] == 7);  // round(0.3 x 24 tiles of 16 x 16)
+    CHECK(a["legend"]["sample.frame_cycles.estimate"]["unit"] == "cycles");
+    CHECK(a["sample"] != other["sample"]);
+    CHECK(a["fragments"]["shaded"] < plain["fragments"]["shaded"]);
+    // the summary shows the estimates
+    CHECK(s1.out.find("sample.frame_cycles.estimate") != std::string::npos);
+    // the whole frame's cycles within the interval (a deterministic case)
+    const uint64_t truth = plain["frame"]["cycles"];
+    CHECK(a["sample"]["frame_cycles"]["low"] <= truth);
+    CHECK(truth <= a["sample"]["frame_cycles"]["high"]);
+}
+
+TEST_CASE("bad sim.sample values are refused naming the key, exit 2, no output", "[sample][cli]") {
+    cli c;
+    for (const char* bad : {"sim.sample=0", "sim.sample=-0.1", "sim.sample=1.5", "sim.sample=half",
+                            "sim.sample_tile=0", "sim.sample_seed=-1"}) {
+        INFO(bad);
+        const test::command_result r = c.run(std::string("--set ") + bad + " --out " + c.dir / "bad");
+        CHECK(r.status == 2);
+        CHECK(r.err.find(std::string(bad).substr(0, std::string(bad).find('='))) != std::string::npos);
+        CHECK_FALSE(std::filesystem::exists(c.dir / "bad/report.json"));
+    }
+    const test::command_result r = c.run("--set sim.sample=0.5 --set sim.timing=cycle --out " + c.dir / "bad");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("sim.sample") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(c.dir / "bad/report.json"));
+}

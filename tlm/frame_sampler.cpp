@@ -1,0 +1,146 @@
+#include "tlm/frame_sampler.h"
+
+#include "model/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace bumpsim {
+
+void frame_sampler::declare_parameters(parameter_set& p, const tile_sample_options& d) {
+    p.declare_real("sim.sample", d.fraction, "fraction",
+                   "sampled frame: the fraction of screen tiles simulated (stratified over the screen, "
+                   "seeded by sim.sample_seed); frame cycles, counts and bytes are extrapolated with a 95 % "
+                   "interval (report.json `sample`); only those tiles are drawn; 1 = off, the whole frame",
+                   0.0, 1.0);
+    p.declare_int("sim.sample_seed", static_cast<int64_t>(d.seed), "",
+                  "seed of the tiles drawn for a sampled frame (sim.sample < 1)", 0, int64_t(1) << 62);
+    p.declare_int("sim.sample_tile", d.tile_size, "pixels",
+                  "edge of a screen tile of a sampled frame (sim.sample < 1); a batch belongs to the tile of "
+                  "its top-left pixel", 1, 4096);
+}
+
+tile_sample_options frame_sampler::read_parameters(const parameter_set& p) {
+    tile_sample_options o;
+    o.fraction = p.get_real("sim.sample");
+    if (!(o.fraction > 0.0)) {
+        std::ostringstream m;
+        m << "sim.sample = " << o.fraction << ": must be in (0, 1] (the fraction of screen tiles simulated; 1 = all)";
+        throw user_error(m.str());
+    }
+    o.seed = static_cast<uint64_t>(p.get_int("sim.sample_seed"));
+    o.tile_size = static_cast<int>(p.get_int("sim.sample_tile"));
+    return o;
+}
+
+std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const tile_sample_options& o, int width,
+                                                                    int height, const raster_options& blocks) {
+    const tile_grid grid(width, height, o.tile_size);
+    const tile_sample sample(grid.count(), o.fraction, o.seed);
+    const int bx = (width + blocks.block_width - 1) / blocks.block_width;
+    const int by = (height + blocks.block_height - 1) / blocks.block_height;
+    auto kept = std::make_shared<std::vector<bool>>(static_cast<size_t>(bx) * by);
+    for (int b = 0; b < bx * by; ++b)
+        (*kept)[static_cast<size_t>(b)] =
+            sample.chosen(grid.tile_at((b % bx) * blocks.block_width, (b / bx) * blocks.block_height));
+    return kept;
+}
+
+frame_sampler::frame_sampler(const tile_sample_options& o, const scene_data& scene, const raster_options& raster,
+                             std::vector<quantity> quantities)
+    : options_(o),
+      grid_(scene.width, scene.height, o.tile_size),
+      blocks_x_((scene.width + raster.block_width - 1) / raster.block_width),
+      block_width_(raster.block_width),
+      block_height_(raster.block_height),
+      sample_(grid_.count(), o.fraction, o.seed),
+      quantities_(std::move(quantities)),
+      last_(quantities_.size(), 0.0),
+      per_tile_(quantities_.size(), std::vector<double>(static_cast<size_t>(grid_.count()), 0.0)),
+      whole_(quantities_.size(), 0.0),
+      depth_tests_(static_cast<size_t>(grid_.count()), 0.0),
+      visible_(static_cast<size_t>(grid_.count()), 0.0) {
+    // The depth pass over every block of the whole frame, from a cleared depth buffer.
+    raster_options whole = raster;
+    whole.kept_blocks.reset();
+    const raster_core core(scene, whole);
+    std::vector<uint32_t> depth;
+    std::vector<int32_t> winner;
+    raster_counts counts;
+    for (int b = 0; b < core.block_count(); ++b) {
+        if (!core.block_has_triangles(b)) continue;
+        const raster_block blk = core.block(b);
+        depth.assign(static_cast<size_t>(blk.width) * blk.height, depth_clear);
+        const block_result r = core.depth_pass(b, depth.data(), winner, counts);
+        const size_t tile = static_cast<size_t>(grid_.tile_at(blk.x0, blk.y0));
+        depth_tests_[tile] += r.depth_tests;
+        visible_[tile] += static_cast<double>(std::count_if(winner.begin(), winner.end(), [](int32_t w) { return w >= 0; }));
+    }
+}
+
+void frame_sampler::add_growth(int tile) {
+    for (size_t q = 0; q < quantities_.size(); ++q) {
+        const double now = quantities_[q].total();
+        const double growth = now - last_[q];
+        last_[q] = now;
+        // A paid-once quantity's first growth is the fill (the blocks before it did no work: no
+        // fragment, no time); tile < 0: the drain.
+        if (quantities_[q].paid_once && (now == growth || tile < 0))
+            whole_[q] += growth;
+        else
+            per_tile_[q][static_cast<size_t>(tile < 0 ? last_tile_ : tile)] += growth;
+    }
+}
+
+void frame_sampler::block_done(int block) {
+    const int tile = grid_.tile_at((block % blocks_x_) * block_width_, (block / blocks_x_) * block_height_);
+    add_growth(tile);
+    last_tile_ = tile;
+}
+
+const std::vector<interval_estimate>& frame_sampler::estimates() {
+    if (!estimates_.empty() || quantities_.empty()) return estimates_;
+    if (last_tile_ >= 0) add_growth(-1);  // what came after the last block (the drain, the last depth write)
+    const auto known_total = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+    const tile_auxiliary tests{[this](int t) { return depth_tests_[static_cast<size_t>(t)]; }, known_total(depth_tests_)};
+    const tile_auxiliary visible{[this](int t) { return visible_[static_cast<size_t>(t)]; }, known_total(visible_)};
+    for (size_t q = 0; q < quantities_.size(); ++q) {
+        const known k = quantities_[q].follows;
+        const tile_auxiliary* aux = k == known::depth_tests ? &tests : k == known::visible_fragments ? &visible : nullptr;
+        estimates_.push_back(
+            estimate_total(sample_, [&](int t) { return per_tile_[q][static_cast<size_t>(t)]; }, whole_[q], aux));
+    }
+    return estimates_;
+}
+
+void frame_sampler::register_stats(stat_group& g, std::function<bool()> done) {
+    g.add("fraction", stat_unit::fraction, "sim.sample: the fraction of screen tiles asked for",
+          [f = options_.fraction] { return f; });
+    g.add("seed", stat_unit::seed, "sim.sample_seed: the seed the tiles were drawn with",
+          [s = options_.seed] { return s; });
+    g.add("tile_size", stat_unit::pixels, "sim.sample_tile: the edge of a screen tile",
+          [t = options_.tile_size] { return t; });
+    g.add("tiles", stat_unit::tiles, "tiles simulated (every other figure of the report is theirs alone)",
+          [this] { return sample_.chosen_count(); });
+    g.add("tiles_total", stat_unit::tiles, "tiles of the whole frame", [this] { return sample_.tile_count(); });
+    g.add("strata", stat_unit::tiles, "strata: bands of consecutive tiles (row-major), 2 or 3 tiles drawn from each",
+          [this] { return static_cast<uint64_t>(sample_.strata().size()); });
+    const char* parts[] = {"estimate", "low", "high"};
+    const char* what[] = {"estimate for the whole frame", "low end of the 95 % confidence interval",
+                          "high end of the 95 % confidence interval"};
+    for (size_t q = 0; q < quantities_.size(); ++q) {
+        stat_group& qg = g.group(quantities_[q].name);
+        for (int k = 0; k < 3; ++k)
+            qg.add(parts[k], quantities_[q].unit, quantities_[q].description + ": " + what[k],
+                   [this, q, k, done] {
+                       if (!done()) return uint64_t(0);
+                       const interval_estimate& e = estimates()[q];
+                       const double v = k == 0 ? std::round(e.estimate) : k == 1 ? std::floor(e.low) : std::ceil(e.high);
+                       return static_cast<uint64_t>(std::max(0.0, v));
+                   });
+    }
+}
+
+}  // namespace bumpsim

@@ -1,0 +1,88 @@
+// A sampled frame (sim.sample < 1): the pipeline simulates only the screen tiles drawn by
+// model/render/tile_sample.h (the rasterizer skips every other block, raster_options::
+// kept_blocks), and this object extrapolates frame totals from them. After each block it reads
+// the totals of the quantities below and adds what they grew by to the block's tile, so that
+// each simulated tile has its own contribution and those of all the tiles sum to the run's
+// totals. Frame cycles are not a sum over tiles (the units overlap), but their growth is: the
+// cycles by which the work handed out so far completes (rasterizer::progress()) grow, block by
+// block, from 0 to frame.cycles. Their first growth (the pipeline's fill, at the first block
+// with work) and what is left after the last block (its drain) are paid once per frame whatever is sampled: they are
+// kept whole, not extrapolated. docs/pipeline.md, "Sampled frames", states the estimator.
+//
+// The report's other figures are the simulated tiles' own; the `sample` section holds the
+// drawing (fraction, seed, tile size, tiles) and, per quantity, the estimate of the whole frame
+// with its 95 % confidence interval (estimate, low, high).
+#pragma once
+
+#include "model/render/raster.h"
+#include "model/render/tile_sample.h"
+#include "tlm/parameter_set.h"
+#include "tlm/statistics.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bumpsim {
+
+class frame_sampler {
+public:
+    // sim.sample, sim.sample_seed, sim.sample_tile.
+    static void declare_parameters(parameter_set& p, const tile_sample_options& defaults);
+    // Throws user_error naming sim.sample when it is not in (0, 1].
+    static tile_sample_options read_parameters(const parameter_set& p);
+
+    // The blocks a sampled frame rasterizes (one flag per block of the frame cut into
+    // `blocks`' batch shape): those whose top-left pixel is in a drawn tile.
+    static std::shared_ptr<const std::vector<bool>> kept_blocks(const tile_sample_options& o, int width, int height,
+                                                                const raster_options& blocks);
+
+    // What is known of every tile before sampling, from the raster core's depth pass over the
+    // whole frame (raster_core::depth_pass: no fragment formed, nothing shaded or timed).
+    enum class known { nothing, depth_tests, visible_fragments };
+
+    // A frame total to extrapolate: its name in the `sample` section, unit, description and
+    // the current total. `paid_once`: its first growth and the rest after the last block are
+    // kept whole (frame cycles: the fill and the drain). `follows`: the known figure it is
+    // regressed on (model/render/tile_sample.h estimate_total).
+    struct quantity {
+        std::string name;
+        stat_unit unit;
+        std::string description;
+        std::function<double()> total;
+        known follows = known::nothing;
+        bool paid_once = false;
+    };
+    // `raster`: the frame's raster options (the block shape; kept_blocks not set).
+    frame_sampler(const tile_sample_options& o, const scene_data& scene, const raster_options& raster,
+                  std::vector<quantity> quantities);
+
+    // After block `block` has gone down the pipeline (rasterizer::on_block_done).
+    void block_done(int block);
+    // The `sample` section; read once the frame is done (`done`).
+    void register_stats(stat_group& g, std::function<bool()> done);
+
+    // Each quantity's estimate over the whole frame (computed once, when the frame is done).
+    const std::vector<interval_estimate>& estimates();
+    const tile_sample& sample() const { return sample_; }
+    // A quantity's contribution of `tile` (0 for a tile not simulated).
+    double tile_value(size_t quantity, int tile) const { return per_tile_[quantity][static_cast<size_t>(tile)]; }
+
+private:
+    void add_growth(int tile);
+
+    tile_sample_options options_;
+    tile_grid grid_;
+    int blocks_x_, block_width_, block_height_;
+    tile_sample sample_;
+    std::vector<quantity> quantities_;
+    std::vector<double> last_;                   // totals after the previous block
+    std::vector<std::vector<double>> per_tile_;  // [quantity][tile]
+    std::vector<double> whole_;                  // paid-once parts, [quantity]
+    int last_tile_ = -1;
+    std::vector<interval_estimate> estimates_;
+    std::vector<double> depth_tests_, visible_;  // per tile, of the whole frame (known)
+};
+
+}  // namespace bumpsim
