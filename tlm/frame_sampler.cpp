@@ -17,9 +17,9 @@ void frame_sampler::declare_parameters(parameter_set& p, const tile_sample_optio
                    0.0, 1.0);
     p.declare_int("sim.sample_seed", static_cast<int64_t>(d.seed), "",
                   "seed of the tiles drawn for a sampled frame (sim.sample < 1)", 0, int64_t(1) << 62);
-    p.declare_int("sim.sample_tile", d.tile_size, "pixels",
-                  "edge of a screen tile of a sampled frame (sim.sample < 1); a batch belongs to the tile of "
-                  "its top-left pixel", 1, 4096);
+    p.declare_int("sim.sample_rows", d.rows, "pixels",
+                  "pixel rows of a tile of a sampled frame (sim.sample < 1): a band the screen's width; a batch "
+                  "belongs to the band of its top row; 0 = the batch's height (one row of batches)", 0, 4096);
 }
 
 tile_sample_options frame_sampler::read_parameters(const parameter_set& p) {
@@ -31,29 +31,35 @@ tile_sample_options frame_sampler::read_parameters(const parameter_set& p) {
         throw user_error(m.str());
     }
     o.seed = static_cast<uint64_t>(p.get_int("sim.sample_seed"));
-    o.tile_size = static_cast<int>(p.get_int("sim.sample_tile"));
+    o.rows = static_cast<int>(p.get_int("sim.sample_rows"));
     return o;
 }
 
+namespace {
+
+tile_grid grid_of(const tile_sample_options& o, int height, const raster_options& blocks) {
+    return tile_grid(height, o.rows > 0 ? o.rows : blocks.block_height);
+}
+
+}  // namespace
+
 std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const tile_sample_options& o, int width,
                                                                     int height, const raster_options& blocks) {
-    const tile_grid grid(width, height, o.tile_size);
+    const tile_grid grid = grid_of(o, height, blocks);
     const tile_sample sample(grid.count(), o.fraction, o.seed);
     const int bx = (width + blocks.block_width - 1) / blocks.block_width;
     const int by = (height + blocks.block_height - 1) / blocks.block_height;
     auto kept = std::make_shared<std::vector<bool>>(static_cast<size_t>(bx) * by);
     for (int b = 0; b < bx * by; ++b)
-        (*kept)[static_cast<size_t>(b)] =
-            sample.chosen(grid.tile_at((b % bx) * blocks.block_width, (b / bx) * blocks.block_height));
+        (*kept)[static_cast<size_t>(b)] = sample.chosen(grid.tile_at((b / bx) * blocks.block_height));
     return kept;
 }
 
 frame_sampler::frame_sampler(const tile_sample_options& o, const scene_data& scene, const raster_options& raster,
                              std::vector<quantity> quantities)
     : options_(o),
-      grid_(scene.width, scene.height, o.tile_size),
+      grid_(grid_of(o, scene.height, raster)),
       blocks_x_((scene.width + raster.block_width - 1) / raster.block_width),
-      block_width_(raster.block_width),
       block_height_(raster.block_height),
       sample_(grid_.count(), o.fraction, o.seed),
       quantities_(std::move(quantities)),
@@ -74,7 +80,7 @@ frame_sampler::frame_sampler(const tile_sample_options& o, const scene_data& sce
         const raster_block blk = core.block(b);
         depth.assign(static_cast<size_t>(blk.width) * blk.height, depth_clear);
         const block_result r = core.depth_pass(b, depth.data(), winner, counts);
-        const size_t tile = static_cast<size_t>(grid_.tile_at(blk.x0, blk.y0));
+        const size_t tile = static_cast<size_t>(grid_.tile_at(blk.y0));
         depth_tests_[tile] += r.depth_tests;
         visible_[tile] += static_cast<double>(std::count_if(winner.begin(), winner.end(), [](int32_t w) { return w >= 0; }));
     }
@@ -95,7 +101,7 @@ void frame_sampler::add_growth(int tile) {
 }
 
 void frame_sampler::block_done(int block) {
-    const int tile = grid_.tile_at((block % blocks_x_) * block_width_, (block / blocks_x_) * block_height_);
+    const int tile = grid_.tile_at((block / blocks_x_) * block_height_);
     add_growth(tile);
     last_tile_ = tile;
 }
@@ -120,12 +126,12 @@ void frame_sampler::register_stats(stat_group& g, std::function<bool()> done) {
           [f = options_.fraction] { return f; });
     g.add("seed", stat_unit::seed, "sim.sample_seed: the seed the tiles were drawn with",
           [s = options_.seed] { return s; });
-    g.add("tile_size", stat_unit::pixels, "sim.sample_tile: the edge of a screen tile",
-          [t = options_.tile_size] { return t; });
+    g.add("tile_rows", stat_unit::pixels, "sim.sample_rows: the pixel rows of a tile (a band the screen's width)",
+          [r = grid_.rows] { return r; });
     g.add("tiles", stat_unit::tiles, "tiles simulated (every other figure of the report is theirs alone)",
           [this] { return sample_.chosen_count(); });
     g.add("tiles_total", stat_unit::tiles, "tiles of the whole frame", [this] { return sample_.tile_count(); });
-    g.add("strata", stat_unit::tiles, "strata: bands of consecutive tiles (row-major), 2 or 3 tiles drawn from each",
+    g.add("strata", stat_unit::tiles, "strata: runs of consecutive tiles (top down), 2 or 3 tiles drawn from each",
           [this] { return static_cast<uint64_t>(sample_.strata().size()); });
     const char* parts[] = {"estimate", "low", "high"};
     const char* what[] = {"estimate for the whole frame", "low end of the 95 % confidence interval",

@@ -10,7 +10,7 @@
 // kept whole, not extrapolated. docs/pipeline.md, "Sampled frames", states the estimator.
 //
 // The report's other figures are the simulated tiles' own; the `sample` section holds the
-// drawing (fraction, seed, tile size, tiles) and, per quantity, the estimate of the whole frame
+// drawing (fraction, seed, tile rows, tiles) and, per quantity, the estimate of the whole frame
 // with its 95 % confidence interval (estimate, low, high).
 #pragma once
 
@@ -28,13 +28,13 @@ namespace bumpsim {
 
 class frame_sampler {
 public:
-    // sim.sample, sim.sample_seed, sim.sample_tile.
+    // sim.sample, sim.sample_seed, sim.sample_rows.
     static void declare_parameters(parameter_set& p, const tile_sample_options& defaults);
     // Throws user_error naming sim.sample when it is not in (0, 1].
     static tile_sample_options read_parameters(const parameter_set& p);
 
     // The blocks a sampled frame rasterizes (one flag per block of the frame cut into
-    // `blocks`' batch shape): those whose top-left pixel is in a drawn tile.
+    // `blocks`' batch shape): those whose top row is in a drawn tile.
     static std::shared_ptr<const std::vector<bool>> kept_blocks(const tile_sample_options& o, int width, int height,
                                                                 const raster_options& blocks);
 
@@ -74,7 +74,7 @@ private:
 
     tile_sample_options options_;
     tile_grid grid_;
-    int blocks_x_, block_width_, block_height_;
+    int blocks_x_, block_height_;
     tile_sample sample_;
     std::vector<quantity> quantities_;
     std::vector<double> last_;                   // totals after the previous block

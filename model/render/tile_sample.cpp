@@ -51,8 +51,7 @@ tile_sample::tile_sample(int tile_count, double fraction, uint64_t seed)
     }
 }
 
-tile_grid::tile_grid(int width, int height, int tile)
-    : tiles_x((width + tile - 1) / tile), tiles_y((height + tile - 1) / tile), tile_size(tile) {}
+tile_grid::tile_grid(int height, int band_rows) : bands((height + band_rows - 1) / band_rows), rows(band_rows) {}
 
 double t_quantile_975(int df) {
     if (df < 1) throw model_bug("t_quantile_975: df < 1");

@@ -3,8 +3,8 @@
 // C++; the pipeline's side (per-tile figures, the report's `sample` section) is
 // tlm/frame_sampler.h, the estimator is stated in docs/pipeline.md ("Sampled frames").
 //
-// The screen is cut into square tiles of `tile_size` pixels, numbered row-major. The tiles,
-// in that order, are cut into strata of about 2 / fraction consecutive tiles (a band of the
+// The screen is cut into tiles: bands of whole rows (tile_grid below), numbered top down. The
+// tiles, in that order, are cut into strata of about 2 / fraction consecutive tiles (a band of the
 // screen each), and each stratum gives its share of the round(fraction x tiles) tiles (2 or
 // 3), drawn without replacement with a seeded generator. A stratified sample: every region of
 // the screen is represented, and the variance can be estimated within each stratum.
@@ -19,7 +19,7 @@ namespace bumpsim {
 struct tile_sample_options {
     double fraction = 1.0;  // of the screen tiles; 1 = off (every tile, no estimate)
     uint64_t seed = 1;
-    int tile_size = 16;     // pixels
+    int rows = 0;           // pixel rows per tile (a band the screen's width); 0 = the batch's height
     bool enabled() const { return fraction < 1.0; }
 };
 
@@ -44,13 +44,16 @@ private:
     std::vector<uint8_t> chosen_;
 };
 
-// The screen's tiles and which tile a block (the rasterizer's batch) belongs to: the tile
-// holding the block's top-left pixel.
+// The screen's tiles: bands the width of the screen, `rows` pixel rows each, numbered top down,
+// and which tile a block (the rasterizer's batch) belongs to: the band of its top row. The
+// rasterizer walks the blocks row by row, so a band's blocks go through the pipeline one after
+// the other and the cycles they add are their own; square tiles side by side would take turns
+// by block row, and one's cycles would be booked to its neighbour.
 struct tile_grid {
-    tile_grid(int width, int height, int tile_size);
-    int tiles_x = 0, tiles_y = 0, tile_size = 1;
-    int count() const { return tiles_x * tiles_y; }
-    int tile_at(int x, int y) const { return (y / tile_size) * tiles_x + x / tile_size; }
+    tile_grid(int height, int rows);
+    int bands = 0, rows = 1;
+    int count() const { return bands; }
+    int tile_at(int y) const { return y / rows; }
 };
 
 struct interval_estimate {

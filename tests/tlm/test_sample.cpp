@@ -113,7 +113,7 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     test::add_occluder(quad);
     pipeline_config whole_config = test::small_config();
     pipeline_config sampled_config = whole_config;
-    sampled_config.sample = {0.25, 5, 8};
+    sampled_config.sample = {0.25, 5, 4};  // of 16 bands of 4 rows
     auto whole = std::make_unique<pipeline>("whole", quad, whole_config);
     auto sampled = std::make_unique<pipeline>("sampled", quad, sampled_config);
     simulate();
@@ -121,8 +121,8 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     REQUIRE(sampled->finished());
     REQUIRE(whole->sampler() == nullptr);
     frame_sampler& s = *sampled->sampler();
-    const tile_grid grid(64, 64, 8);
-    REQUIRE(s.sample().chosen_count() == 16);  // of 64 tiles of 8 x 8
+    const tile_grid grid(64, 4);
+    REQUIRE(s.sample().chosen_count() == 4);
 
     // Only the drawn tiles are rasterized and drawn, and as the whole frame draws them.
     const std::vector<uint8_t>& a = whole->image();
@@ -132,14 +132,14 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
         for (int x = 0; x < 64; ++x) {
             const size_t i = (static_cast<size_t>(y) * 64 + x) * 4;
             const bool equal = std::equal(&a[i], &a[i] + 4, &b[i]);
-            if (s.sample().chosen(grid.tile_at(x, y)))
+            if (s.sample().chosen(grid.tile_at(y)))
                 drawn_same += equal ? 1 : 0;
             else
                 undrawn_clear += !equal ? 1 : 0;
         }
     CHECK(drawn_same == 16 * 64);
     CHECK(undrawn_clear == 48 * 64);
-    CHECK(stat(*sampled, "fragments.shaded") == 16 * 64);
+    CHECK(stat(*sampled, "fragments.shaded") == 16 * 64);  // 4 bands of 4 x 64 pixels
     CHECK(stat(*whole, "fragments.shaded") == 64 * 64);
 
     // The tiles' contributions add up to the sampled run's own totals.
@@ -151,7 +151,7 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
         for (int t = 0; t < grid.count(); ++t) sum += s.tile_value(q, t);
         INFO(counted[q - 1]);
         CHECK(sum == Approx(static_cast<double>(stat(*sampled, counted[q - 1]))));
-        // each tile shades 64 fragments: the shaded total is exact, without width
+        // known before sampling (the depth pass): the shaded total is exact, without width
         const double truth = static_cast<double>(stat(*whole, counted[q - 1]));
         CHECK(e[q].low <= truth + 0.5);
         CHECK(truth <= e[q].high + 0.5);
@@ -160,14 +160,17 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     CHECK(e[2].high - e[2].low == Approx(0).margin(1e-6));
     // frame cycles: the whole frame's within 2 %, inside the interval
     const double cycles = static_cast<double>(whole->frame_cycles());
+    double tiles_sum = 0;
+    for (int t = 0; t < grid.count(); ++t) tiles_sum += s.tile_value(0, t);
+    INFO("sampled run " << sampled->frame_cycles() << ", its tiles " << tiles_sum << ", tests " << stat(*sampled, "fragments.generated"));
     INFO("whole " << cycles << ", estimate " << e[0].estimate << " [" << e[0].low << ", " << e[0].high << "]");
     CHECK(std::abs(e[0].estimate - cycles) < 0.02 * cycles);
     CHECK(e[0].low <= cycles);
     CHECK(cycles <= e[0].high);
     CHECK(sampled->frame_cycles() < 0.4 * cycles);
     // the report's section
-    CHECK(stat(*sampled, "sample.tiles") == 16);
-    CHECK(stat(*sampled, "sample.tiles_total") == 64);
+    CHECK(stat(*sampled, "sample.tiles") == 4);
+    CHECK(stat(*sampled, "sample.tiles_total") == 16);
     CHECK(stat(*sampled, "sample.fragments_shaded.estimate") == 64 * 64);
     CHECK(sampled->stats().value("sample.fraction").real == 0.25);
 }
@@ -191,7 +194,7 @@ struct cli {
 
 }  // namespace
 
-TEST_CASE("sim.sample = 1 is today's report; a sampled run is the same for a seed", "[sample][cli]") {
+TEST_CASE("sim.sample = 1 is the report of the whole frame, and a sampled run is the same for a seed", "[sample][cli]") {
     cli c;
     REQUIRE(c.run("--out " + c.dir / "plain").status == 0);
     REQUIRE(c.run("--set sim.sample=1 --set sim.sample_seed=9 --out " + c.dir / "one").status == 0);
@@ -210,7 +213,7 @@ TEST_CASE("sim.sample = 1 is today's report; a sampled run is the same for a see
     CHECK(test::read_text(c.dir / "s1/frame.png") == test::read_text(c.dir / "s2/frame.png"));
     CHECK(a["sample"]["seed"] == 4);
     CHECK(a["configuration"]["sim"]["sample"] == 0.3);
-    CHECK(a["sample"]["tiles"] == 7);  // round(0.3 x 24 tiles of 16 x 16)
+    CHECK(a["sample"]["tiles"] == 10);  // round(0.3 x 32 bands of 2 rows)
     CHECK(a["legend"]["sample.frame_cycles.estimate"]["unit"] == "cycles");
     CHECK(a["sample"] != other["sample"]);
     CHECK(a["fragments"]["shaded"] < plain["fragments"]["shaded"]);
@@ -225,7 +228,7 @@ TEST_CASE("sim.sample = 1 is today's report; a sampled run is the same for a see
 TEST_CASE("bad sim.sample values are refused naming the key, exit 2, no output", "[sample][cli]") {
     cli c;
     for (const char* bad : {"sim.sample=0", "sim.sample=-0.1", "sim.sample=1.5", "sim.sample=half",
-                            "sim.sample_tile=0", "sim.sample_seed=-1"}) {
+                            "sim.sample_rows=-1", "sim.sample_seed=-1"}) {
         INFO(bad);
         const test::command_result r = c.run(std::string("--set ") + bad + " --out " + c.dir / "bad");
         CHECK(r.status == 2);
