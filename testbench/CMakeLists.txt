@@ -41,6 +41,7 @@ add_executable(bumpsim
   bench_skips.cpp        # bumpsim bench skips: what skipped work saves
   bench_support.cpp      # child runs the benchmarks time
   bench_accuracy.cpp     # bumpsim bench accuracy: error against run time and cost
+  bench_sample.cpp       # bumpsim bench sample: sampled frames against the whole frame
   stress_command.cpp     # bumpsim stress: numerical stress of the units, on demand
   sc_main_stub.cpp
 )

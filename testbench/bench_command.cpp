@@ -234,6 +234,7 @@ void add_bench_command(CLI::App& app, command_runner& run) {
     add_bench_timing_command(*bench, run);  // testbench/bench_timing.cpp
     add_bench_skips_command(*bench, run);   // testbench/bench_skips.cpp
     add_bench_accuracy_command(*bench, run);  // testbench/bench_accuracy.cpp
+    add_bench_sample_command(*bench, run);  // testbench/bench_sample.cpp
 }
 
 }  // namespace bumpsim
