@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <cctype>
 #include <cstring>
 #include <filesystem>
@@ -293,7 +294,12 @@ loaded_model load_gltf(const std::string& path, const model_load_options& option
                            &tinygltf::WriteWholeFile, nullptr});
     std::string err, warn;
     const bool binary = path.size() >= 4 && (path.compare(path.size() - 4, 4, ".glb") == 0 || path.compare(path.size() - 4, 4, ".GLB") == 0);
-    const bool ok = binary ? reader.LoadBinaryFromFile(&g, &err, &warn, path) : reader.LoadASCIIFromFile(&g, &err, &warn, path);
+    bool ok = false;
+    try {  // tinygltf indexes some malformed files with vector::at (std::out_of_range)
+        ok = binary ? reader.LoadBinaryFromFile(&g, &err, &warn, path) : reader.LoadASCIIFromFile(&g, &err, &warn, path);
+    } catch (const std::exception& e) {
+        throw user_error(path + ": cannot parse glTF (" + e.what() + ")");
+    }
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     if (!ok) throw user_error(path + ": " + (err.empty() ? std::string("cannot parse glTF") : err));
 
