@@ -1,11 +1,9 @@
 // Whole frames with closed-form answers, and the SystemC image against the plain loop. Several
 // pipelines may share one simulation (one elaboration per process): each keeps its own time.
+#include "pipeline_stat.h"
 #include "test_scenes.h"
 #include "tlm/pipeline.h"
 
-#include <systemc>
-#undef CHECK
-#include <catch2/catch.hpp>
 
 #include <memory>
 #include <set>
@@ -15,11 +13,7 @@ using namespace bumpsim;
 
 namespace {
 
-uint64_t stat(const pipeline& p, const std::string& path) {
-    const stat_value v = p.stats().value(path);
-    REQUIRE(v.integral);
-    return v.count;
-}
+using test::stat;
 
 // What one fragment costs the two units, from one call of each algorithm.
 op_counts per_fragment(const shading_options& s, const phong_params& phong) {

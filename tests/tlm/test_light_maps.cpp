@@ -1,13 +1,11 @@
 // The light-map designs (iu.algorithm = imem, visa): their diffuse and specular maps live in
 // memory.light_maps and every map read of the algorithm is a read of that memory, timed and
 // counted in the bandwidth; the table designs have no such memory.
+#include "pipeline_stat.h"
 #include "test_scenes.h"
 #include "model/errors.h"
 #include "tlm/pipeline.h"
 
-#include <systemc>
-#undef CHECK
-#include <catch2/catch.hpp>
 
 #include <memory>
 #include <string>
@@ -16,11 +14,7 @@ using namespace bumpsim;
 
 namespace {
 
-uint64_t stat(const pipeline& p, const std::string& path) {
-    const stat_value v = p.stats().value(path);
-    REQUIRE(v.integral);
-    return v.count;
-}
+using test::stat;
 
 pipeline_config with_illumination(const std::string& illumination) {
     pipeline_config c = test::small_config();

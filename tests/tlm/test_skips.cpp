@@ -1,13 +1,11 @@
 // Work a scene does not need is skipped, and the skip changes no number it should not change:
 // an object without a bump map is neither fetched nor rotated (the IU takes N.L and N.H from
 // the unrotated angles, model/render/shading.h).
+#include "pipeline_stat.h"
 #include "test_scenes.h"
 #include "model/render/reference_loop.h"
 #include "tlm/pipeline.h"
 
-#include <systemc>
-#undef CHECK
-#include <catch2/catch.hpp>
 
 #include <cstdlib>
 #include <memory>
@@ -17,11 +15,7 @@ using namespace bumpsim;
 
 namespace {
 
-uint64_t stat(const pipeline& p, const std::string& path) {
-    const stat_value v = p.stats().value(path);
-    REQUIRE(v.integral);
-    return v.count;
-}
+using test::stat;
 
 // The quad with a bump map all of whose texels are (0, 0): N' = N everywhere, the same surface
 // as the quad without a map, but fetched and rotated.
