@@ -3,6 +3,10 @@
 // vectors (reduced into phi in [0, 2 pi), theta in [0, pi], the range rotate() is given) give
 // finite results in range: phi in [0, 2 pi), theta in [0, pi], non-negative light terms, an
 // 8-bit intensity in 0..255. A violation aborts (a crash for libFuzzer); so does UB (UBSan).
+// A byte after the ten doubles picks one rotation and one illumination algorithm; without it
+// (the seeds and the saved findings) every algorithm runs. Building an algorithm builds its
+// tables (up to 2^16 entries each, seconds under ASan at 16 bits), so one pair per input keeps
+// new configurations cheap enough for libFuzzer to explore.
 #include "model/illumination.h"
 #include "model/rotation.h"
 
@@ -70,27 +74,34 @@ numeric_config config_from(input& in) {
     return c;
 }
 
-// Algorithms are costly to build (their tables): kept per configuration, a bounded number.
+// Algorithms are costly to build (their tables): kept per configuration and choice, a bounded
+// number. `choice` < 0: every algorithm; else one rotation and one illumination from it.
 struct algorithms {
     std::vector<std::unique_ptr<rotation_algorithm>> rotations;
     std::vector<std::unique_ptr<illumination_algorithm>> illuminations;
 };
 
-algorithms& algorithms_for(const numeric_config& c, bool printed_errata) {
+algorithms& algorithms_for(const numeric_config& c, bool printed_errata, int choice) {
     static std::map<std::string, algorithms> cache;
     const std::string key = c.describe() + "/" + std::to_string(c.light_index_bits) + "/" +
-                            std::to_string(printed_errata);
+                            std::to_string(printed_errata) + "/" + std::to_string(choice);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
     if (cache.size() >= 32) cache.clear();
+    const std::vector<std::string> rotation_names = rotation_algorithm_names();
+    const std::vector<std::string> illumination_names = illumination_algorithm_names();
+    const size_t rotation_pick = choice < 0 ? 0 : size_t(choice) % rotation_names.size();
+    const size_t illumination_pick = choice < 0 ? 0 : size_t(choice) / rotation_names.size() % illumination_names.size();
     algorithms a;
     rotation_options ro;
     ro.printed_e1_halves = printed_errata;
-    for (const std::string& name : rotation_algorithm_names()) a.rotations.push_back(make_rotation(name, c, ro));
+    for (size_t i = 0; i < rotation_names.size(); ++i)
+        if (choice < 0 || i == rotation_pick) a.rotations.push_back(make_rotation(rotation_names[i], c, ro));
     illumination_options io;
     io.printed_e8_sign = printed_errata;
-    for (const std::string& name : illumination_algorithm_names())
-        a.illuminations.push_back(make_illumination(name, c, phong_params{}, io));
+    for (size_t i = 0; i < illumination_names.size(); ++i)
+        if (choice < 0 || i == illumination_pick)
+            a.illuminations.push_back(make_illumination(illumination_names[i], c, phong_params{}, io));
     return cache.emplace(key, std::move(a)).first->second;
 }
 
@@ -100,12 +111,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     input in{data, size};
     const numeric_config config = config_from(in);
     const uint8_t flags = in.byte();
-    algorithms& algs = algorithms_for(config, flags & 1);
     double v[10];
     for (double& x : v) {
         x = in.real();
         if (!std::isfinite(x)) return 0;
     }
+    const int choice = in.size > 0 ? in.byte() : -1;
+    algorithms& algs = algorithms_for(config, flags & 1, choice);
     const polar a = reduce(v[0], v[1]), n = reduce(v[2], v[3]), t = reduce(v[4], v[5]);
     const polar l = reduce(v[6], v[7]), h = reduce(v[8], v[9]);
     const polar* tangent = flags & 2 ? &t : nullptr;
