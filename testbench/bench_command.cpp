@@ -212,8 +212,7 @@ int run_speed_bench(const speed_options& o) {
 void add_bench_command(CLI::App& app, command_runner& run) {
     CLI::App* bench = app.add_subcommand(
         "bench", "Benchmarks, run on demand (timings vary with the machine's load): `bench speed` (the "
-                 "default) times the bare loop and the SystemC pipeline; `bench timing` holds the LT timing "
-                 "against the cycle-stepped reference");
+                 "default), `timing`, `skips`, `accuracy` and `sample`, each described below");
     bench->require_subcommand(0, 1);
     auto o = std::make_shared<speed_options>();
     CLI::App* speed = bench->add_subcommand(
