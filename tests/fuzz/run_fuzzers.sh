@@ -36,13 +36,14 @@ done
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-# -timeout=30: a valid built-in scene (fig15: a 512 x 512 procedural world map on a 128 x 64
-# sphere) takes about 10 s under ASan; a shorter limit reports it as a hang.
+# -timeout=120: a valid built-in scene (fig15: a 512 x 512 procedural world map on a 128 x 64
+# sphere) takes about 10 s under ASan on a quiet machine, and libFuzzer's limit is wall-clock
+# time: with other work on the machine the same input took 43 s, and 30 s reported it as a hang.
 run_one() {
   local h="$1"
   mkdir -p "$build/corpus/$h" "$build/crashes/$h" "$build/logs"
   nice -n 19 "$build/fuzz/$h" "$build/corpus/$h" "$build/seeds/$h" \
-    -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    -max_total_time="$seconds" -timeout=120 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
     -artifact_prefix="$build/crashes/$h/" > "$build/logs/$h.log" 2>&1 || true
 }
 running=0
