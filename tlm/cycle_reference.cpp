@@ -449,7 +449,11 @@ private:
 }  // namespace
 
 cycle_reference_result run_cycle_reference(const scene_data& scene, const pipeline_config& config) {
-    reference_pipeline p(config, extract_workload(scene, config));
+    return run_cycle_reference(cycle_reference_detail::extract_workload(scene, config), config);
+}
+
+cycle_reference_result run_cycle_reference(cycle_reference_detail::workload w, const pipeline_config& config) {
+    reference_pipeline p(config, std::move(w));
     return p.run();
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "model/render/scene_data.h"
+#include "tlm/cycle_reference_workload.h"
 #include "tlm/pipeline_config.h"
 
 #include <array>
@@ -41,5 +42,8 @@ enum class reference_memory { bvf, texture, framebuffer, depth };
 // Render the frame's workload through the cycle-stepped model; `scene` and `config` as for the
 // TLM pipeline (fragments from the raster core).
 cycle_reference_result run_cycle_reference(const scene_data& scene, const pipeline_config& config);
+// The same from a workload extracted before (cycle_reference_detail::extract_workload with the
+// same scene and configuration): the clocked stepping alone, which `bumpsim bench timing` times.
+cycle_reference_result run_cycle_reference(cycle_reference_detail::workload w, const pipeline_config& config);
 
 }  // namespace bumpsim

@@ -5,6 +5,7 @@ add_library(bumpsim_render STATIC
   texture.cpp
   shading.cpp
   block_shading.cpp      # sampling, rotation, illumination of a batch; the threads that shade ahead
+  preshaded_source.cpp   # a frame shaded before the simulation, played back (bench timing)
   reference_loop.cpp
   tile_sample.cpp        # sampled frames: the tiles drawn, the stratified estimate (sim.sample)
 )

@@ -1,0 +1,86 @@
+// A frame shaded before the simulation (model/render/preshaded_source.h, what `bumpsim bench
+// timing` times the LT timing model with) runs through the pipeline as the normal run does:
+// the same frame cycles, stall breakdowns, memory traffic and image, with the units doing no
+// functional work of their own.
+#include "pipeline_stat.h"
+#include "test_scenes.h"
+#include "model/render/preshaded_source.h"
+#include "tlm/pipeline.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace bumpsim;
+
+namespace {
+
+using test::stat;
+
+scene_data occluded_quad() {
+    test::quad_options o;
+    o.lights = 2;
+    o.color_texture = true;
+    scene_data quad = test::full_screen_quad(o);
+    test::add_occluder(quad);
+    return quad;
+}
+
+// Finite resources that bind: small FIFOs, few requests in flight, bounded request and miss queues.
+std::vector<pipeline_config> bounded_configs() {
+    std::vector<pipeline_config> cs;
+    for (int i = 0; i < 3; ++i) {
+        pipeline_config c = test::small_config();
+        c.raster_bvf.depth = c.bvf_vru.depth = c.vru_iu.depth = 4u << i;
+        c.bvf_memory = {20u + 40u * i, 8, 2u << i, static_cast<uint32_t>(i)};
+        c.texture_memory = {30, 4, 4, 2};
+        c.framebuffer = {10, 16, 2};
+        c.vru.lanes = 1 + i;
+        c.frame.texture.sampling = i == 1 ? sampling_mode::nearest : sampling_mode::bilinear;
+        if (i != 0) c.cache = {1024, 32, 2};
+        c.cache.miss_queue = static_cast<uint32_t>(i);
+        cs.push_back(c);
+    }
+    return cs;
+}
+
+}  // namespace
+
+TEST_CASE("a preshaded frame times as the normal run: frame cycles, stalls, traffic, image", "[frame][timing]") {
+    const scene_data quad = occluded_quad();
+    const std::vector<pipeline_config> configs = bounded_configs();
+    std::vector<std::unique_ptr<pipeline>> normal, preshaded;
+    std::vector<const preshaded_source*> sources;
+    for (size_t i = 0; i < configs.size(); ++i) {
+        normal.push_back(std::make_unique<pipeline>(("n" + std::to_string(i)).c_str(), quad, configs[i]));
+        auto source = std::make_unique<preshaded_source>(quad, configs[i].frame, 2);
+        sources.push_back(source.get());
+        preshaded.push_back(
+            std::make_unique<pipeline>(("p" + std::to_string(i)).c_str(), quad, configs[i], std::move(source)));
+    }
+    simulate();
+    for (size_t i = 0; i < configs.size(); ++i) {
+        INFO("configuration " << i);
+        const pipeline &n = *normal[i], &p = *preshaded[i];
+        REQUIRE(n.finished());
+        REQUIRE(p.finished());
+        CHECK(p.host_threads() == 1);  // the pipeline's own source would shade on one thread
+        CHECK(p.frame_cycles() == n.frame_cycles());
+        CHECK(p.frame_cycles() > 0);
+        CHECK(sources[i]->fragment_count() == stat(n, "fragments.shaded"));
+        for (const char* u : {"raster", "bvf", "vru", "iu"})
+            for (const char* s : {"busy", "blocked", "waiting_for_memory", "starved"}) {
+                const std::string path = std::string("units.") + u + ".stalls." + s;
+                INFO(path);
+                CHECK(p.stats().value(path).real == n.stats().value(path).real);
+            }
+        for (const char* s : {"memory.bvf.bytes_read", "memory.texture.bytes_read", "memory.framebuffer.bytes_written",
+                              "memory.depth.bytes_written", "units.bvf.input_fifo.max_occupancy",
+                              "units.iu.input_fifo.max_occupancy", "memory.bvf.in_flight.max", "units.iu.pixels_written"})
+            CHECK(stat(p, s) == stat(n, s));
+        CHECK(p.image() == n.image());
+    }
+    // the resources bind somewhere: the comparison covers back-pressure and memory waits
+    CHECK(normal[0]->stats().value("units.raster.stalls.blocked").real +
+              normal[0]->stats().value("units.bvf.stalls.waiting_for_memory").real > 0);
+}
