@@ -8,7 +8,9 @@
 //     screen blocks cost nothing);
 //   - `material.ks = 0` (no H interpolated, rotated or shaded) against the scene's ks (>= 1.6x);
 //   - a wall with a plane hidden behind it against the wall alone: what occluded fragments cost
-//     (their depth test only; there is no hierarchical depth test, docs/pipeline.md).
+//     (their depth test only);
+//   - the same wall and hidden plane without and with the hierarchical depth test
+//     (raster.hierarchical_depth, docs/pipeline.md): the hidden plane's blocks skipped.
 // Two times per run, each the least of the repeats: the CPU time of the whole process (user +
 // system: start-up, scene, maps, tables, simulation, image), which a loaded machine disturbs
 // less, and the elaboration + simulation from report.json's `host` (wall time, without the
@@ -116,21 +118,24 @@ int run_skips_bench(const skips_options& o) {
         {"10 % of the screen covered", {full.string(), {}}, {tenth.string(), {}}, 5.0},
         {"ks = 0 (fig11a)", {"fig11a", {}}, {"fig11a", {"material.ks=0"}}, 1.6},
         {"a plane hidden behind a wall", {hidden.string(), {}}, {full.string(), {}}, 0.0},
+        {"hidden plane, hierarchical depth test", {hidden.string(), {}},
+         {hidden.string(), {"raster.hierarchical_depth=true"}}, 0.0},
     };
     std::printf("bumpsim bench skips: %d x %d, host.threads = 1, least of %d runs; cpu = CPU time of the whole "
                 "`bumpsim run` process, sim = its elaboration + simulation (wall)\n\n",
                 o.size, o.size, o.repeats);
-    std::printf("  %-36s %10s %10s %7s %7s %10s %7s %7s %9s %9s %7s\n", "case", "tests", "shaded", "cpu", "sim",
-                "shaded", "cpu", "sim", "ratio cpu", "ratio sim", "target");
-    std::printf("  %-36s %-36s %-25s\n", "", "  ------- with the work -------", "  ---- without ----");
+    std::printf("  %-36s %10s %10s %7s %7s %10s %10s %7s %7s %9s %9s %7s\n", "case", "tests", "shaded", "cpu", "sim",
+                "tests", "shaded", "cpu", "sim", "ratio cpu", "ratio sim", "target");
+    std::printf("  %-36s %-36s %-36s\n", "", "  ------- with the work -------", "  ------ without the work ------");
     for (size_t i = 0; i < cases.size(); ++i) {
         const skip_case& c = cases[i];
         const side_figure w = time_side(o, c.with, dir.path, "with" + std::to_string(i));
         const side_figure wo = time_side(o, c.without, dir.path, "without" + std::to_string(i));
         const std::string target = c.target > 0 ? ">= " + std::to_string(c.target).substr(0, 3) : "-";
-        std::printf("  %-36s %10llu %10llu %7.3f %7.3f %10llu %7.3f %7.3f %9.2f %9.2f %7s\n", c.name.c_str(),
+        std::printf("  %-36s %10llu %10llu %7.3f %7.3f %10llu %10llu %7.3f %7.3f %9.2f %9.2f %7s\n", c.name.c_str(),
                     static_cast<unsigned long long>(w.generated), static_cast<unsigned long long>(w.fragments), w.cpu,
-                    w.simulation, static_cast<unsigned long long>(wo.fragments), wo.cpu, wo.simulation,
+                    w.simulation, static_cast<unsigned long long>(wo.generated),
+                    static_cast<unsigned long long>(wo.fragments), wo.cpu, wo.simulation,
                     w.cpu / wo.cpu, w.simulation / wo.simulation, target.c_str());
         std::fflush(stdout);
     }
@@ -142,7 +147,8 @@ int run_skips_bench(const skips_options& o) {
 void add_bench_skips_command(CLI::App& bench, command_runner& run) {
     auto o = std::make_shared<skips_options>();
     CLI::App* cmd = bench.add_subcommand(
-        "skips", "What skipped work saves: objects without bump maps, 10 % screen coverage, ks = 0, a hidden plane; "
+        "skips", "What skipped work saves: objects without bump maps, 10 % screen coverage, ks = 0, a hidden plane (and the "
+                 "hierarchical depth test); "
                  "each the ratio of two runs' host times");
     cmd->add_option("--size", o->size, "frame: SIZE x SIZE pixels")->check(CLI::Range(16, 4096))->capture_default_str();
     cmd->add_option("--repeats", o->repeats, "runs per side (the fastest counts)")->check(CLI::Range(1, 100))->capture_default_str();

@@ -40,12 +40,13 @@ struct replay_options {
     trace_options traces;
 };
 
-// The keys the fragments depend on (besides scene.*, and material.ks through whether it is 0).
+// The keys the fragments and their recorded depth tests depend on (besides scene.*, and material.ks
+// through whether it is 0).
 const std::set<std::string>& fragment_keys() {
     static const std::set<std::string> keys{
         "frame.width",          "frame.height",          "raster.batch",          "raster.span_length",
         "raster.tile_size",     "raster.interpolation",  "raster.subpixel_bits",  "raster.cull_backfaces",
-        "raster.vectors",       "light.viewer"};
+        "raster.vectors",       "raster.hierarchical_depth", "light.viewer"};
     return keys;
 }
 
@@ -79,7 +80,7 @@ void load_recorded_configuration(parameters& p, const std::string& text, const s
 void check_fragment_keys(const parameters& recorded, const parameters& now, const std::string& record) {
     const std::string remedy = ": a replay cannot change the fragments (frame.*, raster.batch, "
                                "raster.span_length, raster.tile_size, raster.interpolation, raster.subpixel_bits, "
-                               "raster.cull_backfaces, raster.vectors, light.viewer, scene.*, material.ks to or from 0); run `bumpsim run "
+                               "raster.cull_backfaces, raster.vectors, raster.hierarchical_depth, light.viewer, scene.*, material.ks to or from 0); run `bumpsim run "
                                "--record-fragments` with it instead";
     for (const parameter* p : now.ordered()) {
         if (!shapes_fragments(p->key)) continue;

@@ -16,6 +16,7 @@ rasterizer::rasterizer(sc_core::sc_module_name name, const clock_domain& clock, 
       clock_(clock),
       hop_latency_(hop_latency),
       frame_width_(scene.width),
+      hierarchical_depth_(options.hierarchical_depth),
       source_(source ? std::move(source) : std::make_unique<raster_core_source>(scene, options)),
       stage_(timing),
       stalls_(timing.lanes),
@@ -116,6 +117,16 @@ void rasterizer::register_stats(stat_group& g, const std::function<cycle_count()
                    "busy_cycles / frame.cycles");
     g.add("batches", stat_unit::batches, "fragment batches sent (blocks with a visible fragment)", &batches_);
     g.add("items", stat_unit::depth_tests, "depth tests the stage was occupied for", [this] { return stage_.items(); });
+    const raster_counts* rc = &counts();
+    if (hierarchical_depth_) {  // only then: a default run's report stays as it was before the test existed
+        g.add("tiles_culled", stat_unit::tiles,
+              "triangles' parts over a block skipped by the hierarchical depth test (raster.hierarchical_depth): "
+              "wholly behind the block's greatest depth word",
+              &rc->tiles_culled);
+        g.add("fragments_culled", stat_unit::fragments,
+              "covered samples of the culled parts: neither depth-tested nor clipped, no rasterizer cycles",
+              &rc->fragments_culled);
+    }
     g.add("quantum_syncs", stat_unit::syncs, "temporal-decoupling synchronisations (wait() calls)", &syncs_);
     register_stall_stats(g.group("stalls"), stalls_, frame_cycles);
 }
@@ -134,6 +145,9 @@ void rasterizer::declare_parameters(parameter_set& p, const std::string& name, c
     p.declare_int(name + ".subpixel_bits", options.subpixel_bits, "bits",
                   "fraction bits of the snapped vertex coordinates", 1, 8);
     p.declare_bool(name + ".cull_backfaces", options.cull_backfaces, "drop triangles seen from behind");
+    p.declare_bool(name + ".hierarchical_depth", options.hierarchical_depth,
+                   "a hierarchical depth test (not in the paper): a triangle whose least depth over a block is not less "
+                   "than the block's greatest depth word is skipped there without per-sample depth tests");
     declare_unit_timing(p, name, "rasterizer", timing, "depth test");
 }
 
@@ -152,6 +166,7 @@ void rasterizer::read_parameters(const parameter_set& p, const std::string& name
     options.per_fragment_vectors = p.get_string(name + ".vectors") == "per-fragment";
     options.subpixel_bits = static_cast<int>(p.get_int(name + ".subpixel_bits"));
     options.cull_backfaces = p.get_bool(name + ".cull_backfaces");
+    options.hierarchical_depth = p.get_bool(name + ".hierarchical_depth");
     timing = read_unit_timing(p, name);
 }
 

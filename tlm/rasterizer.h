@@ -88,6 +88,7 @@ private:
     const clock_domain& clock_;
     cycle_count hop_latency_;
     int frame_width_;
+    bool hierarchical_depth_;  // raster.hierarchical_depth: its statistics are reported
     std::unique_ptr<fragment_source> source_;
     pipeline_stage stage_;
     stall_account stalls_;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -354,18 +355,89 @@ bool inside(const setup& s, int subpixel_bits, int x, int y, int64_t (&e)[3]) {
     return in;
 }
 
+// The hierarchical depth test. floor(n / d) and ceil(n / d) for d > 0.
+int64_t floor_div(int64_t n, int64_t d) { return n / d - ((n % d != 0) && (n < 0) ? 1 : 0); }
+int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }
+
+// The samples of triangle s in the pixel rectangle [xa, xb] x [ya, yb], the same as inside()
+// would find, counted row by row from the edge functions (no per-sample work): on row y edge i
+// is A x + K with A = a_i 2^bits, and a sample is in when A x + K >= (owns_i ? 0 : 1).
+uint64_t covered_samples(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb) {
+    const int64_t half = int64_t{1} << (subpixel_bits - 1);
+    const int64_t step = int64_t{1} << subpixel_bits;
+    uint64_t n = 0;
+    for (int y = ya; y <= yb; ++y) {
+        const int64_t Y = int64_t{y} * step + half;
+        int64_t lo = xa, hi = xb;
+        for (int i = 0; i < 3 && lo <= hi; ++i) {
+            const int64_t A = s.a[i] * step, K = s.a[i] * half + s.b[i] * Y + s.c[i];
+            const int64_t need = (s.owns[i] ? 0 : 1) - K;  // A x >= need
+            if (A > 0)
+                lo = std::max(lo, ceil_div(need, A));
+            else if (A < 0)
+                hi = std::min(hi, floor_div(-need, -A));
+            else if (need > 0)
+                hi = lo - 1;
+        }
+        if (lo <= hi) n += static_cast<uint64_t>(hi - lo + 1);
+    }
+    return n;
+}
+
+// A lower bound of the depth depth_pass computes at every sample of triangle s in the pixel
+// rectangle [xa, xb] x [ya, yb]: the depth is affine in the sample position, so it is least at a
+// corner of the rectangle, and never less than the least vertex depth; each bound is lowered by
+// more than the rounding of the double arithmetic can move it (about 1e-15 of the terms' size).
+double least_depth(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb) {
+    constexpr double rounding = 1e-13;
+    const double size = 1.0 + std::max({std::abs(s.depth[0]), std::abs(s.depth[1]), std::abs(s.depth[2])});
+    const double vertices = std::min({s.depth[0], s.depth[1], s.depth[2]}) - rounding * size;
+    double corners = std::numeric_limits<double>::infinity();
+    for (const int x : {xa, xb})
+        for (const int y : {ya, yb}) {
+            int64_t e[3];
+            inside(s, subpixel_bits, x, y, e);
+            double w[3];
+            s.screen_weights(e, w);
+            const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
+            const double terms = std::abs(w[0] * s.depth[0]) + std::abs(w[1] * s.depth[1]) + std::abs(w[2] * s.depth[2]);
+            corners = std::min(corners, d - rounding * (size + terms));
+        }
+    return std::max(vertices, corners);
+}
+
+// Whether no sample of s in the rectangle can pass the depth test against words <= `greatest`.
+bool wholly_behind(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb, uint32_t greatest) {
+    const double d = least_depth(s, subpixel_bits, xa, xb, ya, yb);
+    if (!(d >= 0.0)) return false;  // in front of the near plane's depth, or NaN: test every sample
+    return quantize_depth(std::min(d, 1.0)) >= greatest;
+}
+
+uint32_t greatest_word(const uint32_t* depth, size_t n) { return *std::max_element(depth, depth + n); }
+
 }  // namespace
 
 block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int32_t>& winner,
                                      raster_counts& counts) const {
     const raster_block blk = block(index);
     const int sp = options_.subpixel_bits;
-    winner.assign(static_cast<size_t>(blk.width) * blk.height, -1);
+    const size_t words = static_cast<size_t>(blk.width) * blk.height;
+    winner.assign(words, -1);
     block_result r;
+    // The hierarchical depth test: the block's greatest depth word, kept up to date as the
+    // triangles are tested (hardware keeps it beside the depth buffer).
+    const bool hierarchical = options_.hierarchical_depth;
+    uint32_t greatest = hierarchical ? greatest_word(depth, words) : depth_clear;
     for (uint32_t k = bin_start_[index]; k < bin_start_[index + 1]; ++k) {
         const setup& s = setups_[bins_[k]];
         const int xa = std::max(s.x0, blk.x0), xb = std::min(s.x1, blk.x0 + blk.width - 1);
         const int ya = std::max(s.y0, blk.y0), yb = std::min(s.y1, blk.y0 + blk.height - 1);
+        if (hierarchical && wholly_behind(s, sp, xa, xb, ya, yb, greatest)) {
+            ++counts.tiles_culled;
+            counts.fragments_culled += covered_samples(s, sp, xa, xb, ya, yb);
+            continue;
+        }
+        const uint32_t updates_before = r.depth_updates;
         for (int y = ya; y <= yb; ++y)
             for (int x = xa; x <= xb; ++x) {
                 int64_t e[3];
@@ -383,6 +455,7 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
                     ++r.depth_updates;
                 }
             }
+        if (hierarchical && r.depth_updates != updates_before) greatest = greatest_word(depth, words);
     }
     return r;
 }

@@ -7,7 +7,9 @@
 // block is processed whole: every triangle binned to it is depth-tested over it first, and only
 // then are the visible fragments emitted, so that hidden fragments are never shaded (a
 // tile-based deferred rasterizer). The depth words come from the caller, so that they can live
-// in a memory model.
+// in a memory model. Optionally (raster_options::hierarchical_depth) the block's greatest depth
+// word is kept as the triangles are tested, and a triangle wholly behind it over the block is
+// skipped (docs/pipeline.md, "Hierarchical depth test").
 #pragma once
 
 #include "model/render/fragment.h"
@@ -38,6 +40,9 @@ struct raster_options {
     bool per_fragment_vectors = false;
     int subpixel_bits = 8;      // vertex snapping, 1..8
     bool cull_backfaces = true;
+    // A hierarchical depth test (not in the paper): a triangle whose least depth over a block is
+    // not less than the block's greatest depth word is skipped there without per-sample work.
+    bool hierarchical_depth = false;
     // A sampled frame (sim.sample, model/render/tile_sample.h): one flag per block, the blocks to
     // rasterize; the others count as blocks without triangles. Null: every block.
     std::shared_ptr<const std::vector<bool>> kept_blocks;
@@ -48,6 +53,8 @@ struct raster_counts {
     uint64_t triangles_culled = 0;   // back faces
     uint64_t triangles_dropped = 0;  // degenerate, wholly behind the near plane, or far off-screen
     uint64_t depth_clipped = 0;      // covered samples outside the depth range [0, 1]
+    uint64_t tiles_culled = 0;       // triangle-block pairs skipped by the hierarchical depth test
+    uint64_t fragments_culled = 0;   // their covered samples (neither depth-tested nor clipped)
     uint64_t depth_tests = 0;        // covered samples tested (= fragments generated)
     uint64_t depth_updates = 0;      // tests passed (the depth word rewritten)
     uint64_t fragments_shaded = 0;   // visible fragments emitted
@@ -59,6 +66,8 @@ struct raster_counts {
         triangles_culled += o.triangles_culled;
         triangles_dropped += o.triangles_dropped;
         depth_clipped += o.depth_clipped;
+        tiles_culled += o.tiles_culled;
+        fragments_culled += o.fragments_culled;
         depth_tests += o.depth_tests;
         depth_updates += o.depth_updates;
         fragments_shaded += o.fragments_shaded;

@@ -432,6 +432,8 @@ nlohmann::json parameters::effective_json() const {
         // The sampled-frame keys only in a sampled run's configuration: a whole frame's report
         // stays as it was before they existed (tlm/frame_sampler.h).
         if (p->key.rfind("sim.sample", 0) == 0 && get_real("sim.sample") >= 1.0) continue;
+        // Likewise the hierarchical depth test only when it is on (docs/pipeline.md).
+        if (p->key == "raster.hierarchical_depth" && !get_bool(p->key)) continue;
         std::string pointer = "/" + p->key;
         std::replace(pointer.begin(), pointer.end(), '.', '/');
         std::visit([&](const auto& v) { out[nlohmann::json::json_pointer(pointer)] = v; },

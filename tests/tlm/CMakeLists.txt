@@ -12,7 +12,7 @@ add_executable(bumpsim_tlm_tests
   test_cycle_reference.cpp  # LT against the cycle-stepped reference
   test_run_command.cpp  # bumpsim run / config --dump as child processes
   test_light_maps.cpp   # memory.light_maps of the imem and visa designs
-  test_skips.cpp        # work a scene does not need: objects without bump maps
+  test_skips.cpp        # work a scene does not need: objects without bump maps, the hierarchical depth test
   test_sample.cpp       # sampled frames (sim.sample): the draw, the estimator, a sampled pipeline
 )
 target_include_directories(bumpsim_tlm_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,15 +1,19 @@
 // Work a scene does not need is skipped, and the skip changes no number it should not change:
 // an object without a bump map is neither fetched nor rotated (the IU takes N.L and N.H from
-// the unrotated angles, model/render/shading.h).
+// the unrotated angles, model/render/shading.h); a triangle wholly behind what a block holds is
+// not depth-tested per sample (raster.hierarchical_depth), and nothing after the test changes.
 #include "pipeline_stat.h"
 #include "test_scenes.h"
 #include "model/render/reference_loop.h"
 #include "tlm/pipeline.h"
 
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 
 using namespace bumpsim;
 
@@ -129,4 +133,142 @@ TEST_CASE("an object without a bump map looks as with a flat map where the rotat
     // nothing rotated: the rotation algorithm makes no difference to the image
     CHECK(difference(unbumped[3]->image(), unbumped[2]->image()).pixels == 0);
     CHECK(difference(unbumped[3]->image(), flat_bumped[3]->image()).max_levels > 1);
+}
+
+// ---- the hierarchical depth test (raster.hierarchical_depth) ----
+
+namespace {
+
+// Whatever the hierarchical depth test must not change: the image, the depth words written, and
+// every count after the depth test.
+const char* const downstream_stats[] = {
+    "fragments.shaded", "fragments.depth_updates", "fragments.bump_fetched", "fragments.l_interpolated",
+    "fragments.h_interpolated", "units.bvf.items", "units.vru.items", "units.iu.fragments",
+    "units.iu.pixels_written", "units.raster.batches", "memory.bvf.bytes_read", "memory.depth.bytes_read",
+    "memory.depth.bytes_written", "memory.framebuffer.bytes_written", "tables.diffuse.accesses",
+    "tables.specular.accesses"};
+
+void check_same_downstream(const pipeline& with, const pipeline& without) {
+    CHECK(with.image() == without.image());
+    for (const char* s : downstream_stats) {
+        INFO(s);
+        CHECK(stat(with, s) == stat(without, s));
+    }
+    for (const char* k : op_kinds) {
+        CHECK(stat(with, std::string("ops.vru.") + k) == stat(without, std::string("ops.vru.") + k));
+        CHECK(stat(with, std::string("ops.iu.") + k) == stat(without, std::string("ops.iu.") + k));
+    }
+}
+
+// The samples the test skipped are the ones missing from the per-sample work, no more, no fewer.
+void check_culled_samples_accounted(const pipeline& with, const pipeline& without) {
+    const uint64_t culled = stat(with, "units.raster.fragments_culled");
+    CHECK(stat(without, "fragments.generated") + stat(without, "fragments.depth_clipped") ==
+          stat(with, "fragments.generated") + stat(with, "fragments.depth_clipped") + culled);
+    CHECK(stat(without, "units.raster.items") == stat(with, "units.raster.items") + culled -
+                                                      (stat(without, "fragments.depth_clipped") -
+                                                       stat(with, "fragments.depth_clipped")));
+    CHECK(with.frame_cycles() <= without.frame_cycles());
+}
+
+pipeline_config hierarchical(pipeline_config c) {
+    c.frame.raster.hierarchical_depth = true;
+    return c;
+}
+
+// Move the last `n` triangles (an occluder added last) to the front: drawn first.
+void draw_last_first(scene_data& s, size_t n) {
+    std::rotate(s.triangles.begin(), s.triangles.end() - static_cast<std::ptrdiff_t>(n), s.triangles.end());
+}
+
+}  // namespace
+
+TEST_CASE("the hierarchical depth test skips a quad's blocks behind a nearer quad drawn first", "[frame][skip][hiz]") {
+    // The occluder (depth 0.25) covers the left half, x < 32, and is drawn first; both triangles
+    // of the full-screen quad behind it (depth 0.5) are binned to every block.
+    scene_data s = test::full_screen_quad({64, 64, true, false, 0.3, 2});
+    test::add_occluder(s);
+    draw_last_first(s, 2);
+    const pipeline_config c = test::small_config();
+    auto off = std::make_unique<pipeline>("off", s, c);
+    auto on = std::make_unique<pipeline>("on", s, hierarchical(c));
+    pipeline_config ahead = hierarchical(c);  // rasterized and shaded ahead by host threads
+    ahead.threads = 2;
+    auto on_ahead = std::make_unique<pipeline>("on_ahead", s, ahead);
+    simulate();
+    REQUIRE(off->finished());
+    REQUIRE(on->finished());
+    REQUIRE(on_ahead->finished());
+    // the 16 x 32 quads of the left half, each skipping both triangles behind, whose samples
+    // there are the left half's 32 x 64 (besides, parts that cover no sample of a quad which an
+    // equally deep neighbour fills may go: they save nothing)
+    CHECK(stat(*on, "units.raster.tiles_culled") >= 2 * 16 * 32);
+    CHECK(stat(*on, "units.raster.fragments_culled") == 32 * 64);
+    CHECK(stat(*off, "fragments.generated") == 64 * 64 + 32 * 64);
+    CHECK(stat(*on, "fragments.generated") == 64 * 64);
+    CHECK(stat(*on, "units.raster.items") == 64 * 64);
+    check_same_downstream(*on, *off);
+    check_culled_samples_accounted(*on, *off);
+    // shaded ahead: the same counts
+    for (const char* k : {"units.raster.tiles_culled", "units.raster.fragments_culled", "fragments.generated"})
+        CHECK(stat(*on_ahead, k) == stat(*on, k));
+    CHECK(on_ahead->image() == on->image());
+    CHECK(on_ahead->frame_cycles() == on->frame_cycles());
+}
+
+TEST_CASE("the hierarchical depth test skips no sample when the far quad is drawn first", "[frame][skip][hiz]") {
+    // add_occluder's order: the far quad first, then the nearer one over it: every test needed.
+    // (Parts that cover no sample of a quad which the other triangle of their quad, as deep,
+    // fills may still be culled.)
+    scene_data s = test::full_screen_quad({64, 64, true, false, 0.3, 2});
+    test::add_occluder(s);
+    const pipeline_config c = test::small_config();
+    auto off = std::make_unique<pipeline>("off", s, c);
+    auto on = std::make_unique<pipeline>("on", s, hierarchical(c));
+    simulate();
+    REQUIRE(on->finished());
+    CHECK(stat(*on, "units.raster.fragments_culled") == 0);
+    CHECK(stat(*on, "fragments.generated") == stat(*off, "fragments.generated"));
+    CHECK(stat(*on, "units.raster.items") == stat(*off, "units.raster.items"));
+    check_same_downstream(*on, *off);
+    CHECK(on->frame_cycles() == off->frame_cycles());
+}
+
+TEST_CASE("the hierarchical depth test is conservative on slanted and crossing surfaces", "[frame][skip][hiz]") {
+    // A near quad slanted in depth (0.15 .. 0.45) drawn first; behind it a triangle with edges at
+    // odd angles (depth 0.7), wholly hidden; and a triangle that pierces the quad (depth 0.05 ..
+    // 0.95), partly in front. Only wholly hidden parts may go; the image may not change.
+    scene_data s = test::full_screen_quad({64, 64, true, false, 0.3, 1});
+    for (scene_vertex& v : s.vertices) v.clip.z = -0.4 + 0.2 * v.clip.x + 0.1 * v.clip.y;
+    auto add_triangle = [&s](const std::array<glm::dvec3, 3>& p) {
+        const uint32_t base = static_cast<uint32_t>(s.vertices.size());
+        for (const glm::dvec3& q : p) {
+            scene_vertex v = s.vertices[0];
+            v.clip = {q.x, q.y, q.z, 1.0};
+            s.vertices.push_back(v);
+        }
+        s.triangles.push_back({{base, base + 1, base + 2}, 0});
+    };
+    add_triangle({glm::dvec3{-0.93, -0.71, 0.4}, {0.81, -0.97, 0.4}, {0.12, 0.88, 0.4}});
+    add_triangle({glm::dvec3{-0.77, 0.93, -0.9}, {-0.85, -0.66, 0.0}, {0.97, 0.31, 0.9}});
+    const pipeline_config c = test::small_config();  // 2 x 2 quads
+    pipeline_config tiles = c;  // and 8 x 8 tiles
+    tiles.frame.raster.block_width = tiles.frame.raster.block_height = 8;
+    auto off = std::make_unique<pipeline>("off", s, c);
+    auto on = std::make_unique<pipeline>("on", s, hierarchical(c));
+    auto off8 = std::make_unique<pipeline>("off8", s, tiles);
+    auto on8 = std::make_unique<pipeline>("on8", s, hierarchical(tiles));
+    simulate();
+    REQUIRE(on->finished());
+    REQUIRE(on8->finished());
+    for (const auto& [with, without] : {std::pair{on.get(), off.get()}, std::pair{on8.get(), off8.get()}}) {
+        CHECK(stat(*with, "units.raster.tiles_culled") > 0);
+        CHECK(stat(*with, "units.raster.fragments_culled") > 0);
+        CHECK(stat(*with, "fragments.generated") < stat(*without, "fragments.generated"));
+        check_same_downstream(*with, *without);
+        check_culled_samples_accounted(*with, *without);
+    }
+    // the piercing triangle is in front somewhere: what it shows is not culled
+    CHECK(stat(*on, "fragments.shaded") == 64 * 64);
+    CHECK(stat(*on, "fragments.depth_updates") > 64 * 64);
 }
