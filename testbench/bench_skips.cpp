@@ -126,7 +126,7 @@ int run_skips_bench(const skips_options& o) {
                 o.size, o.size, o.repeats);
     std::printf("  %-36s %10s %10s %7s %7s %10s %10s %7s %7s %9s %9s %7s\n", "case", "tests", "shaded", "cpu", "sim",
                 "tests", "shaded", "cpu", "sim", "ratio cpu", "ratio sim", "target");
-    std::printf("  %-36s %-36s %-36s\n", "", "  ------- with the work -------", "  ------ without the work ------");
+    std::printf("  %-36s %s %s\n", "", "----------- with the work -----------", "--------- without the work ----------");
     for (size_t i = 0; i < cases.size(); ++i) {
         const skip_case& c = cases[i];
         const side_figure w = time_side(o, c.with, dir.path, "with" + std::to_string(i));
