@@ -172,3 +172,52 @@ TEST_CASE("bumpsim run --set sim.timing=cycle: the same image and counts, the re
     CHECK(bad.err.find("sim.timing") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "bad" / "report.json"));
 }
+
+TEST_CASE("bumpsim run --set raster.hierarchical_depth=true: the same image, its counts reported only then", "[cli][hiz]") {
+    const test::scratch_dir scratch;
+    const fs::path dir = scratch.path();
+    // a wall and, drawn after it, a larger plane behind it (bench skips' "hidden plane")
+    const std::string plane = "[[object]]\ntype = \"plane\"\nmaterial = \"grid\"\nsegments = [4, 4]\n";
+    std::ofstream(dir / "hidden.toml")
+        << "name = \"hidden\"\n[camera]\nposition = [0.0, 0.0, 3.0]\ntarget = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\n"
+           "fov_y = 50.0\nwidth = 64\nheight = 64\n[[light]]\ntype = \"directional\"\ndirection = [0.25, 0.55, 0.8]\n"
+           "[[material]]\nname = \"grid\"\nka = 0.1\nkd = 0.6\nks = 0.3\nshininess = 16.0\n"
+           "bump_map = { procedural = \"grid\", size = 64, cells = 8 }\n"
+        << plane << "name = \"wall\"\nsize = [3.1, 3.1]\n" << plane
+        << "name = \"behind\"\nsize = [8.4, 8.4]\ntranslate = [0.0, 0.0, -1.0]\n";
+    const std::string run = "run --scene " + (dir / "hidden.toml").string() + " --out ";
+    REQUIRE(run_bumpsim(run + (dir / "off").string(), dir).status == 0);
+    REQUIRE(run_bumpsim(run + (dir / "on").string() + " --set raster.hierarchical_depth=true", dir).status == 0);
+    const result cyc =
+        run_bumpsim(run + (dir / "cycle").string() + " --set raster.hierarchical_depth=true --set sim.timing=cycle", dir);
+    INFO(cyc.err);
+    REQUIRE(cyc.status == 0);
+    CHECK(slurp(dir / "off" / "frame.png") == slurp(dir / "on" / "frame.png"));
+    CHECK(slurp(dir / "off" / "frame.png") == slurp(dir / "cycle" / "frame.png"));
+    const nlohmann::json off = nlohmann::json::parse(slurp(dir / "off" / "report.json"));
+    const nlohmann::json on = nlohmann::json::parse(slurp(dir / "on" / "report.json"));
+    const nlohmann::json cycle = nlohmann::json::parse(slurp(dir / "cycle" / "report.json"));
+    // off: the report as before the test existed
+    CHECK_FALSE(off["configuration"]["raster"].contains("hierarchical_depth"));
+    CHECK_FALSE(off["units"]["raster"].contains("tiles_culled"));
+    CHECK_FALSE(off["units"]["raster"].contains("fragments_culled"));
+    CHECK(at(on, "configuration.raster.hierarchical_depth") == true);
+    CHECK(on["legend"]["units.raster.tiles_culled"]["unit"] == "tiles");
+    CHECK(on["legend"]["units.raster.fragments_culled"]["unit"] == "fragments");
+    // every sample of the plane behind the wall skipped (the wall covers the screen)
+    const uint64_t shaded = at(off, "fragments.shaded");
+    CHECK(shaded == 64 * 64);
+    CHECK(at(on, "units.raster.fragments_culled").get<uint64_t>() == at(off, "fragments.generated").get<uint64_t>() - shaded);
+    CHECK(at(on, "fragments.generated") == shaded);
+    for (const char* f : {"fragments.shaded", "fragments.depth_updates", "memory.bvf.bytes_read", "ops.table_accesses",
+                          "units.vru.items", "memory.depth.bytes_written"})
+        CHECK(at(on, f) == at(off, f));
+    CHECK(at(on, "frame.cycles").get<uint64_t>() < at(off, "frame.cycles").get<uint64_t>());
+    // the cycle-stepped reference sees the same depth tests
+    CHECK(at(cycle, "fragments.generated") == at(on, "fragments.generated"));
+    CHECK(at(cycle, "units.raster.fragments_culled") == at(on, "units.raster.fragments_culled"));
+    const result bad = run_bumpsim(run + (dir / "bad").string() + " --set raster.hierarchical_depth=sometimes", dir);
+    CHECK(bad.status == 2);
+    CHECK(bad.err.find("raster.hierarchical_depth") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "bad" / "report.json"));
+}
