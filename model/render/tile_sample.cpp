@@ -64,54 +64,83 @@ double t_quantile_975(int df) {
            (79 * z9 + 776 * z7 + 1482 * z5 - 1920 * z3 - 945 * z) / (92160 * v * v * v * v);
 }
 
+namespace {
+
+// The combined regression estimate of the total from the tiles `kept` (per stratum, a subset
+// of its chosen tiles): sum_h N_h ybar_h + b (X - sum_h N_h xbar_h), b the pooled
+// within-stratum slope (weights w_h = N_h^2 (1 - n_h / N_h) / n_h over the strata with 2 tiles
+// or more); b = 0 without an auxiliary. Also gives the sum of y over the kept tiles.
+struct regression_total {
+    double total = 0, observed = 0;
+};
+
+regression_total regression_estimate(const std::vector<tile_stratum>& strata, const std::vector<std::vector<int>>& kept,
+                                     const std::function<double(int)>& y, const std::function<double(int)>& x,
+                                     const tile_auxiliary* auxiliary) {
+    regression_total r;
+    double y_st = 0, x_st = 0, pooled_xx = 0, pooled_xy = 0;
+    for (size_t h = 0; h < strata.size(); ++h) {
+        const std::vector<int>& units = kept[h];
+        const double n = static_cast<double>(units.size()), size = strata[h].size;
+        if (n == 0) continue;
+        double mean_x = 0, mean_y = 0, sxx = 0, sxy = 0;
+        for (int t : units) {
+            mean_x += x(t) / n;
+            mean_y += y(t) / n;
+            r.observed += y(t);
+        }
+        for (int t : units) {
+            sxx += (x(t) - mean_x) * (x(t) - mean_x);
+            sxy += (x(t) - mean_x) * (y(t) - mean_y);
+        }
+        y_st += size * mean_y;
+        x_st += size * mean_x;
+        if (n > 1) {
+            const double weight = size * size * (1.0 - n / size) / n / (n - 1);
+            pooled_xx += weight * sxx;
+            pooled_xy += weight * sxy;
+        }
+    }
+    const double b = auxiliary && pooled_xx > 0 ? pooled_xy / pooled_xx : 0.0;
+    r.total = auxiliary ? y_st + b * (auxiliary->total - x_st) : y_st;
+    return r;
+}
+
+}  // namespace
+
 interval_estimate estimate_total(const tile_sample& s, const std::function<double(int tile)>& y, double fixed,
                                  const tile_auxiliary* auxiliary) {
     const auto x = [&](int t) { return auxiliary ? auxiliary->x(t) : 0.0; };
-    struct stratum_sums {
-        double n, weight, mean_x, mean_y, sxx, sxy;
-    };
-    std::vector<stratum_sums> sums;
-    double y_st = 0, x_st = 0, observed = 0, pooled_xx = 0, pooled_xy = 0;
-    int df = 0;
-    for (const tile_stratum& h : s.strata()) {
-        const double n = static_cast<double>(h.chosen.size());
-        if (n == 0) continue;
-        stratum_sums m{n, h.size * double(h.size) * (1.0 - n / h.size) / n, 0, 0, 0, 0};
-        for (int t : h.chosen) {
-            m.mean_x += x(t) / n;
-            m.mean_y += y(t) / n;
-            observed += y(t);
-        }
-        for (int t : h.chosen) {
-            m.sxx += (x(t) - m.mean_x) * (x(t) - m.mean_x);
-            m.sxy += (x(t) - m.mean_x) * (y(t) - m.mean_y);
-        }
-        y_st += h.size * m.mean_y;
-        x_st += h.size * m.mean_x;
-        if (n > 1) {
-            pooled_xx += m.weight * m.sxx / (n - 1);
-            pooled_xy += m.weight * m.sxy / (n - 1);
-            df += static_cast<int>(n) - 1;
-        }
-        sums.push_back(m);
-    }
-    const double b = auxiliary && pooled_xx > 0 ? pooled_xy / pooled_xx : 0.0;
-    if (auxiliary && pooled_xx > 0) --df;
-    const double total = auxiliary ? y_st + b * (auxiliary->total - x_st) : y_st;
+    const std::vector<tile_stratum>& strata = s.strata();
+    std::vector<std::vector<int>> kept;
+    for (const tile_stratum& h : strata) kept.push_back(h.chosen);
+    const regression_total full = regression_estimate(strata, kept, y, x, auxiliary);
+
+    // The stratified delete-one jackknife: each chosen tile left out in turn (its stratum's
+    // others standing for it) and the estimate made again, slope and all;
+    // v = sum_h (1 - n_h / N_h) (n_h - 1) / n_h sum_j (Y_(hj) - mean_j Y_(hj))^2.
     double variance = 0;
-    size_t k = 0;
-    for (const tile_stratum& h : s.strata()) {
-        if (h.chosen.empty()) continue;
-        const stratum_sums& m = sums[k++];
-        if (m.n < 2) continue;
-        double ss = 0;
-        for (int t : h.chosen) {
-            const double e = y(t) - m.mean_y - b * (x(t) - m.mean_x);
-            ss += e * e;
+    int df = 0;
+    for (size_t h = 0; h < strata.size(); ++h) {
+        const std::vector<int>& chosen = strata[h].chosen;
+        const double n = static_cast<double>(chosen.size()), size = strata[h].size;
+        if (n < 2) continue;
+        df += static_cast<int>(n) - 1;
+        std::vector<double> left_out;
+        for (size_t j = 0; j < chosen.size(); ++j) {
+            kept[h] = chosen;
+            kept[h].erase(kept[h].begin() + static_cast<std::ptrdiff_t>(j));
+            left_out.push_back(regression_estimate(strata, kept, y, x, auxiliary).total);
         }
-        variance += m.weight * ss / (m.n - 1);
+        kept[h] = chosen;
+        double mean = 0, ss = 0;
+        for (double v : left_out) mean += v / n;
+        for (double v : left_out) ss += (v - mean) * (v - mean);
+        variance += (1.0 - n / size) * (n - 1) / n * ss;
     }
+    if (auxiliary && df > 1) --df;  // the slope
     const double half = df > 0 ? t_quantile_975(df) * std::sqrt(variance) : 0.0;
+    const double total = full.total, observed = full.observed;
     return {fixed + total, fixed + std::max(observed, total - half), fixed + std::max(observed, total + half)};
 }
 

@@ -69,14 +69,18 @@ struct tile_auxiliary {
 
 // The estimate of a frame total sum_i y(i) over every tile, from y of the chosen tiles only.
 // Without an auxiliary, the stratified estimate: sum over strata h of N_h ybar_h (N_h tiles,
-// n_h chosen, ybar_h their mean), unbiased, of variance sum_h w_h s_h^2 with w_h = N_h^2 (1 -
-// n_h / N_h) / n_h and s_h^2 the stratum's sample variance of y. With one, the combined
-// regression estimate: that, plus b (X - sum_h N_h xbar_h), X the auxiliary's known total and
-// b the pooled within-stratum slope of y on x (weighted by w_h); its variance the same sum with
-// the residuals y - ybar_h - b (x - xbar_h) in place of y (nearly unbiased: O(1/n)). The
-// interval is the estimate +- t(0.975, df) sqrt(variance), df = sum (n_h - 1), one less with
-// an auxiliary; its low end no lower than the sum over the chosen tiles (y >= 0: the other
-// tiles add nothing negative). `fixed`, a part known whole (not extrapolated), is added to all three.
+// n_h chosen, ybar_h their mean), unbiased. With one, the combined regression estimate: that,
+// plus b (X - sum_h N_h xbar_h), X the auxiliary's known total and b the pooled within-stratum
+// slope of y on x (weighted by w_h = N_h^2 (1 - n_h / N_h) / n_h; nearly unbiased: O(1/n)).
+// The variance is the stratified delete-one jackknife: each chosen tile left out in turn, the
+// estimate made again (slope included) from the rest, v = sum_h (1 - n_h / N_h) (n_h - 1) / n_h
+// sum_j (Y_(hj) - mean_j Y_(hj))^2; for the plain estimate it is exactly sum_h w_h s_h^2, and
+// with an auxiliary it also holds the slope's own uncertainty, which the linearised formula
+// leaves out (a slope fitted from few strata leaves residuals near 0 and an interval near 0
+// wide). The interval is the estimate +- t(0.975, df) sqrt(v), df = sum (n_h - 1), one less
+// with an auxiliary; its low end no lower than the sum over the chosen tiles (y >= 0: the
+// other tiles add nothing negative). `fixed`, a part known whole (not extrapolated), is added
+// to all three. docs/pipeline.md, "Sampled frames", says why it is valid and what it misses.
 interval_estimate estimate_total(const tile_sample& s, const std::function<double(int tile)>& y, double fixed = 0,
                                  const tile_auxiliary* auxiliary = nullptr);
 

@@ -12,7 +12,9 @@
 #undef CHECK
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numeric>
 #include <set>
@@ -106,6 +108,72 @@ TEST_CASE("the stratified estimate is unbiased on a synthetic frame with a known
     CHECK(flat.estimate == Approx(5.0 * n_tiles + 11.0));
     CHECK(flat.low == Approx(flat.estimate));
     CHECK(flat.high == Approx(flat.estimate));
+}
+
+TEST_CASE("the jackknife interval: the classic variance when plain, exact at f = 1, the slope's own uncertainty", "[sample]") {
+    const int n_tiles = 500;
+    const auto sum_over = [&](const std::function<double(int)>& f) {
+        double total = 0;
+        for (int t = 0; t < n_tiles; ++t) total += f(t);
+        return total;
+    };
+    // Without an auxiliary the jackknife is the linearised variance sum_h w_h s_h^2 exactly.
+    const tile_sample s(n_tiles, 0.1, 3);
+    double variance = 0;
+    int df = 0;
+    for (const tile_stratum& h : s.strata()) {
+        const double n = static_cast<double>(h.chosen.size());
+        double mean = 0, ss = 0;
+        for (int t : h.chosen) mean += synthetic(t) / n;
+        for (int t : h.chosen) ss += (synthetic(t) - mean) * (synthetic(t) - mean);
+        variance += double(h.size) * h.size * (1 - n / h.size) / n * ss / (n - 1);
+        df += static_cast<int>(n) - 1;
+    }
+    const interval_estimate plain = estimate_total(s, synthetic);
+    REQUIRE(variance > 0);
+    CHECK(plain.high - plain.estimate == Approx(t_quantile_975(df) * std::sqrt(variance)).epsilon(1e-9));
+    // The same seed, the same figures; another seed, others.
+    const interval_estimate again = estimate_total(tile_sample(n_tiles, 0.1, 3), synthetic);
+    CHECK(again.estimate == plain.estimate);
+    CHECK(again.high == plain.high);
+    CHECK(estimate_total(tile_sample(n_tiles, 0.1, 4), synthetic).estimate != plain.estimate);
+
+    // f = 1: every tile simulated; the exact total with no width, with or without an auxiliary.
+    const tile_auxiliary index{[](int t) { return static_cast<double>(t % 17); }, sum_over([](int t) { return t % 17; })};
+    const double truth = sum_over(synthetic);
+    for (const tile_auxiliary* aux : {static_cast<const tile_auxiliary*>(nullptr), &index}) {
+        const interval_estimate all = estimate_total(tile_sample(n_tiles, 1.0, 9), synthetic, 7.0, aux);
+        CHECK(all.estimate == Approx(truth + 7.0));
+        CHECK(all.low == Approx(all.estimate));
+        CHECK(all.high == Approx(all.estimate));
+    }
+    // y a linear function of the auxiliary: exact with no width at any fraction.
+    const auto linear = [](int t) { return 3.0 * (t % 17) + 2.0; };
+    const interval_estimate exact = estimate_total(s, linear, 0.0, &index);
+    CHECK(exact.estimate == Approx(sum_over(linear)));
+    CHECK(exact.high - exact.low == Approx(0).margin(1e-6 * exact.estimate));
+
+    // A slope fitted from a few strata: the auxiliary ramps up over tiles 200 .. 259 and is flat
+    // elsewhere, y follows it but saturates (as frame cycles do where another unit becomes the
+    // bottleneck). The strata on the ramp give the slope alone, their residuals are near 0, and
+    // the linearised variance near 0 wide; the jackknife leaves them out in turn and sees the
+    // slope move. Over 2000 seeds its interval holds the truth 84 % of the time: far better than
+    // near 0 wide, still below the nominal 95 % (docs/pipeline.md, "What it misses").
+    const auto ramp = [](int t) { return t < 200 ? 0.0 : t < 260 ? 10.0 * (t - 200) : 600.0; };
+    const auto saturating = [&](int t) { return std::min(ramp(t), 400.0) + 100.0 + (t * 7919 % 13); };
+    const tile_auxiliary ramp_known{ramp, sum_over(ramp)};
+    const double saturating_truth = sum_over(saturating);
+    const int seeds = 2000;
+    int covered = 0;
+    double worst = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        const interval_estimate e = estimate_total(tile_sample(n_tiles, 0.1, static_cast<uint64_t>(seed)), saturating, 0.0, &ramp_known);
+        covered += e.low <= saturating_truth && saturating_truth <= e.high ? 1 : 0;
+        worst = std::max(worst, std::abs(e.estimate - saturating_truth) / saturating_truth);
+    }
+    INFO("covered " << covered << " of " << seeds << ", worst error " << worst);
+    CHECK(worst > 0.01);  // the case is not trivially exact
+    CHECK(covered >= 0.8 * seeds);
 }
 
 TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole frame", "[sample][frame]") {
