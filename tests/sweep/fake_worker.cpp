@@ -119,6 +119,7 @@ int main(int argc, char** argv) {
         const rlimit no_core{0, 0};
         setrlimit(RLIMIT_CORE, &no_core);
         std::cerr << "fake_worker: about to crash\n";
+        std::signal(SIGSEGV, SIG_DFL);  // killed by the signal even where a sanitizer handles it
         std::raise(SIGSEGV);
     }
     const long level = sets.count("fake.level") ? std::stol(sets["fake.level"]) : 128;

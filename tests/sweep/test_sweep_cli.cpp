@@ -37,11 +37,19 @@ outcome bumpsim_cli(const scratch_dir& dir, std::vector<std::string> args) {
 
 // A run's text without its host figures (host.seconds, ...: not deterministic) and with the
 // sweep's output directory `out` written as DIR.
+// AddressSanitizer's note on SystemC's coroutine stacks (tests/fuzz/README.md, "Sanitizer build"):
+// printed by a forked worker built with ASan, not by a spawned one; not the model's output.
+bool is_sanitizer_stack_note(const std::string& line) {
+    return line.find("ASan is ignoring requested __asan_handle_no_return") != std::string::npos ||
+           line == "False positive error reports may follow" ||
+           line.rfind("For details see https://github.com/google/sanitizers/issues/189", 0) == 0;
+}
+
 std::string without_host(const std::string& text, const std::string& out) {
     std::istringstream in(text);
     std::string result;
     for (std::string line; std::getline(in, line);) {
-        if (line.find("host.") != std::string::npos) continue;
+        if (line.find("host.") != std::string::npos || is_sanitizer_stack_note(line)) continue;
         for (size_t at; (at = line.find(out)) != std::string::npos;) line.replace(at, out.size(), "DIR");
         result += line + "\n";
     }
