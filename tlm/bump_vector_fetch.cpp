@@ -39,11 +39,11 @@ uint64_t bump_vector_fetch::work_items(const fragment_batch& batch) const {
 }
 
 cycle_count bump_vector_fetch::read_taps(texel_stream& stream, const mapped_texture& map,
-                                         const sample_taps& taps, cycle_count& at) {
+                                         const sample_taps& taps, bool timing_only, cycle_count& at) {
     cycle_count ready = 0;
     for (int t = 0; t < taps.count; ++t) {
         const uint64_t address = map.base + map.format.offset(taps.x[t], taps.y[t]);
-        ready = std::max(ready, stream.fetch(address, map.format.texel_bytes, texels_[t], at));
+        ready = std::max(ready, stream.fetch(address, map.format.texel_bytes, timing_only ? nullptr : texels_[t], at));
     }
     return ready;
 }
@@ -64,7 +64,7 @@ cycle_count bump_vector_fetch::process(fragment_batch& batch, stage_slot& slot) 
         if (o.bump_map >= 0) {
             const mapped_texture& m = bump_maps_[o.bump_map];
             const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
-            ready = std::max(ready, read_taps(bump_, m, taps, at));
+            ready = std::max(ready, read_taps(bump_, m, taps, batch.shaded_ahead, at));
             if (!batch.shaded_ahead)
                 f.n_perturbed = bump_vector_in_reference_frame(filter_normal(m.format, texel_ptrs, taps), f,
                                                                twist_correction_);
@@ -74,7 +74,7 @@ cycle_count bump_vector_fetch::process(fragment_batch& batch, stage_slot& slot) 
         if (o.color_texture >= 0) {
             const mapped_texture& m = color_maps_[o.color_texture];
             const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
-            ready = std::max(ready, read_taps(color_, m, taps, at));
+            ready = std::max(ready, read_taps(color_, m, taps, batch.shaded_ahead, at));
             if (!batch.shaded_ahead) f.base_color = filter_color(texel_ptrs, taps);
             ++color_samples_;
         }

@@ -54,9 +54,10 @@ private:
     cycle_count deliver(tlm::tlm_generic_payload& payload, fragment_batch& batch, cycle_count leave) override;
 
     // Read the taps of one sample, wanted at `at` (moved on while a queue is full, as
-    // texel_stream::fetch); returns when their data are in.
+    // texel_stream::fetch), into texels_ unless `timing_only` (a batch shaded ahead: the
+    // bytes are not used); returns when their data are in.
     cycle_count read_taps(texel_stream& stream, const mapped_texture& map, const sample_taps& taps,
-                          cycle_count& at);
+                          bool timing_only, cycle_count& at);
 
     sampling_mode sampling_;
     bool twist_correction_;

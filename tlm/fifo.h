@@ -34,12 +34,7 @@ public:
             if (back < fragments_) accepted = std::max(accepted, starts_[(fragments_ - 1 - back) % depth_]);
         }
         // occupancy seen by this batch: fragments accepted earlier and not yet started, plus its own
-        while (pending_head_ < pending_.size() && pending_[pending_head_] <= accepted) ++pending_head_;
-        if (pending_head_ > 4096 && pending_head_ * 2 > pending_.size()) {
-            pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(pending_head_));
-            pending_head_ = 0;
-        }
-        const uint64_t occupancy = pending_.size() - pending_head_ + fragments;
+        const uint64_t occupancy = pending_.drop_through(accepted) + fragments;
         max_occupancy_ = std::max(max_occupancy_, occupancy);
         ++histogram_[std::min<uint64_t>(occupancy, histogram_buckets - 1)];
         accepted_at_ = accepted;
@@ -49,7 +44,7 @@ public:
     // called once per fragment, in order.
     void started(cycle_count c) {
         if (depth_) starts_[fragments_ % depth_] = c;
-        pending_.push_back(c);
+        pending_.push(c);
         residency_ += c > accepted_at_ ? c - accepted_at_ : 0;
         ++fragments_;
     }
@@ -67,8 +62,7 @@ private:
     std::vector<cycle_count> starts_;  // ring: stage entry of the last `depth` fragments
     uint64_t fragments_ = 0;
     cycle_count accepted_at_ = 0;
-    std::vector<cycle_count> pending_;  // stage entries, in order (they never decrease)
-    size_t pending_head_ = 0;
+    cycle_queue pending_;  // stage entries of the fragments still waiting, in order
     uint64_t residency_ = 0, max_occupancy_ = 0;
     uint64_t histogram_[histogram_buckets] = {};
 };

@@ -56,7 +56,7 @@ cycle_count illumination_unit::read_light_maps(const fragment& f, cycle_count at
             a.light_map_reads(shading_light(f, k), f.specular ? &shading_half(f, k) : nullptr, shading_normal(f), entries);
         for (int r = 0; r < reads; ++r) {
             const uint64_t address = light_map_base(material, r) + uint64_t{entries[r]} * map_entry_bytes_;
-            ready = std::max(ready, port_.read(*map_mem, clock_, address, map_entry_, map_entry_bytes_, at));
+            ready = std::max(ready, map_port_.read(*map_mem, clock_, address, map_entry_, map_entry_bytes_, at));
             ++light_map_reads_;
         }
     }

@@ -66,7 +66,7 @@ private:
     uint8_t map_entry_[8] = {};
     uint64_t light_map_reads_ = 0;
     int frame_width_;
-    memory_port port_;
+    memory_port port_, map_port_;  // framebuffer writes, light-map reads
     std::vector<uint8_t> run_;
     cycle_count last_write_ = 0;
     uint64_t pixels_written_ = 0;

@@ -13,6 +13,7 @@ memory::memory(sc_core::sc_module_name name, const clock_domain& clock, const me
       channel_(config.latency, config.bytes_per_cycle, config.max_outstanding, config.queue_depth),
       data_(size, fill) {
     in.register_b_transport(this, &memory::b_transport);
+    in.register_get_direct_mem_ptr(this, &memory::get_direct_mem_ptr);
 }
 
 void memory::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
@@ -22,30 +23,53 @@ void memory::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
         p.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
         return;
     }
-    if (address > data_.size() || length > data_.size() - address) {
+    if (!in_range(address, length)) {
         p.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
         return;
     }
-    if (p.is_read()) {
-        std::memcpy(p.get_data_ptr(), &data_[address], length);
-        bytes_read_ += length;
-        ++reads_;
-    } else if (p.is_write()) {
-        std::memcpy(&data_[address], p.get_data_ptr(), length);
-        bytes_written_ += length;
-        ++writes_;
-    } else {
+    if (length && !p.get_data_ptr()) {
+        p.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
+        return;
+    }
+    if (!p.is_read() && !p.is_write()) {
         p.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
         return;
     }
-    const cycle_count issued = clock_.at(delay);
-    cycle_count accepted = issued, started = issued;
-    const cycle_count complete = channel_.access(issued, length, &accepted, &started);
+    cycle_count accepted = 0;
+    const cycle_count complete = serve(p.is_write(), address, p.get_data_ptr(), length, clock_.at(delay), accepted);
     if (memory_acceptance* a = p.get_extension<memory_acceptance>()) a->accepted = accepted;
     delay = clock_.delay_until(complete);
-    if (tap_)  // trace tap (docs/traces.md)
-        tap_->on_memory({tap_id_, p.is_write(), length, address, issued, complete, started});
     p.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+cycle_count memory::serve(bool write, uint64_t address, uint8_t* data, uint32_t length, cycle_count issued,
+                          cycle_count& accepted) {
+    if (write) {
+        std::memcpy(&data_[address], data, length);
+        bytes_written_ += length;
+        ++writes_;
+    } else {
+        if (data) std::memcpy(data, &data_[address], length);
+        bytes_read_ += length;
+        ++reads_;
+    }
+    cycle_count started = issued;
+    accepted = issued;
+    const cycle_count complete = channel_.access(issued, length, &accepted, &started);
+    if (tap_)  // trace tap (docs/traces.md)
+        tap_->on_memory({tap_id_, write, length, address, issued, complete, started});
+    return complete;
+}
+
+bool memory::get_direct_mem_ptr(tlm::tlm_generic_payload& p, tlm::tlm_dmi& dmi) {
+    timed_access* t = p.get_extension<timed_access>();
+    if (!t) return false;  // an untimed DMI would bypass the latency, bandwidth and limits
+    t->target = this;
+    dmi.set_dmi_ptr(data_.data());
+    dmi.set_start_address(0);
+    dmi.set_end_address(data_.empty() ? 0 : data_.size() - 1);
+    dmi.allow_read_write();
+    return true;
 }
 
 void memory::register_stats(stat_group& g, const std::function<cycle_count()>& frame_cycles) const {
@@ -100,9 +124,30 @@ cycle_count memory_port::write(tlm::tlm_initiator_socket<>& target, const clock_
     return access(target, clock, tlm::TLM_WRITE_COMMAND, address, const_cast<uint8_t*>(data), length, at);
 }
 
+memory* memory_port::direct(tlm::tlm_initiator_socket<>& target) {
+    if (probed_ != &target) {
+        probed_ = &target;
+        timed_access t;
+        tlm::tlm_generic_payload request;
+        request.set_extension(&t);
+        request.set_command(tlm::TLM_READ_COMMAND);
+        tlm::tlm_dmi dmi;
+        direct_ = target->get_direct_mem_ptr(request, dmi) ? t.target : nullptr;
+        request.clear_extension(&t);
+    }
+    return direct_;
+}
+
 cycle_count memory_port::access(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
                                 tlm::tlm_command command, uint64_t address, uint8_t* data,
                                 uint32_t length, cycle_count at) {
+    if (memory* m = direct(target)) {
+        if (!m->in_range(address, length))
+            SC_REPORT_FATAL("bumpsim/memory", ("memory access out of range at address " + std::to_string(address)).c_str());
+        return m->serve(command == tlm::TLM_WRITE_COMMAND, address, data, length, clock.not_before_now(at),
+                        acceptance_.accepted);
+    }
+    if (!data) SC_REPORT_FATAL("bumpsim/memory", "a timing-only read needs a memory with timed direct access");
     payload_.set_command(command);
     payload_.set_address(address);
     payload_.set_data_ptr(data);
@@ -119,7 +164,6 @@ cycle_count memory_port::access(tlm::tlm_initiator_socket<>& target, const clock
                                            " at address " + std::to_string(address)).c_str());
     return clock.at(delay);
 }
-
 
 void memory::declare_parameters(parameter_set& p, const std::string& name, const std::string& what,
                                 const memory_config& defaults, bool request_queue) {

@@ -1,6 +1,15 @@
 // A memory target: real bytes behind a TLM-2.0 target socket, with a latency and a bandwidth
 // (tlm/timing.h memory_channel). Reads and writes of the generic payload copy real data; the
 // delay each returns is the time until its data are complete. Byte counters per direction.
+//
+// Timed direct access: an initiator that asks for a direct memory interface
+// (get_direct_mem_ptr) with a timed_access extension on the request is granted one, and the
+// extension names the memory; the initiator then calls memory::serve() per request, in integer
+// cycles, instead of b_transport. serve() is what b_transport does after checking the payload
+// (the same channel recurrence, counters and trace), so both paths give the same times and
+// statistics; the direct one costs no transaction and no SystemC time conversion. A request
+// without the extension is refused, as before (a standard initiator's DMI would bypass the
+// timing). memory_port below uses the direct access where it is granted.
 #pragma once
 
 #include "tlm/parameter_set.h"
@@ -34,6 +43,15 @@ struct memory_acceptance : tlm::tlm_extension<memory_acceptance> {
     }
 };
 
+class memory;
+
+// The extension of a timed direct access request (get_direct_mem_ptr): the granting memory sets `target`.
+struct timed_access : tlm::tlm_extension<timed_access> {
+    memory* target = nullptr;
+    tlm::tlm_extension_base* clone() const override { return new timed_access(*this); }
+    void copy_from(const tlm::tlm_extension_base& e) override { target = static_cast<const timed_access&>(e).target; }
+};
+
 class memory : public sc_core::sc_module, public pipeline_component {
 public:
     tlm_utils::simple_target_socket<memory> in;
@@ -48,6 +66,17 @@ public:
     static void declare_parameters(parameter_set& p, const std::string& name, const std::string& what,
                                    const memory_config& defaults, bool request_queue);
     static memory_config read_parameters(const parameter_set& p, const std::string& name, bool request_queue);
+
+    // One request of `length` bytes at `address`, issued at cycle `issued`: copies the bytes
+    // (a read with `data` null copies none: the requester wants only the timing), counts and
+    // traces it; returns the cycle its data are complete and sets `accepted`, the cycle the
+    // request queue took it. The range must lie inside the memory (b_transport checks it;
+    // memory_port checks it before calling).
+    cycle_count serve(bool write, uint64_t address, uint8_t* data, uint32_t length, cycle_count issued,
+                      cycle_count& accepted);
+    bool in_range(uint64_t address, uint32_t length) const {
+        return address <= data_.size() && length <= data_.size() - address;
+    }
 
     // Backdoor (contents at elaboration, image read-back): not timed, not counted.
     std::vector<uint8_t>& contents() { return data_; }
@@ -68,6 +97,7 @@ public:
 
 private:
     void b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay);
+    bool get_direct_mem_ptr(tlm::tlm_generic_payload& p, tlm::tlm_dmi& dmi);
 
     const clock_domain& clock_;
     memory_channel channel_;
@@ -77,7 +107,9 @@ private:
     uint8_t tap_id_ = 0;
 };
 
-// One reusable generic payload for an initiator's memory accesses (no allocation per access).
+// An initiator's memory accesses: through the memory's timed direct access where the target
+// grants it (asked once, at the first access), else by one reusable generic payload per access
+// (no allocation per access).
 class memory_port {
 public:
     memory_port();
@@ -85,8 +117,10 @@ public:
     memory_port(const memory_port&) = delete;
     memory_port& operator=(const memory_port&) = delete;
 
-    // Read or write `length` bytes at `address`, issued at cycle `at`; returns the cycle the
-    // access is complete. A response other than OK is a model bug (SC_REPORT_FATAL).
+    // Read or write `length` bytes at `address`, issued at cycle `at` (or now, if that is
+    // later); returns the cycle the access is complete. A read into `data` null reads no bytes
+    // (timing only; direct access only: a b_transport read needs a buffer). A response other
+    // than OK, or an address out of range, is a model bug (SC_REPORT_FATAL).
     cycle_count read(tlm::tlm_initiator_socket<>& target, const clock_domain& clock, uint64_t address,
                      uint8_t* data, uint32_t length, cycle_count at);
     // The cycle the memory's request queue took the last access (>= its issue cycle).
@@ -98,8 +132,12 @@ private:
     cycle_count access(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
                        tlm::tlm_command command, uint64_t address, uint8_t* data, uint32_t length,
                        cycle_count at);
+    // The memory behind `target` if it grants timed direct access, else null (asked once per socket).
+    memory* direct(tlm::tlm_initiator_socket<>& target);
     tlm::tlm_generic_payload payload_;
     memory_acceptance acceptance_;
+    const void* probed_ = nullptr;  // the socket `direct_` was asked of
+    memory* direct_ = nullptr;
 };
 
 }  // namespace bumpsim

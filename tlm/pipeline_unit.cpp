@@ -23,7 +23,8 @@ void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_t
     const cycle_count accepted = fifo_.accept(arrival, n);
     const uint64_t items = work_items(batch);
     hold_while_blocked(std::max(accepted * stage_.timing().lanes, stage_.next_free_ticks()));
-    stage_slot slot = stage_.occupy(accepted, items);
+    stage_slot& slot = slot_;
+    stage_.occupy(slot, accepted, items);
     const cycle_count ready = process(batch, slot);
     const uint32_t lanes = stage_.timing().lanes;
     if (tap_) tap_->on_fifo({tap_id_, accepted, static_cast<int64_t>(n)});

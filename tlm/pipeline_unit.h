@@ -76,6 +76,7 @@ protected:
 
 private:
     void b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
+    stage_slot slot_;  // the batch in hand's (reused)
     batch_fifo fifo_;
     output_blocking blocking_;
     cycle_count output_hop_latency_;

@@ -69,7 +69,8 @@ void rasterizer::run() {
         batch.region = blk;
         batch.shaded_ahead = source_->shades_ahead();
         const block_result r = source_->process_block(b, block_depth_.data(), batch.fragments);
-        const stage_slot slot = stage_.occupy(t, r.depth_tests);
+        stage_slot slot;  // never stalls: no allocation
+        stage_.occupy(slot, t, r.depth_tests);
         if (r.depth_updates) {  // posted: issued with the next block's read (issue_depth_write)
             depth_write_.due = true;
             depth_write_.block = blk;

@@ -1,4 +1,5 @@
 #include "tlm/texel_stream.h"
+#include "model/errors.h"
 
 #include <algorithm>
 #include <cstring>
@@ -14,6 +15,8 @@ texel_stream::texel_stream(tlm::tlm_initiator_socket<>& mem, const clock_domain&
 
 cycle_count texel_stream::fetch(uint64_t address, uint32_t length, uint8_t* out, cycle_count& at) {
     ++texel_reads_;
+    if (!out) lines_without_data_ = true;
+    else if (lines_without_data_) throw model_bug("texel stream: a fetch of bytes after timing-only fetches");
     if (!cache_) {
         const cycle_count ready = port_.read(mem_, clock_, address, out, length, at);
         at = std::max(at, port_.accepted());
@@ -29,14 +32,14 @@ cycle_count texel_stream::fetch(uint64_t address, uint32_t length, uint8_t* out,
         if (!ref.hit) {
             const size_t entries = fill_completions_.size();
             if (entries) at = std::max(at, fill_completions_[fills_ % entries]);  // a free miss-queue entry
-            *ref.ready = port_.read(mem_, clock_, line, ref.data, line_bytes, at);
+            *ref.ready = port_.read(mem_, clock_, line, out ? ref.data : nullptr, line_bytes, at);
             at = std::max(at, port_.accepted());
             if (entries) fill_completions_[fills_ % entries] = *ref.ready;
             ++fills_;
         }
         ready = std::max(ready, *ref.ready);
         const uint64_t chunk_end = std::min(end, line + line_bytes);
-        std::memcpy(out + (a - address), ref.data + (a - line), chunk_end - a);
+        if (out) std::memcpy(out + (a - address), ref.data + (a - line), chunk_end - a);
         a = chunk_end;
     }
     return ready;

@@ -22,7 +22,9 @@ public:
     // hit on a line still being filled waits for its fill. The read's requests go in order; one
     // may have to wait, for a free entry of the cache's miss queue (`cache.miss_queue` fills in
     // flight at most) or for room in the memory's request queue: `at` is moved to the cycle the
-    // last of them was taken, and the fetch unit stalls until then.
+    // last of them was taken, and the fetch unit stalls until then. With `out` null only the
+    // timing is wanted: no bytes are read (a cache's lines then hold none; a stream is timing
+    // only or not for its whole frame: a fetch of bytes after a timing-only one is a model_bug).
     cycle_count fetch(uint64_t address, uint32_t length, uint8_t* out, cycle_count& at);
 
     const texel_cache* cache() const { return cache_.get(); }
@@ -35,6 +37,7 @@ private:
     std::unique_ptr<texel_cache> cache_;
     std::vector<cycle_count> fill_completions_;  // ring: data of the last miss_queue fills
     uint64_t fills_ = 0;
+    bool lines_without_data_ = false;  // a timing-only fetch filled lines without their bytes
     uint64_t texel_reads_ = 0;
 };
 

@@ -15,6 +15,37 @@ namespace bumpsim {
 using cycle_count = uint64_t;  // clock cycles, absolute (since time 0) or a duration
 using byte_count = uint64_t;
 
+// A queue of cycles that never decrease (completions, stage entries): pushed at the back,
+// dropped from the front once past. A ring that grows to the most it held at once: no
+// allocation in steady state.
+class cycle_queue {
+public:
+    void push(cycle_count c) {
+        if (size_ == ring_.size()) grow();
+        ring_[(head_ + size_) & (ring_.size() - 1)] = c;
+        ++size_;
+    }
+    // Drop the cycles at or before c; returns how many are left.
+    size_t drop_through(cycle_count c) {
+        while (size_ && ring_[head_] <= c) {
+            head_ = (head_ + 1) & (ring_.size() - 1);
+            --size_;
+        }
+        return size_;
+    }
+    size_t size() const { return size_; }
+
+private:
+    void grow() {
+        std::vector<cycle_count> r(ring_.empty() ? 64 : ring_.size() * 2);  // a power of two
+        for (size_t i = 0; i < size_; ++i) r[i] = ring_[(head_ + i) & (ring_.size() - 1)];
+        ring_.swap(r);
+        head_ = 0;
+    }
+    std::vector<cycle_count> ring_;
+    size_t head_ = 0, size_ = 0;
+};
+
 // A unit's pipeline: a batch's items (fragments, or rotations for the VRU) enter at one per
 // `interval` cycles on each of `lanes` lanes; each item spends `latency` cycles in flight.
 struct unit_timing {
@@ -39,6 +70,12 @@ public:
         const sc_core::sc_time t = sc_core::sc_time::from_value(c * period_ps_ * ps_units());
         const sc_core::sc_time now = sc_core::sc_time_stamp();
         return t > now ? t - now : sc_core::SC_ZERO_TIME;
+    }
+    // Cycle c, or the current cycle if c is already past: at(delay_until(c)) without the
+    // conversions (one multiplication when c is not past).
+    cycle_count not_before_now(cycle_count c) const {
+        const uint64_t now = sc_core::sc_time_stamp().value(), unit = period_ps_ * ps_units();
+        return c * unit >= now ? c : now / unit;
     }
     sc_core::sc_time duration(cycle_count c) const {
         return sc_core::sc_time::from_value(c * period_ps_ * ps_units());
@@ -77,16 +114,16 @@ class pipeline_stage {
 public:
     explicit pipeline_stage(const unit_timing& t) : timing_(t) {}
 
-    // A batch of `items` arriving at cycle `arrival`.
-    stage_slot occupy(cycle_count arrival, uint64_t items) {
-        stage_slot s;
+    // A batch of `items` arriving at cycle `arrival` occupies slot `s` (its stall list is
+    // emptied, its storage kept: a unit reuses one slot, no allocation per batch).
+    void occupy(stage_slot& s, cycle_count arrival, uint64_t items) {
+        s.stalls.clear();
         s.start_ticks = std::max(arrival * timing_.lanes, next_free_ticks_);
         next_free_ticks_ = s.start_ticks + items * timing_.interval;
         s.end_ticks = next_free_ticks_;
         busy_ticks_ += items * timing_.interval;
         items_ += items;
         s.finish = ceil_cycles(next_free_ticks_);
-        return s;
     }
     // The cycle item i of the batch enters the stage.
     cycle_count issue(const stage_slot& s, uint64_t i) const { return issue_ticks(s, i) / timing_.lanes; }
@@ -256,13 +293,8 @@ private:
     // Starts and completions never decrease (served in order, one latency): a FIFO of the
     // requests still in flight gives their number as each one starts.
     void account(cycle_count arrival, cycle_count start, cycle_count complete) {
-        while (in_flight_head_ < in_flight_.size() && in_flight_[in_flight_head_] <= start) ++in_flight_head_;
-        if (in_flight_head_ > 4096 && in_flight_head_ * 2 > in_flight_.size()) {
-            in_flight_.erase(in_flight_.begin(), in_flight_.begin() + static_cast<std::ptrdiff_t>(in_flight_head_));
-            in_flight_head_ = 0;
-        }
-        const uint64_t others = in_flight_.size() - in_flight_head_;
-        in_flight_.push_back(complete);
+        const uint64_t others = in_flight_.drop_through(start);
+        in_flight_.push(complete);
         max_in_flight_ = std::max(max_in_flight_, others + 1);
         ++histogram_[std::min<uint64_t>(others, histogram_buckets - 1)];
         residency_ += complete - start;
@@ -278,8 +310,7 @@ private:
     std::vector<cycle_count> completions_;  // ring: completion of the last K requests
     std::vector<cycle_count> starts_;       // ring: transfer start of the last Q requests
     uint64_t requests_ = 0, residency_ = 0, queueing_ = 0, max_in_flight_ = 0;
-    std::vector<cycle_count> in_flight_;
-    size_t in_flight_head_ = 0;
+    cycle_queue in_flight_;  // completions of the requests in flight
     uint64_t histogram_[histogram_buckets] = {};
 };
 

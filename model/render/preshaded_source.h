@@ -24,17 +24,18 @@ public:
     const raster_counts& counts() const override { return counts_; }
     bool shades_ahead() const override { return true; }
 
-    uint64_t fragment_count() const { return fragments_.size(); }
+    uint64_t fragment_count() const { return fragment_count_; }
 
 private:
     struct block {
         int index;
         raster_block region;
         block_result result;
-        size_t first_fragment, first_depth;
+        std::vector<fragment> fragments;  // moved out when the block is played
+        size_t first_depth;
     };
     std::vector<block> blocks_;
-    std::vector<fragment> fragments_;
+    uint64_t fragment_count_ = 0;
     std::vector<uint32_t> depth_;  // each block's depth words after its test, row-major
     raster_counts counts_;
     size_t next_ = 0;  // the block next_block returns next
