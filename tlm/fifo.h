@@ -43,7 +43,10 @@ public:
     // The next fragment of the batch just accepted leaves the FIFO (enters the stage) at cycle c;
     // called once per fragment, in order.
     void started(cycle_count c) {
-        if (depth_) starts_[fragments_ % depth_] = c;
+        if (depth_) {
+            starts_[start_slot_] = c;
+            if (++start_slot_ == depth_) start_slot_ = 0;
+        }
         pending_.push(c);
         residency_ += c > accepted_at_ ? c - accepted_at_ : 0;
         ++fragments_;
@@ -61,6 +64,7 @@ private:
     uint32_t depth_;
     std::vector<cycle_count> starts_;  // ring: stage entry of the last `depth` fragments
     uint64_t fragments_ = 0;
+    uint32_t start_slot_ = 0;  // = fragments_ % depth_
     cycle_count accepted_at_ = 0;
     cycle_queue pending_;  // stage entries of the fragments still waiting, in order
     uint64_t residency_ = 0, max_occupancy_ = 0;

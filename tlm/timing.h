@@ -248,6 +248,10 @@ public:
           queue_depth_(queue_depth) {
         if (max_outstanding_) completions_.assign(max_outstanding_, 0);
         if (queue_depth_) starts_.assign(queue_depth_, 0);
+        if ((bytes_per_cycle_ & (bytes_per_cycle_ - 1)) == 0)
+            while ((1u << tick_shift_) < bytes_per_cycle_) ++tick_shift_;
+        else
+            tick_shift_ = no_shift;
     }
 
     // The cycle the data of a request of `bytes` arriving at `arrival` are complete;
@@ -256,17 +260,24 @@ public:
     cycle_count access(cycle_count arrival, byte_count bytes, cycle_count* accepted = nullptr,
                        cycle_count* started = nullptr) {
         if (queue_depth_ && requests_ >= queue_depth_)
-            arrival = std::max(arrival, starts_[requests_ % queue_depth_] + 1);
+            arrival = std::max(arrival, starts_[queue_slot_] + 1);
         if (accepted) *accepted = arrival;
         uint64_t start = std::max(arrival * bytes_per_cycle_, next_free_ticks_);
-        if (max_outstanding_) start = std::max(start, completions_[requests_ % max_outstanding_] * bytes_per_cycle_);
+        if (max_outstanding_) start = std::max(start, completions_[outstanding_slot_] * bytes_per_cycle_);
         next_free_ticks_ = start + bytes;
         busy_ticks_ += bytes;
-        const cycle_count complete = (next_free_ticks_ + bytes_per_cycle_ - 1) / bytes_per_cycle_ + latency_;
-        if (max_outstanding_) completions_[requests_ % max_outstanding_] = complete;
-        if (queue_depth_) starts_[requests_ % queue_depth_] = start / bytes_per_cycle_;
-        account(arrival, start / bytes_per_cycle_, complete);
-        if (started) *started = start / bytes_per_cycle_;
+        const cycle_count complete = cycles(next_free_ticks_ + bytes_per_cycle_ - 1) + latency_;
+        const cycle_count start_cycle = cycles(start);
+        if (max_outstanding_) {  // request i - K's slot, now request i's
+            completions_[outstanding_slot_] = complete;
+            if (++outstanding_slot_ == max_outstanding_) outstanding_slot_ = 0;
+        }
+        if (queue_depth_) {
+            starts_[queue_slot_] = start_cycle;
+            if (++queue_slot_ == queue_depth_) queue_slot_ = 0;
+        }
+        account(arrival, start_cycle, complete);
+        if (started) *started = start_cycle;
         ++requests_;
         return complete;
     }
@@ -290,6 +301,10 @@ public:
     const uint64_t* in_flight_histogram() const { return histogram_; }
 
 private:
+    // Whole cycles of `ticks` (rounded down): a shift for a power-of-two bandwidth, else a division.
+    cycle_count cycles(uint64_t ticks) const {
+        return tick_shift_ != no_shift ? ticks >> tick_shift_ : ticks / bytes_per_cycle_;
+    }
     // Starts and completions never decrease (served in order, one latency): a FIFO of the
     // requests still in flight gives their number as each one starts.
     void account(cycle_count arrival, cycle_count start, cycle_count complete) {
@@ -305,10 +320,13 @@ private:
     uint32_t bytes_per_cycle_;
     uint32_t max_outstanding_;
     uint32_t queue_depth_;
+    static constexpr uint32_t no_shift = 64;
+    uint32_t tick_shift_ = 0;  // log2(bytes_per_cycle), or no_shift when it is not a power of two
     uint64_t next_free_ticks_ = 0;
     uint64_t busy_ticks_ = 0;
     std::vector<cycle_count> completions_;  // ring: completion of the last K requests
     std::vector<cycle_count> starts_;       // ring: transfer start of the last Q requests
+    uint32_t outstanding_slot_ = 0, queue_slot_ = 0;  // = requests % K, requests % Q
     uint64_t requests_ = 0, residency_ = 0, queueing_ = 0, max_in_flight_ = 0;
     cycle_queue in_flight_;  // completions of the requests in flight
     uint64_t histogram_[histogram_buckets] = {};

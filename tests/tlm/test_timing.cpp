@@ -10,6 +10,7 @@
 #undef CHECK
 #include <catch2/catch.hpp>
 
+#include <iterator>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -102,6 +103,128 @@ TEST_CASE("memory: a request queue of depth Q takes request i the cycle after re
     stat_group g;
     m.register_stats(g, [] { return cycle_count{528}; });
     CHECK(g.value("queue_depth").count == 2);
+}
+
+TEST_CASE("memory: timed direct access gives b_transport's times, acceptances, bytes and statistics under every limit",
+          "[timing][memory]") {
+    // The same requests (reads and writes of 1 .. 40 bytes, several at one cycle, some long
+    // after) to pairs of equal memories: one served by the standard b_transport of a generic
+    // payload (with the memory_acceptance extension), the other through memory_port, which
+    // takes the memory's timed direct access (memory::serve). Every limit: bandwidth a power of
+    // two or not, outstanding requests bounded or not, request queue bounded or not.
+    struct request {
+        bool write;
+        uint64_t address;
+        uint32_t length;
+        cycle_count at;
+    };
+    std::vector<request> requests;
+    cycle_count at = 0;
+    for (int i = 0; i < 300; ++i) {
+        at += static_cast<cycle_count>((i * 7) % 5 == 0 ? (i % 3) * 9 : 0) + (i % 97 == 0 ? 500 : 0);
+        requests.push_back({i % 4 == 3, static_cast<uint64_t>((i * 37) % 4000), static_cast<uint32_t>(1 + (i * 13) % 40), at});
+    }
+    const memory_config configs[] = {{20, 8, 0, 0}, {20, 8, 4, 0}, {20, 8, 4, 2}, {100, 3, 16, 1},
+                                     {1, 2, 1, 1},  {1000, 16, 64, 16}, {0, 1, 0, 4}, {7, 5, 2, 0}};
+    constexpr size_t n = std::size(configs);
+    std::vector<std::unique_ptr<memory>> standard, direct;
+    std::vector<std::unique_ptr<test::harness>> hs, hd;
+    std::vector<std::vector<cycle_count>> done_s(n), done_d(n), taken_s(n), taken_d(n);
+    std::vector<std::vector<uint8_t>> read_s(n), read_d(n);
+    bool granted[n] = {};
+    for (size_t k = 0; k < n; ++k) {
+        const std::string name = std::to_string(k);
+        standard.push_back(std::make_unique<memory>(("s" + name).c_str(), clock200, configs[k], 4096, 0x5a));
+        direct.push_back(std::make_unique<memory>(("d" + name).c_str(), clock200, configs[k], 4096, 0x5a));
+        hs.push_back(std::make_unique<test::harness>(("hs" + name).c_str()));
+        hd.push_back(std::make_unique<test::harness>(("hd" + name).c_str()));
+        hs[k]->out.bind(standard[k]->in);
+        hd[k]->out.bind(direct[k]->in);
+        hs[k]->body = [&, k](test::harness& self) {
+            tlm::tlm_generic_payload p;
+            memory_acceptance a;
+            p.set_extension(&a);
+            uint8_t buf[64];
+            for (const request& r : requests) {
+                for (uint32_t b = 0; b < r.length; ++b) buf[b] = static_cast<uint8_t>(r.address + b * 3);
+                p.set_command(r.write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+                p.set_address(r.address);
+                p.set_data_ptr(buf);
+                p.set_data_length(r.length);
+                p.set_streaming_width(r.length);
+                p.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+                const sc_core::sc_time delay = self.send(p, clock200.delay_until(r.at));
+                REQUIRE(p.is_response_ok());
+                done_s[k].push_back(clock200.at(delay));
+                taken_s[k].push_back(a.accepted);
+                if (!r.write) read_s[k].insert(read_s[k].end(), buf, buf + r.length);
+            }
+            p.clear_extension(&a);
+        };
+        hd[k]->body = [&, k](test::harness& self) {
+            timed_access t;
+            tlm::tlm_generic_payload probe;
+            tlm::tlm_dmi dmi;
+            CHECK_FALSE(self.out->get_direct_mem_ptr(probe, dmi));  // no timed_access: refused
+            probe.set_extension(&t);
+            granted[k] = self.out->get_direct_mem_ptr(probe, dmi) && t.target == direct[k].get();
+            probe.clear_extension(&t);
+            memory_port port;
+            uint8_t buf[64];
+            for (const request& r : requests) {
+                for (uint32_t b = 0; b < r.length; ++b) buf[b] = static_cast<uint8_t>(r.address + b * 3);
+                done_d[k].push_back(r.write ? port.write(self.out, clock200, r.address, buf, r.length, r.at)
+                                            : port.read(self.out, clock200, r.address, buf, r.length, r.at));
+                taken_d[k].push_back(port.accepted());
+                if (!r.write) read_d[k].insert(read_d[k].end(), buf, buf + r.length);
+            }
+        };
+    }
+    sc_core::sc_start();
+    for (size_t k = 0; k < n; ++k) {
+        INFO("memory " << k << ": latency " << configs[k].latency << ", " << configs[k].bytes_per_cycle
+                       << " bytes/cycle, K = " << configs[k].max_outstanding << ", Q = " << configs[k].queue_depth);
+        CHECK(granted[k]);
+        REQUIRE(done_s[k].size() == requests.size());
+        CHECK(done_d[k] == done_s[k]);
+        CHECK(taken_d[k] == taken_s[k]);
+        CHECK(read_d[k] == read_s[k]);
+        CHECK(direct[k]->contents() == standard[k]->contents());
+        stat_group gs, gd;
+        standard[k]->register_stats(gs, [] { return cycle_count{100000}; });
+        direct[k]->register_stats(gd, [] { return cycle_count{100000}; });
+        for (const char* path : {"bytes_read", "bytes_written", "reads", "writes", "in_flight.max", "in_flight.histogram.0",
+                                 "in_flight.histogram.3", "in_flight.histogram.8"})
+            CHECK(gd.value(path).count == gs.value(path).count);
+        for (const char* path : {"busy_cycles", "in_flight.mean", "mean_queueing_delay"})
+            CHECK(gd.value(path).real == gs.value(path).real);
+    }
+    // the limits bind somewhere: otherwise the comparison would not test them
+    CHECK(done_s[1] != done_s[0]);
+    CHECK(taken_s[2] != std::vector<cycle_count>(taken_s[2].size(), 0));
+    bool queued = false;
+    for (size_t i = 0; i < requests.size(); ++i) queued = queued || taken_s[2][i] > requests[i].at;
+    CHECK(queued);
+}
+
+TEST_CASE("memory: a timing-only read through the direct access counts and times the bytes but copies none",
+          "[timing][memory]") {
+    test::harness h("h");
+    memory m("m", clock200, {10, 4, 2, 1}, 256, 0x77);
+    h.out.bind(m.in);
+    std::vector<cycle_count> with, without;
+    h.body = [&](test::harness& self) {
+        memory_port port;
+        uint8_t buf[16] = {};
+        for (int i = 0; i < 8; ++i) with.push_back(port.read(self.out, clock200, 16 * i, buf, 16, 0));
+        CHECK(buf[0] == 0x77);
+        for (int i = 0; i < 8; ++i) without.push_back(port.read(self.out, clock200, 16 * i, nullptr, 16, 1000) - 1000);
+    };
+    sc_core::sc_start();
+    REQUIRE(with.size() == 8);
+    CHECK(without == with);  // idle again at 1000: the same pattern of completions
+    CHECK(m.bytes_read() == 2 * 8 * 16);
+    CHECK(m.reads() == 16);
 }
 
 TEST_CASE("what-if: a bounded request queue or miss queue stalls the fetch, as the closed forms say", "[timing][frame]") {
