@@ -15,6 +15,37 @@ namespace bumpsim {
 using cycle_count = uint64_t;  // clock cycles, absolute (since time 0) or a duration
 using byte_count = uint64_t;
 
+// A queue of cycles that never decrease (completions, stage entries): pushed at the back,
+// dropped from the front once past. A ring that grows to the most it held at once: no
+// allocation in steady state.
+class cycle_queue {
+public:
+    void push(cycle_count c) {
+        if (size_ == ring_.size()) grow();
+        ring_[(head_ + size_) & (ring_.size() - 1)] = c;
+        ++size_;
+    }
+    // Drop the cycles at or before c; returns how many are left.
+    size_t drop_through(cycle_count c) {
+        while (size_ && ring_[head_] <= c) {
+            head_ = (head_ + 1) & (ring_.size() - 1);
+            --size_;
+        }
+        return size_;
+    }
+    size_t size() const { return size_; }
+
+private:
+    void grow() {
+        std::vector<cycle_count> r(ring_.empty() ? 64 : ring_.size() * 2);  // a power of two
+        for (size_t i = 0; i < size_; ++i) r[i] = ring_[(head_ + i) & (ring_.size() - 1)];
+        ring_.swap(r);
+        head_ = 0;
+    }
+    std::vector<cycle_count> ring_;
+    size_t head_ = 0, size_ = 0;
+};
+
 // A unit's pipeline: a batch's items (fragments, or rotations for the VRU) enter at one per
 // `interval` cycles on each of `lanes` lanes; each item spends `latency` cycles in flight.
 struct unit_timing {
@@ -39,6 +70,12 @@ public:
         const sc_core::sc_time t = sc_core::sc_time::from_value(c * period_ps_ * ps_units());
         const sc_core::sc_time now = sc_core::sc_time_stamp();
         return t > now ? t - now : sc_core::SC_ZERO_TIME;
+    }
+    // Cycle c, or the current cycle if c is already past: at(delay_until(c)) without the
+    // conversions (one multiplication when c is not past).
+    cycle_count not_before_now(cycle_count c) const {
+        const uint64_t now = sc_core::sc_time_stamp().value(), unit = period_ps_ * ps_units();
+        return c * unit >= now ? c : now / unit;
     }
     sc_core::sc_time duration(cycle_count c) const {
         return sc_core::sc_time::from_value(c * period_ps_ * ps_units());
@@ -77,16 +114,16 @@ class pipeline_stage {
 public:
     explicit pipeline_stage(const unit_timing& t) : timing_(t) {}
 
-    // A batch of `items` arriving at cycle `arrival`.
-    stage_slot occupy(cycle_count arrival, uint64_t items) {
-        stage_slot s;
+    // A batch of `items` arriving at cycle `arrival` occupies slot `s` (its stall list is
+    // emptied, its storage kept: a unit reuses one slot, no allocation per batch).
+    void occupy(stage_slot& s, cycle_count arrival, uint64_t items) {
+        s.stalls.clear();
         s.start_ticks = std::max(arrival * timing_.lanes, next_free_ticks_);
         next_free_ticks_ = s.start_ticks + items * timing_.interval;
         s.end_ticks = next_free_ticks_;
         busy_ticks_ += items * timing_.interval;
         items_ += items;
         s.finish = ceil_cycles(next_free_ticks_);
-        return s;
     }
     // The cycle item i of the batch enters the stage.
     cycle_count issue(const stage_slot& s, uint64_t i) const { return issue_ticks(s, i) / timing_.lanes; }
@@ -211,6 +248,10 @@ public:
           queue_depth_(queue_depth) {
         if (max_outstanding_) completions_.assign(max_outstanding_, 0);
         if (queue_depth_) starts_.assign(queue_depth_, 0);
+        if ((bytes_per_cycle_ & (bytes_per_cycle_ - 1)) == 0)
+            while ((1u << tick_shift_) < bytes_per_cycle_) ++tick_shift_;
+        else
+            tick_shift_ = no_shift;
     }
 
     // The cycle the data of a request of `bytes` arriving at `arrival` are complete;
@@ -219,17 +260,24 @@ public:
     cycle_count access(cycle_count arrival, byte_count bytes, cycle_count* accepted = nullptr,
                        cycle_count* started = nullptr) {
         if (queue_depth_ && requests_ >= queue_depth_)
-            arrival = std::max(arrival, starts_[requests_ % queue_depth_] + 1);
+            arrival = std::max(arrival, starts_[queue_slot_] + 1);
         if (accepted) *accepted = arrival;
         uint64_t start = std::max(arrival * bytes_per_cycle_, next_free_ticks_);
-        if (max_outstanding_) start = std::max(start, completions_[requests_ % max_outstanding_] * bytes_per_cycle_);
+        if (max_outstanding_) start = std::max(start, completions_[outstanding_slot_] * bytes_per_cycle_);
         next_free_ticks_ = start + bytes;
         busy_ticks_ += bytes;
-        const cycle_count complete = (next_free_ticks_ + bytes_per_cycle_ - 1) / bytes_per_cycle_ + latency_;
-        if (max_outstanding_) completions_[requests_ % max_outstanding_] = complete;
-        if (queue_depth_) starts_[requests_ % queue_depth_] = start / bytes_per_cycle_;
-        account(arrival, start / bytes_per_cycle_, complete);
-        if (started) *started = start / bytes_per_cycle_;
+        const cycle_count complete = cycles(next_free_ticks_ + bytes_per_cycle_ - 1) + latency_;
+        const cycle_count start_cycle = cycles(start);
+        if (max_outstanding_) {  // request i - K's slot, now request i's
+            completions_[outstanding_slot_] = complete;
+            if (++outstanding_slot_ == max_outstanding_) outstanding_slot_ = 0;
+        }
+        if (queue_depth_) {
+            starts_[queue_slot_] = start_cycle;
+            if (++queue_slot_ == queue_depth_) queue_slot_ = 0;
+        }
+        account(arrival, start_cycle, complete);
+        if (started) *started = start_cycle;
         ++requests_;
         return complete;
     }
@@ -253,16 +301,15 @@ public:
     const uint64_t* in_flight_histogram() const { return histogram_; }
 
 private:
+    // Whole cycles of `ticks` (rounded down): a shift for a power-of-two bandwidth, else a division.
+    cycle_count cycles(uint64_t ticks) const {
+        return tick_shift_ != no_shift ? ticks >> tick_shift_ : ticks / bytes_per_cycle_;
+    }
     // Starts and completions never decrease (served in order, one latency): a FIFO of the
     // requests still in flight gives their number as each one starts.
     void account(cycle_count arrival, cycle_count start, cycle_count complete) {
-        while (in_flight_head_ < in_flight_.size() && in_flight_[in_flight_head_] <= start) ++in_flight_head_;
-        if (in_flight_head_ > 4096 && in_flight_head_ * 2 > in_flight_.size()) {
-            in_flight_.erase(in_flight_.begin(), in_flight_.begin() + static_cast<std::ptrdiff_t>(in_flight_head_));
-            in_flight_head_ = 0;
-        }
-        const uint64_t others = in_flight_.size() - in_flight_head_;
-        in_flight_.push_back(complete);
+        const uint64_t others = in_flight_.drop_through(start);
+        in_flight_.push(complete);
         max_in_flight_ = std::max(max_in_flight_, others + 1);
         ++histogram_[std::min<uint64_t>(others, histogram_buckets - 1)];
         residency_ += complete - start;
@@ -273,13 +320,15 @@ private:
     uint32_t bytes_per_cycle_;
     uint32_t max_outstanding_;
     uint32_t queue_depth_;
+    static constexpr uint32_t no_shift = 64;
+    uint32_t tick_shift_ = 0;  // log2(bytes_per_cycle), or no_shift when it is not a power of two
     uint64_t next_free_ticks_ = 0;
     uint64_t busy_ticks_ = 0;
     std::vector<cycle_count> completions_;  // ring: completion of the last K requests
     std::vector<cycle_count> starts_;       // ring: transfer start of the last Q requests
+    uint32_t outstanding_slot_ = 0, queue_slot_ = 0;  // = requests % K, requests % Q
     uint64_t requests_ = 0, residency_ = 0, queueing_ = 0, max_in_flight_ = 0;
-    std::vector<cycle_count> in_flight_;
-    size_t in_flight_head_ = 0;
+    cycle_queue in_flight_;  // completions of the requests in flight
     uint64_t histogram_[histogram_buckets] = {};
 };
 
