@@ -71,9 +71,9 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
     auto put = [&](table_id id, std::string function, std::function<double(double)> f,
                    index_map idx, fixed_format entry, std::string domain,
                    std::function<double(double)> exact = nullptr) {
-        tables_[static_cast<int>(id)] = std::make_unique<lookup_table>(
-            table_name(id), std::move(function), std::move(f), idx, entry, std::move(domain),
-            std::move(exact));
+        recipes_[static_cast<int>(id)] = [=] {
+            return std::make_unique<lookup_table>(table_name(id), function, f, idx, entry, domain, exact);
+        };
     };
     // Float mode's 1/sin and 1/cos: exact up to a bound far beyond any angle the inputs can
     // resolve, so that 0 * (1/0) is 0 and not NaN.
@@ -128,8 +128,15 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
         positive ? "x = N'.H' in [0, 1] (below 0: the entry at 0)" : "x = N'.H' in [-1, 1]");
 }
 
+const lookup_table& table_set::build(table_id id) const {
+    std::unique_ptr<lookup_table>& t = tables_[static_cast<int>(id)];
+    t = recipes_[static_cast<int>(id)]();
+    return *t;
+}
+
 void table_set::reset_accesses() {
-    for (auto& t : tables_) t->reset_accesses();
+    for (auto& t : tables_)
+        if (t) t->reset_accesses();
 }
 
 }  // namespace bumpsim

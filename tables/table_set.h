@@ -6,6 +6,7 @@
 #include "tables/lookup_table.h"
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -69,18 +70,29 @@ struct numeric_config {
 // "angular-xyz").
 enum class light_table_range { whole, positive };
 
+// Each table is generated when it is first read: a unit builds only the ROMs it uses (a VRU
+// that rotates nothing, no object having a bump map, builds none). The entries are the same
+// whenever they are built. One table_set belongs to one thread (each shader owns its algorithms).
 class table_set {
 public:
     table_set(const numeric_config& config, const phong_params& phong = {},
               light_table_range light_range = light_table_range::whole);
 
-    const lookup_table& operator[](table_id id) const { return *tables_[static_cast<int>(id)]; }
+    const lookup_table& operator[](table_id id) const {
+        const std::unique_ptr<lookup_table>& t = tables_[static_cast<int>(id)];
+        return t ? *t : build(id);
+    }
+    // Whether table `id` has been generated (read at least once).
+    bool built(table_id id) const { return tables_[static_cast<int>(id)] != nullptr; }
     const numeric_config& config() const { return config_; }
     void reset_accesses();
 
 private:
+    const lookup_table& build(table_id id) const;
+
     numeric_config config_;
-    std::array<std::unique_ptr<lookup_table>, table_count> tables_;
+    std::array<std::function<std::unique_ptr<lookup_table>()>, table_count> recipes_;
+    mutable std::array<std::unique_ptr<lookup_table>, table_count> tables_;
 };
 
 }  // namespace bumpsim

@@ -2,16 +2,21 @@
 
 #include <cstring>
 #include <string>
+#include <utility>
 
 namespace bumpsim {
 
 memory::memory(sc_core::sc_module_name name, const clock_domain& clock, const memory_config& config,
                byte_count size, uint8_t fill)
+    : memory(name, clock, config, std::vector<uint8_t>(size, fill)) {}
+
+memory::memory(sc_core::sc_module_name name, const clock_domain& clock, const memory_config& config,
+               std::vector<uint8_t> contents)
     : sc_module(name),
       in("in"),
       clock_(clock),
       channel_(config.latency, config.bytes_per_cycle, config.max_outstanding, config.queue_depth),
-      data_(size, fill) {
+      data_(std::move(contents)) {
     in.register_b_transport(this, &memory::b_transport);
 }
 

@@ -40,6 +40,10 @@ public:
 
     memory(sc_core::sc_module_name name, const clock_domain& clock, const memory_config& config,
            byte_count size, uint8_t fill = 0);
+    // A memory holding `contents` from the start (its size): no fill that the contents would
+    // replace at once.
+    memory(sc_core::sc_module_name name, const clock_domain& clock, const memory_config& config,
+           std::vector<uint8_t> contents);
 
     // Its configuration keys <name>.latency, .bytes_per_cycle, .max_outstanding and, with
     // `request_queue` (the memories the bump vector fetch reads: a full queue stalls it,

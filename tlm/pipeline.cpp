@@ -55,8 +55,8 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
       clock_(config.clock_mhz),
       images_(lay_out(scene, config.frame.texture)),
       replayed_(source != nullptr),
-      memory(pipeline_instance_names::memories, clock_, config, images_.bvf.size(), images_.texture.size(), scene.width, scene.height,
-             reads_light_maps(config.frame.shading.illumination)),
+      memory(pipeline_instance_names::memories, clock_, config, std::move(images_.bvf), std::move(images_.texture),
+             cleared_framebuffer(scene), scene.width, scene.height, reads_light_maps(config.frame.shading.illumination)),
       raster(pipeline_instance_names::raster, clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster,
              source ? std::move(source) : make_fragment_source(scene, config)),
       bvf(pipeline_instance_names::bvf, clock_, config.bvf, config.latency_of(config.bvf_vru), config.frame.texture, config.cache,
@@ -67,10 +67,6 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
       width_(scene.width),
       height_(scene.height),
       host_threads_(raster.source_shades_ahead() ? config.threads : 1) {
-    memory.bvf.contents() = std::move(images_.bvf);
-    memory.texture.contents() = std::move(images_.texture);
-    memory.framebuffer.contents() = cleared_framebuffer(scene);
-
     raster.out.bind(bvf.in);
     raster.depth.bind(memory.depth.in);
     bvf.out.bind(vru.in);
@@ -155,13 +151,13 @@ void pipeline::use_reference_stats() {
 }
 
 pipeline_memories::pipeline_memories(sc_core::sc_module_name name, const clock_domain& clock,
-                                     const pipeline_config& config, byte_count bvf_bytes, byte_count texture_bytes,
+                                     const pipeline_config& config, std::vector<uint8_t> bvf_image,
+                                     std::vector<uint8_t> texture_image, std::vector<uint8_t> framebuffer_image,
                                      int width, int height, bool light_maps)
     : sc_module(name),
-      bvf(pipeline_instance_names::bvf_memory, clock, config.bvf_memory, bvf_bytes),
-      texture(pipeline_instance_names::texture_memory, clock, config.texture_memory, texture_bytes),
-      framebuffer(pipeline_instance_names::framebuffer, clock, config.framebuffer,
-                  static_cast<byte_count>(width) * height * 4),
+      bvf(pipeline_instance_names::bvf_memory, clock, config.bvf_memory, std::move(bvf_image)),
+      texture(pipeline_instance_names::texture_memory, clock, config.texture_memory, std::move(texture_image)),
+      framebuffer(pipeline_instance_names::framebuffer, clock, config.framebuffer, std::move(framebuffer_image)),
       depth(pipeline_instance_names::depth_buffer, clock, config.depth_buffer, static_cast<byte_count>(width) * height * depth_word_bytes, 0xff) {
     if (light_maps) this->light_maps = std::make_unique<bumpsim::memory>(pipeline_instance_names::light_maps, clock, config.light_maps, 0);
 }

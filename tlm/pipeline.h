@@ -55,8 +55,10 @@ struct pipeline_instance_names {
 // name of the unit it serves (memory.bvf, read by the unit bvf).
 class pipeline_memories : public sc_core::sc_module {
 public:
+    // The BVF, texture and framebuffer memories hold the images given from the start.
     pipeline_memories(sc_core::sc_module_name name, const clock_domain& clock, const pipeline_config& config,
-                      byte_count bvf_bytes, byte_count texture_bytes, int width, int height, bool light_maps);
+                      std::vector<uint8_t> bvf_image, std::vector<uint8_t> texture_image,
+                      std::vector<uint8_t> framebuffer_image, int width, int height, bool light_maps);
     bumpsim::memory bvf, texture, framebuffer, depth;
     // The light maps of a light-map illumination (the IU fills it), else null.
     std::unique_ptr<bumpsim::memory> light_maps;

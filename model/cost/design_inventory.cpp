@@ -193,8 +193,8 @@ frame_activity activity_of(const op_counts& ops, const table_set& tables, uint64
     a.divides = ops.divides;
     a.square_roots = ops.square_roots;
     for (int t = 0; t < table_count; ++t) {
-        const lookup_table& table = tables[static_cast<table_id>(t)];
         if (ops.table_reads[t] == 0) continue;
+        const lookup_table& table = tables[static_cast<table_id>(t)];
         int address_bits = table.index().bits;
         for (const auto& [id, map_address_bits] : facts.maps)
             if (static_cast<int>(id) == t) address_bits = map_address_bits;

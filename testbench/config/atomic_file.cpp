@@ -45,7 +45,9 @@ std::string create_temp_beside(const std::string& path) {
 constexpr int interrupt_slots = 256;
 struct interrupt_slot {
     std::atomic<int> state{0};  // 0 free, 1 being filled, 2 armed
-    char path[PATH_MAX];
+    // Initialised too, so that the array is constant-initialised (zero pages, left untouched)
+    // and not filled slot by slot at start-up.
+    char path[PATH_MAX]{};
 };
 std::array<interrupt_slot, interrupt_slots> interrupt_paths;
 // The child processes terminated on an interrupt (sweep workers); 0 = a free slot.

@@ -240,6 +240,29 @@ TEST_CASE("access counters count reads, exact reads too, and reset", "[tables]")
     CHECK(t[table_id::cos].accesses() == 0u);
 }
 
+TEST_CASE("a table is built when first read, with the same entries in any order", "[tables]") {
+    const numeric_config c = table_config(10, 16);
+    table_set late(c, test_phong), early(c, test_phong);
+    for (int i = 0; i < table_count; ++i) CHECK_FALSE(late.built(static_cast<table_id>(i)));
+    late.reset_accesses();  // resets what is built, builds nothing
+    CHECK_FALSE(late.built(table_id::cos));
+    // `early` built in id order, `late` in reverse, `late`'s cos read before the others exist
+    for (int i = 0; i < table_count; ++i) (void)early[static_cast<table_id>(i)];
+    (void)late[table_id::cos].read(0.2);
+    CHECK(late.built(table_id::cos));
+    CHECK_FALSE(late.built(table_id::sin));
+    CHECK(late[table_id::cos].accesses() == 1u);
+    for (int i = table_count - 1; i >= 0; --i) {
+        const table_id id = static_cast<table_id>(i);
+        INFO(table_name(id));
+        CHECK(late[id].codes() == early[id].codes());
+        CHECK(late[id].entries() == early[id].entries());
+        CHECK(late[id].name() == early[id].name());
+        CHECK(late.built(id));
+    }
+    CHECK(late[table_id::cos].accesses() == 1u);  // built once: the count is kept
+}
+
 TEST_CASE("float mode: read_exact is the exact function", "[tables]") {
     numeric_config c;
     c.float_mode = true;

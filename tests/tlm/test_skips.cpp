@@ -1,7 +1,9 @@
 // Work a scene does not need is skipped, and the skip changes no number it should not change:
 // an object without a bump map is neither fetched nor rotated (the IU takes N.L and N.H from
 // the unrotated angles, model/render/shading.h); a triangle wholly behind what a block holds is
-// not depth-tested per sample (raster.hierarchical_depth), and nothing after the test changes.
+// not depth-tested per sample (raster.hierarchical_depth), and nothing after the test changes;
+// the ROM tables no unit reads are not built (tables/table_set.h), and the memories start with
+// their contents without a fill before them.
 #include "pipeline_stat.h"
 #include "test_scenes.h"
 #include "model/render/reference_loop.h"
@@ -96,6 +98,48 @@ TEST_CASE("an object without a bump map is not rotated and the IU work is counte
         CHECK(stat(*p_ahead, std::string("ops.iu.") + k) == stat(*p_none, std::string("ops.iu.") + k));
     }
     CHECK(p_ahead->frame_cycles() == p_none->frame_cycles());
+}
+
+TEST_CASE("the tables no unit reads are not built, and the frame is the same as with every table built", "[frame][skip]") {
+    // ks = 0 and no bump map: the VRU rotates nothing and the IU reads no specular table
+    const scene_data plain = test::full_screen_quad({64, 64, false, false, 0.0, 1});
+    const scene_data bumped = test::full_screen_quad({64, 64, true, false, 0.3, 1});
+    const pipeline_config c = test::small_config();
+    auto p_plain = std::make_unique<pipeline>("plain", plain, c);
+    auto p_bumped = std::make_unique<pipeline>("bumped", bumped, c);
+    // the memories hold their images from the start: the cleared framebuffer, the maps, the
+    // depth buffer's far plane
+    CHECK(p_plain->memory.framebuffer.contents() == cleared_framebuffer(plain));
+    CHECK(p_bumped->memory.framebuffer.contents() == cleared_framebuffer(bumped));
+    CHECK(p_bumped->memory.bvf.contents().size() >= 16 * 16);
+    CHECK(std::all_of(p_plain->memory.depth.contents().begin(), p_plain->memory.depth.contents().end(),
+                      [](uint8_t b) { return b == 0xff; }));
+    simulate();
+    REQUIRE(p_plain->finished());
+    REQUIRE(p_bumped->finished());
+    const table_set& vru_plain = p_plain->vru.algorithm().tables();
+    const table_set& vru_bumped = p_bumped->vru.algorithm().tables();
+    const table_set& iu_plain = p_plain->iu.algorithms().material(0).tables();
+    const table_set& iu_bumped = p_bumped->iu.algorithms().material(0).tables();
+    for (int t = 0; t < table_count; ++t) {
+        const table_id id = static_cast<table_id>(t);
+        INFO(table_name(id));
+        CHECK_FALSE(vru_plain.built(id));  // nothing rotated
+        // a table is built exactly when the frame read it
+        const uint64_t read = p_bumped->vru.algorithm().counts().table_reads[t];
+        CHECK(vru_bumped.built(id) == (read > 0));
+        CHECK(iu_plain.built(id) == (id == table_id::cos || id == table_id::diffuse));
+        CHECK(iu_bumped.built(id) == (id == table_id::cos || id == table_id::diffuse || id == table_id::specular));
+    }
+    CHECK(vru_bumped.built(table_id::sin));
+    // the same pixels as the plain loop, whose algorithms are built the same way; and the
+    // report's tables (their accesses) read the counts, not the tables
+    CHECK(p_plain->image() == render_reference(plain, c.frame).rgba);
+    CHECK(p_bumped->image() == render_reference(bumped, c.frame).rgba);
+    CHECK(stat(*p_plain, "tables.specular.accesses") == 0);
+    CHECK(stat(*p_plain, "tables.sin.accesses") == 0);
+    CHECK(stat(*p_plain, "tables.diffuse.accesses") == 64 * 64);
+    CHECK(stat(*p_bumped, "tables.specular.accesses") == 64 * 64);
 }
 
 TEST_CASE("an object without a bump map looks as with a flat map where the rotation is exact", "[frame][skip]") {
