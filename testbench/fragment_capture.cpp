@@ -49,11 +49,13 @@ fragment_capture::fragment_capture(const fragment_capture_options& o, const scen
 
 std::unique_ptr<pipeline> fragment_capture::make_pipeline(const scene_data& scene, const pipeline_config& config,
                                                           std::unique_ptr<fragment_source> source) {
+    pipeline_config c = config;
+    c.frame.raster.every_field = csv_ || record_;  // the files hold u, v and the twist of every fragment
     if (record_) {
-        if (!source) source = make_fragment_source(scene, config);
+        if (!source) source = make_fragment_source(scene, c);
         source = std::make_unique<recording_source>(std::move(source), *record_);
     }
-    auto p = std::make_unique<pipeline>("pipeline", scene, config, std::move(source));
+    auto p = std::make_unique<pipeline>("pipeline", scene, c, std::move(source));
     p->iu.tap = csv_.get();
     return p;
 }

@@ -108,6 +108,7 @@ struct raster_core::triangle_setup {
     int8_t handedness = 1;
     int light_count = 1;
     bool specular = false;
+    bool needs_uv = true, needs_twist = true;  // raster_options::every_field or a map reads them
     int x0, y0, x1, y1;  // pixel bounding box, inclusive, clipped to the screen
     int object = 0;
 
@@ -178,6 +179,9 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
     s.object = object;
     s.light_count = scene.light_count;
     s.specular = specular_enabled(scene.objects[object].phong);
+    const scene_object& obj = scene.objects[object];
+    s.needs_twist = o.every_field || obj.bump_map >= 0;
+    s.needs_uv = s.needs_twist || obj.color_texture >= 0;
     for (int k = 0; k < s.light_count; ++k) {
         glm::dvec3 lv[3], hv[3];
         for (int i = 0; i < 3; ++i) {
@@ -330,7 +334,7 @@ void raster_core::form_vectors(const triangle_setup& s, const double (&p)[3], fr
         f.l[k] = to_polar(l);
         if (s.specular) f.h[k] = to_polar(unit_or(l + to_eye, n));
     }
-    if (s.has_tangents) {
+    if (s.has_tangents && s.needs_twist) {
         // The interpolated tangent projected on the plane of the fragment's N, against N's e_theta.
         const glm::dvec3 t = p[0] * s.tangent[0] + p[1] * s.tangent[1] + p[2] * s.tangent[2];
         f.twist = twist_angle(n, t);
@@ -488,13 +492,15 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             f.y = static_cast<uint16_t>(y);
             f.depth = depth[i];
             f.object = s.object;
-            const glm::dvec2 uv = p[0] * s.uv[0] + p[1] * s.uv[1] + p[2] * s.uv[2];
-            f.u = uv.x;
-            f.v = uv.y;
+            if (s.needs_uv) {
+                const glm::dvec2 uv = p[0] * s.uv[0] + p[1] * s.uv[1] + p[2] * s.uv[2];
+                f.u = uv.x;
+                f.v = uv.y;
+            }
             f.n = s.n.at(p, mode);
             f.light_count = static_cast<uint8_t>(s.light_count);
             f.specular = s.specular;
-            f.twist = wrap_phi(p[0] * s.twist[0] + p[1] * s.twist[1] + p[2] * s.twist[2]);
+            if (s.needs_twist) f.twist = wrap_phi(p[0] * s.twist[0] + p[1] * s.twist[1] + p[2] * s.twist[2]);
             if (options_.per_fragment_vectors)
                 form_vectors(s, p, f);
             else

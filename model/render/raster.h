@@ -43,6 +43,10 @@ struct raster_options {
     // A hierarchical depth test (not in the paper): a triangle whose least depth over a block is
     // not less than the block's greatest depth word is skipped there without per-sample work.
     bool hierarchical_depth = false;
+    // true: u, v and the twist of every fragment (a fragment record or CSV writes them). false:
+    // only where a unit reads them: u and v for an object with a bump map or a color texture, the
+    // twist for one with a bump map; elsewhere they stay 0 (nothing downstream changes).
+    bool every_field = false;
     // A sampled frame (sim.sample, model/render/tile_sample.h): one flag per block, the blocks to
     // rasterize; the others count as blocks without triangles. Null: every block.
     std::shared_ptr<const std::vector<bool>> kept_blocks;

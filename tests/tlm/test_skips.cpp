@@ -3,9 +3,11 @@
 // the unrotated angles, model/render/shading.h); a triangle wholly behind what a block holds is
 // not depth-tested per sample (raster.hierarchical_depth), and nothing after the test changes;
 // the ROM tables no unit reads are not built (tables/table_set.h), and the memories start with
-// their contents without a fill before them.
+// their contents without a fill before them; u, v and the twist are interpolated only where a
+// map reads them or a fragment file takes them (raster_options::every_field).
 #include "pipeline_stat.h"
 #include "test_scenes.h"
+#include "model/render/fragment_source.h"
 #include "model/render/reference_loop.h"
 #include "tlm/pipeline.h"
 
@@ -140,6 +142,76 @@ TEST_CASE("the tables no unit reads are not built, and the frame is the same as 
     CHECK(stat(*p_plain, "tables.sin.accesses") == 0);
     CHECK(stat(*p_plain, "tables.diffuse.accesses") == 64 * 64);
     CHECK(stat(*p_bumped, "tables.specular.accesses") == 64 * 64);
+}
+
+namespace {
+
+// Every fragment the raster core yields for `s`, block by block (each block's depth cleared:
+// the quad's blocks do not overlap).
+std::vector<fragment> core_fragments(const scene_data& s, const raster_options& options) {
+    raster_core_source source(s, options);
+    std::vector<uint32_t> words(static_cast<size_t>(options.block_width) * options.block_height);
+    std::vector<fragment> all;
+    int b = 0;
+    raster_block blk;
+    while (source.next_block(b, blk)) {
+        std::fill(words.begin(), words.end(), depth_clear);
+        (void)source.process_block(b, words.data(), all);
+    }
+    return all;
+}
+
+}  // namespace
+
+TEST_CASE("u, v and the twist are left out where nothing reads them, and the frame is the same", "[frame][skip]") {
+    const scene_data none = test::full_screen_quad({64, 64, false, false, 0.3, 2});
+    pipeline_config c = test::small_config();
+    raster_options every = c.frame.raster, needed = c.frame.raster;
+    every.every_field = true;
+    needed.every_field = false;
+    const std::vector<fragment> a = core_fragments(none, every), b = core_fragments(none, needed);
+    REQUIRE(a.size() == 64u * 64u);
+    REQUIRE(b.size() == a.size());
+    size_t uv_nonzero = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        INFO("fragment " << i);
+        // what the units read is the same
+        CHECK(b[i].x == a[i].x);
+        CHECK(b[i].y == a[i].y);
+        CHECK(b[i].depth == a[i].depth);
+        CHECK(b[i].n.phi == a[i].n.phi);
+        CHECK(b[i].n.theta == a[i].n.theta);
+        for (int k = 0; k < 2; ++k) {
+            CHECK(b[i].l[k].phi == a[i].l[k].phi);
+            CHECK(b[i].h[k].theta == a[i].h[k].theta);
+        }
+        // nothing reads u, v and the twist of an object without maps: left at 0
+        CHECK(b[i].u == 0.0);
+        CHECK(b[i].v == 0.0);
+        CHECK(b[i].twist == 0.0);
+        uv_nonzero += a[i].u != 0.0 || a[i].v != 0.0;
+    }
+    CHECK(uv_nonzero > a.size() / 2);  // the quad's texture coordinates vary over it
+    // with a bump map they are interpolated either way
+    const scene_data bumped = test::full_screen_quad({64, 64, true, false, 0.3, 2});
+    const std::vector<fragment> ma = core_fragments(bumped, every), mb = core_fragments(bumped, needed);
+    REQUIRE(ma.size() == mb.size());
+    for (size_t i = 0; i < ma.size(); ++i) {
+        CHECK(mb[i].u == ma[i].u);
+        CHECK(mb[i].v == ma[i].v);
+        CHECK(mb[i].twist == ma[i].twist);
+    }
+    // the same image and counts through the pipeline
+    c.frame.raster.every_field = true;
+    auto p_every = std::make_unique<pipeline>("every", none, c);
+    c.frame.raster.every_field = false;
+    auto p_needed = std::make_unique<pipeline>("needed", none, c);
+    simulate();
+    REQUIRE(p_every->finished());
+    REQUIRE(p_needed->finished());
+    CHECK(p_needed->image() == p_every->image());
+    CHECK(p_needed->frame_cycles() == p_every->frame_cycles());
+    for (const char* k : op_kinds) CHECK(stat(*p_needed, std::string("ops.") + k) == stat(*p_every, std::string("ops.") + k));
 }
 
 TEST_CASE("an object without a bump map looks as with a flat map where the rotation is exact", "[frame][skip]") {
