@@ -142,6 +142,7 @@ TEST_CASE("per-fragment vectors: the twist is the interpolated tangent's about t
     raster_options per_fragment;
     per_fragment.per_fragment_vectors = true;
     per_fragment.interpolation = interpolation_mode::cartesian;
+    per_fragment.every_field = true;  // the sphere has no bump map: the twist only on request
     const std::vector<fragment> out = rasterize(s, per_fragment);
     REQUIRE(out.size() > 500);
     double worst = 0.0;
@@ -163,6 +164,7 @@ TEST_CASE("near-plane clipping: a camera standing on a floor sees all of it belo
     // reach behind the eye. Before clipping they were dropped whole (no fragment at all).
     const floor_scene s(false, 200.0, {0.0, 1.0, 0.0}, {0.0, 1.0, -10.0});
     raster_options options;
+    options.every_field = true;  // the floor has no map: u and v only on request
     raster_core raster(s.scene, options);
     CHECK(raster.counts().triangles_dropped == 0);
     const std::vector<fragment> out = rasterize(s.scene, options);

@@ -105,7 +105,9 @@ TEST_CASE("twist: every fragment of a sphere, poles included, gets the sphere's 
     s.width = s.height = 64;
     s.objects.resize(1);
     add_mesh(s, m, cam, {{scene_light::kind::directional, {0.0, 0.0, 1.0}}}, 0);
-    raster_core raster(s, raster_options{});
+    raster_options options;
+    options.every_field = true;  // the sphere has no bump map: the twist only on request
+    raster_core raster(s, options);
     std::vector<uint32_t> depth(4, depth_clear);
     std::vector<fragment> out;
     for (int b = 0; b < raster.block_count(); ++b) {
