@@ -41,34 +41,14 @@ tile_grid grid_of(const tile_sample_options& o, int height, const raster_options
     return tile_grid(height, o.rows > 0 ? o.rows : blocks.block_height);
 }
 
-}  // namespace
+// Each tile's depth tests and visible fragments in the whole frame: the raster core's depth pass
+// over every block (raster_core::depth_pass: no fragment formed, nothing shaded or timed), each
+// block from a cleared depth buffer.
+using known_tiles = frame_sampler::known_tiles;
 
-std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const tile_sample_options& o, int width,
-                                                                    int height, const raster_options& blocks) {
-    const tile_grid grid = grid_of(o, height, blocks);
-    const tile_sample sample(grid.count(), o.fraction, o.seed);
-    const int bx = (width + blocks.block_width - 1) / blocks.block_width;
-    const int by = (height + blocks.block_height - 1) / blocks.block_height;
-    auto kept = std::make_shared<std::vector<bool>>(static_cast<size_t>(bx) * by);
-    for (int b = 0; b < bx * by; ++b)
-        (*kept)[static_cast<size_t>(b)] = sample.chosen(grid.tile_at((b / bx) * blocks.block_height));
-    return kept;
-}
-
-frame_sampler::frame_sampler(const tile_sample_options& o, const scene_data& scene, const raster_options& raster,
-                             std::vector<quantity> quantities)
-    : options_(o),
-      grid_(grid_of(o, scene.height, raster)),
-      blocks_x_((scene.width + raster.block_width - 1) / raster.block_width),
-      block_height_(raster.block_height),
-      sample_(grid_.count(), o.fraction, o.seed),
-      quantities_(std::move(quantities)),
-      last_(quantities_.size(), 0.0),
-      per_tile_(quantities_.size(), std::vector<double>(static_cast<size_t>(grid_.count()), 0.0)),
-      whole_(quantities_.size(), 0.0),
-      depth_tests_(static_cast<size_t>(grid_.count()), 0.0),
-      visible_(static_cast<size_t>(grid_.count()), 0.0) {
-    // The depth pass over every block of the whole frame, from a cleared depth buffer.
+known_tiles depth_pass_tiles(const scene_data& scene, const raster_options& raster, const tile_grid& grid) {
+    known_tiles k{std::vector<double>(static_cast<size_t>(grid.count()), 0.0),
+                  std::vector<double>(static_cast<size_t>(grid.count()), 0.0)};
     raster_options whole = raster;
     whole.kept_blocks.reset();
     const raster_core core(scene, whole);
@@ -78,19 +58,74 @@ frame_sampler::frame_sampler(const tile_sample_options& o, const scene_data& sce
     for (int b = 0; b < core.block_count(); ++b) {
         if (!core.block_has_triangles(b)) continue;
         const raster_block blk = core.block(b);
+        const size_t tile = static_cast<size_t>(grid.tile_at(blk.y0));
         depth.assign(static_cast<size_t>(blk.width) * blk.height, depth_clear);
         const block_result r = core.depth_pass(b, depth.data(), winner, counts);
-        const size_t tile = static_cast<size_t>(grid_.tile_at(blk.y0));
-        depth_tests_[tile] += r.depth_tests;
-        visible_[tile] += static_cast<double>(std::count_if(winner.begin(), winner.end(), [](int32_t w) { return w >= 0; }));
+        k.depth_tests[tile] += r.depth_tests;
+        k.visible[tile] += static_cast<double>(std::count_if(winner.begin(), winner.end(), [](int32_t w) { return w >= 0; }));
     }
+    return k;
 }
+
+// The draw, with the certainty strata: the tiles down to the first with a depth test and
+// certain_work_tiles with it, and the last tile with a depth test and every tile after it.
+tile_sample draw_tiles(const tile_sample_options& o, const tile_grid& grid, const std::vector<double>& depth_tests) {
+    const auto has_work = [](double t) { return t > 0; };
+    const auto first = std::find_if(depth_tests.begin(), depth_tests.end(), has_work);
+    if (first == depth_tests.end()) return tile_sample(grid.count(), o.fraction, o.seed);
+    const auto last = std::find_if(depth_tests.rbegin(), depth_tests.rend(), has_work);
+    const int head = static_cast<int>(first - depth_tests.begin()) + frame_sampler::certain_work_tiles;
+    const int tail = static_cast<int>(last - depth_tests.rbegin()) + 1;
+    return tile_sample(grid.count(), o.fraction, o.seed, head, tail);
+}
+
+// A tile simulated as a warm-up: not drawn, but one of the warm_up_tiles before a drawn tile.
+// Its growths are booked nowhere (frame_sampler::add_growth).
+bool warms_up(const tile_sample& s, int tile) {
+    if (s.chosen(tile)) return false;
+    for (int t = tile + 1; t <= std::min(s.tile_count() - 1, tile + frame_sampler::warm_up_tiles); ++t)
+        if (s.chosen(t)) return true;
+    return false;
+}
+
+}  // namespace
+
+bool frame_sampler::simulated(int tile) const { return sample_.chosen(tile) || warms_up(sample_, tile); }
+
+std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const tile_sample_options& o, const scene_data& scene,
+                                                                    const raster_options& blocks) {
+    const tile_grid grid = grid_of(o, scene.height, blocks);
+    const tile_sample sample = draw_tiles(o, grid, depth_pass_tiles(scene, blocks, grid).depth_tests);
+    const int bx = (scene.width + blocks.block_width - 1) / blocks.block_width;
+    const int by = (scene.height + blocks.block_height - 1) / blocks.block_height;
+    auto kept = std::make_shared<std::vector<bool>>(static_cast<size_t>(bx) * by);
+    for (int b = 0; b < bx * by; ++b)
+    {
+        const int tile = grid.tile_at((b / bx) * blocks.block_height);
+        (*kept)[static_cast<size_t>(b)] = sample.chosen(tile) || warms_up(sample, tile);
+    }
+    return kept;
+}
+
+frame_sampler::frame_sampler(const tile_sample_options& o, const scene_data& scene, const raster_options& raster,
+                             std::vector<quantity> quantities)
+    : options_(o),
+      grid_(grid_of(o, scene.height, raster)),
+      blocks_x_((scene.width + raster.block_width - 1) / raster.block_width),
+      block_height_(raster.block_height),
+      known_(depth_pass_tiles(scene, raster, grid_)),
+      sample_(draw_tiles(o, grid_, known_.depth_tests)),
+      quantities_(std::move(quantities)),
+      last_(quantities_.size(), 0.0),
+      per_tile_(quantities_.size(), std::vector<double>(static_cast<size_t>(grid_.count()), 0.0)),
+      whole_(quantities_.size(), 0.0) {}
 
 void frame_sampler::add_growth(int tile) {
     for (size_t q = 0; q < quantities_.size(); ++q) {
         const double now = quantities_[q].total();
         const double growth = now - last_[q];
         last_[q] = now;
+        if (tile >= 0 && !sample_.chosen(tile)) continue;  // a warm-up tile: booked nowhere
         // A paid-once quantity's first growth is the fill (the blocks before it did no work: no
         // fragment, no time); tile < 0: the drain.
         if (quantities_[q].paid_once && (now == growth || tile < 0))
@@ -110,8 +145,10 @@ const std::vector<interval_estimate>& frame_sampler::estimates() {
     if (!estimates_.empty() || quantities_.empty()) return estimates_;
     if (last_tile_ >= 0) add_growth(-1);  // what came after the last block (the drain, the last depth write)
     const auto known_total = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
-    const tile_auxiliary tests{[this](int t) { return depth_tests_[static_cast<size_t>(t)]; }, known_total(depth_tests_)};
-    const tile_auxiliary visible{[this](int t) { return visible_[static_cast<size_t>(t)]; }, known_total(visible_)};
+    const tile_auxiliary tests{[this](int t) { return known_.depth_tests[static_cast<size_t>(t)]; },
+                               known_total(known_.depth_tests)};
+    const tile_auxiliary visible{[this](int t) { return known_.visible[static_cast<size_t>(t)]; },
+                                 known_total(known_.visible)};
     for (size_t q = 0; q < quantities_.size(); ++q) {
         const known k = quantities_[q].follows;
         const tile_auxiliary* aux = k == known::depth_tests ? &tests : k == known::visible_fragments ? &visible : nullptr;
@@ -128,8 +165,17 @@ void frame_sampler::register_stats(stat_group& g, std::function<bool()> done) {
           [s = options_.seed] { return s; });
     g.add("tile_rows", stat_unit::pixels, "sim.sample_rows: the pixel rows of a tile (a band the screen's width)",
           [r = grid_.rows] { return r; });
-    g.add("tiles", stat_unit::tiles, "tiles simulated (every other figure of the report is theirs alone)",
+    g.add("tiles", stat_unit::tiles, "tiles drawn (every other figure of the report is theirs and the warm-ups')",
           [this] { return sample_.chosen_count(); });
+    g.add("tiles_certain", stat_unit::tiles,
+          "of them, the certainty strata: the tiles down to the first with work and from the last with work, "
+          "booked whole", [this] { return sample_.certain_count(); });
+    g.add("tiles_simulated", stat_unit::tiles, "tiles simulated: those drawn and a warm-up tile before each (not booked)",
+          [this] {
+              int n = 0;
+              for (int t = 0; t < sample_.tile_count(); ++t) n += simulated(t) ? 1 : 0;
+              return n;
+          });
     g.add("tiles_total", stat_unit::tiles, "tiles of the whole frame", [this] { return sample_.tile_count(); });
     g.add("strata", stat_unit::tiles, "strata: runs of consecutive tiles (top down), 2 or 3 tiles drawn from each",
           [this] { return static_cast<uint64_t>(sample_.strata().size()); });

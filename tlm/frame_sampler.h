@@ -34,9 +34,29 @@ public:
     static tile_sample_options read_parameters(const parameter_set& p);
 
     // The blocks a sampled frame rasterizes (one flag per block of the frame cut into
-    // `blocks`' batch shape): those whose top row is in a drawn tile.
-    static std::shared_ptr<const std::vector<bool>> kept_blocks(const tile_sample_options& o, int width, int height,
+    // `blocks`' batch shape): those whose top row is in a drawn or a warm-up tile.
+    static std::shared_ptr<const std::vector<bool>> kept_blocks(const tile_sample_options& o, const scene_data& scene,
                                                                 const raster_options& blocks);
+
+    // The certainty strata (model/render/tile_sample.h), all simulated and booked whole: the
+    // tiles above the first tile with a depth test, it and the next certain_work_tiles - 1; and
+    // the last tile with a depth test and the tiles below it. The pipeline's start-up after the
+    // fill (the first blocks' growths are larger than the steady state's) falls on the first
+    // tile with work in the whole frame and, with that tile always drawn, on the same tile in
+    // every sampled frame; so does the end before the drain. Extrapolated from a random tile
+    // instead, the start-up was a bias of +0.06 to +0.09 % (docs/pipeline.md, "Sampled frames").
+    static constexpr int certain_work_tiles = 1;
+    // The tiles simulated before each drawn tile (if not drawn themselves) as an uncounted
+    // warm-up. A tile's cycles depend on the backlog the tile before it leaves in the units:
+    // where the load grows from band to band, a drawn tile that follows a lighter, distant tile
+    // pays 15-110 cycles more than in the whole frame (fig13, fig14, fig15); the tile just above it
+    // leaves about the backlog the whole frame has there. It doubles the simulated tiles.
+    static constexpr int warm_up_tiles = 1;
+
+    // Each tile's depth tests and visible fragments in the whole frame (the depth pass).
+    struct known_tiles {
+        std::vector<double> depth_tests, visible;
+    };
 
     // What is known of every tile before sampling, from the raster core's depth pass over the
     // whole frame (raster_core::depth_pass: no fragment formed, nothing shaded or timed).
@@ -66,6 +86,8 @@ public:
     // Each quantity's estimate over the whole frame (computed once, when the frame is done).
     const std::vector<interval_estimate>& estimates();
     const tile_sample& sample() const { return sample_; }
+    // Whether a tile is simulated: drawn, or a warm-up before a drawn tile (kept_blocks).
+    bool simulated(int tile) const;
     // A quantity's contribution of `tile` (0 for a tile not simulated).
     double tile_value(size_t quantity, int tile) const { return per_tile_[quantity][static_cast<size_t>(tile)]; }
 
@@ -75,6 +97,7 @@ private:
     tile_sample_options options_;
     tile_grid grid_;
     int blocks_x_, block_height_;
+    known_tiles known_;  // per tile, of the whole frame
     tile_sample sample_;
     std::vector<quantity> quantities_;
     std::vector<double> last_;                   // totals after the previous block
@@ -82,7 +105,6 @@ private:
     std::vector<double> whole_;                  // paid-once parts, [quantity]
     int last_tile_ = -1;
     std::vector<interval_estimate> estimates_;
-    std::vector<double> depth_tests_, visible_;  // per tile, of the whole frame (known)
 };
 
 }  // namespace bumpsim

@@ -25,17 +25,38 @@ struct splitmix64 {
 
 }  // namespace
 
-tile_sample::tile_sample(int tile_count, double fraction, uint64_t seed)
+tile_sample::tile_sample(int tile_count, double fraction, uint64_t seed, int certain_head, int certain_tail)
     : tile_count_(tile_count), chosen_(static_cast<size_t>(std::max(tile_count, 0)), 0) {
     if (tile_count <= 0) return;
-    const int n = std::min(tile_count, std::max(2, static_cast<int>(std::lround(fraction * tile_count))));
+    const int head = std::clamp(certain_head, 0, tile_count), tail = std::clamp(certain_tail, 0, tile_count - head);
+    const auto take_all = [&](int first, int size) {  // a certainty stratum: every tile, booked whole
+        if (size <= 0) return;
+        tile_stratum s;
+        s.first = first;
+        s.size = size;
+        for (int t = first; t < first + size; ++t) {
+            s.chosen.push_back(t);
+            chosen_[static_cast<size_t>(t)] = 1;
+        }
+        chosen_count_ += size;
+        certain_count_ += size;
+        strata_.push_back(std::move(s));
+    };
+    take_all(0, head);
+    const int first = head, rest = tile_count - head - tail;
+    if (rest > 0) draw(first, rest, fraction, seed);
+    take_all(tile_count - tail, tail);
+}
+
+void tile_sample::draw(int first, int rest, double fraction, uint64_t seed) {
+    const int n = std::min(rest, std::max(2, static_cast<int>(std::lround(fraction * rest))));
     const int strata = std::max(1, n / 2);
     splitmix64 rng{seed};
     std::vector<int> pool;
     for (int h = 0; h < strata; ++h) {
         tile_stratum s;
-        s.first = static_cast<int>(int64_t(h) * tile_count / strata);
-        s.size = static_cast<int>(int64_t(h + 1) * tile_count / strata) - s.first;
+        s.first = first + static_cast<int>(int64_t(h) * rest / strata);
+        s.size = first + static_cast<int>(int64_t(h + 1) * rest / strata) - s.first;
         const int want = std::min(s.size, static_cast<int>(int64_t(h + 1) * n / strata - int64_t(h) * n / strata));
         pool.resize(static_cast<size_t>(s.size));
         for (int i = 0; i < s.size; ++i) pool[static_cast<size_t>(i)] = s.first + i;
@@ -124,7 +145,7 @@ interval_estimate estimate_total(const tile_sample& s, const std::function<doubl
     for (size_t h = 0; h < strata.size(); ++h) {
         const std::vector<int>& chosen = strata[h].chosen;
         const double n = static_cast<double>(chosen.size()), size = strata[h].size;
-        if (n < 2) continue;
+        if (n < 2 || n == size) continue;  // n == size: a certainty stratum, no sampling error
         df += static_cast<int>(n) - 1;
         std::vector<double> left_out;
         for (size_t j = 0; j < chosen.size(); ++j) {

@@ -7,7 +7,10 @@
 // tiles, in that order, are cut into strata of about 2 / fraction consecutive tiles (a band of the
 // screen each), and each stratum gives its share of the round(fraction x tiles) tiles (2 or
 // 3), drawn without replacement with a seeded generator. A stratified sample: every region of
-// the screen is represented, and the variance can be estimated within each stratum.
+// the screen is represented, and the variance can be estimated within each stratum. Optionally
+// the first tiles are a certainty stratum: all simulated and booked whole (n_h = N_h, no
+// variance), and the fraction is drawn from the tiles after them (a sampled frame puts the
+// pipeline's start-up there: tlm/frame_sampler.h).
 #pragma once
 
 #include <cstdint>
@@ -30,16 +33,20 @@ struct tile_stratum {
 
 class tile_sample {
 public:
-    // Draws round(fraction x tiles) tiles (at least 2, at most all) of a tile_count-tile screen.
-    tile_sample(int tile_count, double fraction, uint64_t seed);
+    // Of a tile_count-tile screen: the first certain_head and the last certain_tail tiles all
+    // chosen, each run a stratum of its own; round(fraction x the tiles between) drawn from
+    // those (at least 2, at most all).
+    tile_sample(int tile_count, double fraction, uint64_t seed, int certain_head = 0, int certain_tail = 0);
 
     int tile_count() const { return tile_count_; }
+    int certain_count() const { return certain_count_; }  // tiles of the certainty strata
     int chosen_count() const { return chosen_count_; }
     bool chosen(int tile) const { return chosen_[static_cast<size_t>(tile)] != 0; }
     const std::vector<tile_stratum>& strata() const { return strata_; }
 
 private:
-    int tile_count_ = 0, chosen_count_ = 0;
+    void draw(int first, int count, double fraction, uint64_t seed);  // the strata of tiles [first, first + count)
+    int tile_count_ = 0, certain_count_ = 0, chosen_count_ = 0;
     std::vector<tile_stratum> strata_;
     std::vector<uint8_t> chosen_;
 };
@@ -77,7 +84,8 @@ struct tile_auxiliary {
 // sum_j (Y_(hj) - mean_j Y_(hj))^2; for the plain estimate it is exactly sum_h w_h s_h^2, and
 // with an auxiliary it also holds the slope's own uncertainty, which the linearised formula
 // leaves out (a slope fitted from few strata leaves residuals near 0 and an interval near 0
-// wide). The interval is the estimate +- t(0.975, df) sqrt(v), df = sum (n_h - 1), one less
+// wide). A certainty stratum (n_h = N_h) adds its sum and nothing to v or df. The interval is
+// the estimate +- t(0.975, df) sqrt(v), df = sum (n_h - 1) over the other strata, one less
 // with an auxiliary; its low end no lower than the sum over the chosen tiles (y >= 0: the
 // other tiles add nothing negative). `fixed`, a part known whole (not extrapolated), is added
 // to all three. docs/pipeline.md, "Sampled frames", says why it is valid and what it misses.

@@ -62,6 +62,40 @@ TEST_CASE("the tiles drawn: stratified, distinct, 2 or 3 per stratum, the same f
     CHECK(tile_sample(5, 0.99, 1).chosen_count() == 5);
 }
 
+TEST_CASE("certainty strata: the first and last tiles all drawn and booked whole, the fraction from the rest", "[sample]") {
+    const tile_sample s(200, 0.1, 7, 30, 20);
+    CHECK(s.certain_count() == 50);
+    CHECK(s.chosen_count() == 50 + 15);  // round(0.1 x 150) from the 150 between
+    for (int t = 0; t < 200; ++t)
+        if (t < 30 || t >= 180) CHECK(s.chosen(t));
+    REQUIRE(s.strata().size() >= 3);
+    CHECK(s.strata().front().first == 0);
+    CHECK(s.strata().front().chosen.size() == 30);
+    CHECK(s.strata().back().first == 180);
+    CHECK(s.strata().back().chosen.size() == 20);
+    // y only in the certainty strata: the exact total, no width (they add no variance)
+    const auto edges = [](int t) { return t < 30 || t >= 180 ? 10.0 + t : 0.0; };
+    double truth = 0;
+    for (int t = 0; t < 200; ++t) truth += edges(t);
+    const interval_estimate e = estimate_total(s, edges);
+    CHECK(e.estimate == Approx(truth));
+    CHECK(e.low == Approx(truth));
+    CHECK(e.high == Approx(truth));
+    // the random part as without certainty strata: the same interval width for y there only
+    const auto middle = [](int t) { return t >= 30 && t < 180 ? synthetic(t) : 0.0; };
+    const interval_estimate m = estimate_total(s, middle);
+    CHECK(m.high > m.estimate);
+    // certainty strata covering everything: every tile, exact
+    const tile_sample all(10, 0.1, 7, 6, 11);
+    CHECK(all.chosen_count() == 10);
+    CHECK(all.certain_count() == 10);
+    const interval_estimate a = estimate_total(all, synthetic);
+    double sum = 0;
+    for (int t = 0; t < 10; ++t) sum += synthetic(t);
+    CHECK(a.estimate == Approx(sum));
+    CHECK(a.high == Approx(sum));
+}
+
 TEST_CASE("Student's t quantile", "[sample]") {
     CHECK(t_quantile_975(1) == Approx(12.706).epsilon(1e-4));
     CHECK(t_quantile_975(6) == Approx(2.447).margin(1e-3));
@@ -190,7 +224,16 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     REQUIRE(whole->sampler() == nullptr);
     frame_sampler& s = *sampled->sampler();
     const tile_grid grid(64, 4);
-    REQUIRE(s.sample().chosen_count() == 4);
+    // the certainty strata (the first and the last tile have work) and round(0.25 x 14) drawn
+    REQUIRE(s.sample().certain_count() == 2);
+    REQUIRE(s.sample().chosen_count() == 2 + 4);
+    CHECK(s.sample().chosen(0));
+    CHECK(s.sample().chosen(15));
+    int simulated = 0;
+    for (int t = 0; t < grid.count(); ++t) {
+        simulated += s.simulated(t) ? 1 : 0;
+        if (t > 0 && s.sample().chosen(t)) CHECK(s.simulated(t - 1));  // the warm-up before a drawn tile
+    }
 
     // Only the drawn tiles are rasterized and drawn, and as the whole frame draws them.
     const std::vector<uint8_t>& a = whole->image();
@@ -200,17 +243,17 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
         for (int x = 0; x < 64; ++x) {
             const size_t i = (static_cast<size_t>(y) * 64 + x) * 4;
             const bool equal = std::equal(&a[i], &a[i] + 4, &b[i]);
-            if (s.sample().chosen(grid.tile_at(y)))
+            if (s.simulated(grid.tile_at(y)))
                 drawn_same += equal ? 1 : 0;
             else
                 undrawn_clear += !equal ? 1 : 0;
         }
-    CHECK(drawn_same == 16 * 64);
-    CHECK(undrawn_clear == 48 * 64);
-    CHECK(stat(*sampled, "fragments.shaded") == 16 * 64);  // 4 bands of 4 x 64 pixels
+    CHECK(drawn_same == static_cast<size_t>(simulated) * 4 * 64);
+    CHECK(undrawn_clear == static_cast<size_t>(16 - simulated) * 4 * 64);
+    CHECK(stat(*sampled, "fragments.shaded") == static_cast<uint64_t>(simulated) * 4 * 64);  // bands of 4 x 64 pixels
     CHECK(stat(*whole, "fragments.shaded") == 64 * 64);
 
-    // The tiles' contributions add up to the sampled run's own totals.
+    // The drawn tiles' contributions add up to the sampled run's own totals less the warm-ups'.
     const char* counted[] = {"fragments.generated", "fragments.shaded", "ops.table_accesses",
                              "bandwidth.total_bytes", "memory.bvf.bytes_read"};
     const std::vector<interval_estimate>& e = s.estimates();
@@ -218,7 +261,8 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
         double sum = 0;
         for (int t = 0; t < grid.count(); ++t) sum += s.tile_value(q, t);
         INFO(counted[q - 1]);
-        CHECK(sum == Approx(static_cast<double>(stat(*sampled, counted[q - 1]))));
+        if (q == 2) CHECK(sum == Approx(6 * 4 * 64));  // fragments.shaded of the drawn tiles
+        CHECK(sum <= static_cast<double>(stat(*sampled, counted[q - 1])));
         // known before sampling (the depth pass): the shaded total is exact, without width
         const double truth = static_cast<double>(stat(*whole, counted[q - 1]));
         CHECK(e[q].low <= truth + 0.5);
@@ -235,12 +279,46 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     CHECK(std::abs(e[0].estimate - cycles) < 0.02 * cycles);
     CHECK(e[0].low <= cycles);
     CHECK(cycles <= e[0].high);
-    CHECK(sampled->frame_cycles() < 0.4 * cycles);
+    CHECK(sampled->frame_cycles() < (simulated + 1) * cycles / 16);
     // the report's section
-    CHECK(stat(*sampled, "sample.tiles") == 4);
+    CHECK(stat(*sampled, "sample.tiles") == 6);
     CHECK(stat(*sampled, "sample.tiles_total") == 16);
     CHECK(stat(*sampled, "sample.fragments_shaded.estimate") == 64 * 64);
     CHECK(sampled->stats().value("sample.fraction").real == 0.25);
+}
+
+TEST_CASE("a frame with work only in the certainty strata is estimated exactly, without width", "[sample][frame]") {
+    // Two quads, each within one band of 8 rows (the top and the bottom quarter of the screen):
+    // the first and the last tile with work, booked whole; the empty bands between are drawn.
+    scene_data bands = test::full_screen_quad({64, 64});
+    const auto squeeze = [&](size_t first_vertex, double low, double high) {
+        for (size_t v = first_vertex; v < first_vertex + 4; ++v)
+            bands.vertices[v].clip.y = bands.vertices[v].clip.y < 0 ? low : high;
+    };
+    bands.vertices.insert(bands.vertices.end(), bands.vertices.begin(), bands.vertices.begin() + 4);
+    bands.triangles.push_back({{4, 5, 6}, 0});
+    bands.triangles.push_back({{4, 6, 7}, 0});
+    squeeze(0, 0.51, 0.74);
+    squeeze(4, -0.74, -0.51);
+    pipeline_config sampled_config = test::small_config();
+    sampled_config.sample = {0.25, 3, 8};  // 8 bands of 8 rows
+    auto whole = std::make_unique<pipeline>("whole", bands, test::small_config());
+    auto sampled = std::make_unique<pipeline>("sampled", bands, sampled_config);
+    simulate();
+    REQUIRE(whole->finished());
+    REQUIRE(sampled->finished());
+    const frame_sampler& s = *sampled->sampler();
+    REQUIRE(stat(*whole, "fragments.shaded") > 0);
+    CHECK(s.sample().certain_count() == 4);  // bands 0, 1 and 6, 7
+    CHECK(s.sample().chosen_count() == 6);
+    const double truth = static_cast<double>(whole->frame_cycles());
+    const interval_estimate e = sampled->sampler()->estimates()[0];
+    INFO("whole " << truth << ", estimate " << e.estimate << " [" << e.low << ", " << e.high << "]");
+    CHECK(e.estimate == truth);
+    CHECK(e.low == truth);
+    CHECK(e.high == truth);
+    CHECK(sampled->frame_cycles() == whole->frame_cycles());
+    CHECK(stat(*sampled, "sample.fragments_shaded.estimate") == stat(*whole, "fragments.shaded"));
 }
 
 namespace {
@@ -281,7 +359,11 @@ TEST_CASE("sim.sample = 1 is the report of the whole frame, and a sampled run is
     CHECK(test::read_text(c.dir / "s1/frame.png") == test::read_text(c.dir / "s2/frame.png"));
     CHECK(a["sample"]["seed"] == 4);
     CHECK(a["configuration"]["sim"]["sample"] == 0.3);
-    CHECK(a["sample"]["tiles"] == 10);  // round(0.3 x 32 bands of 2 rows)
+    // the certainty strata and round(0.3 x the others) of 32 bands of 2 rows
+    const int certain = a["sample"]["tiles_certain"];
+    CHECK(certain >= 2);
+    CHECK(a["sample"]["tiles"] == certain + std::lround(0.3 * (32 - certain)));
+    CHECK(a["sample"]["tiles_simulated"] > a["sample"]["tiles"]);  // and the warm-ups
     CHECK(a["legend"]["sample.frame_cycles.estimate"]["unit"] == "cycles");
     CHECK(a["sample"] != other["sample"]);
     CHECK(a["fragments"]["shaded"] < plain["fragments"]["shaded"]);
