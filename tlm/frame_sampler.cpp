@@ -11,9 +11,10 @@ namespace bumpsim {
 
 void frame_sampler::declare_parameters(parameter_set& p, const tile_sample_options& d) {
     p.declare_real("sim.sample", d.fraction, "fraction",
-                   "sampled frame: the fraction of screen tiles simulated (stratified over the screen, "
-                   "seeded by sim.sample_seed); frame cycles, counts and bytes are extrapolated with a 95 % "
-                   "interval (report.json `sample`); only those tiles are drawn; 1 = off, the whole frame",
+                   "sampled frame: the fraction of screen tiles drawn (stratified over the tiles between the first and "
+                   "the last tile with work, which are always simulated; seeded by sim.sample_seed; a warm-up tile is "
+                   "simulated before each); frame cycles, counts and bytes are extrapolated with a 95 % interval "
+                   "(report.json `sample`); only the simulated tiles are drawn; 1 = off, the whole frame",
                    0.0, 1.0);
     p.declare_int("sim.sample_seed", static_cast<int64_t>(d.seed), "",
                   "seed of the tiles drawn for a sampled frame (sim.sample < 1)", 0, int64_t(1) << 62);

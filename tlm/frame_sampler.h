@@ -1,6 +1,7 @@
 // A sampled frame (sim.sample < 1): the pipeline simulates only the screen tiles drawn by
-// model/render/tile_sample.h (the rasterizer skips every other block, raster_options::
-// kept_blocks), and this object extrapolates frame totals from them. After each block it reads
+// model/render/tile_sample.h and a warm-up tile before each (the rasterizer skips every other
+// block, raster_options::kept_blocks), and this object extrapolates frame totals from the drawn
+// ones. After each block it reads
 // the totals of the quantities below and adds what they grew by to the block's tile, so that
 // each simulated tile has its own contribution and those of all the tiles sum to the run's
 // totals. Frame cycles are not a sum over tiles (the units overlap), but their growth is: the
@@ -39,13 +40,15 @@ public:
                                                                 const raster_options& blocks);
 
     // The certainty strata (model/render/tile_sample.h), all simulated and booked whole: the
-    // tiles above the first tile with a depth test, it and the next certain_work_tiles - 1; and
+    // tiles above the first tile with a depth test, it and the next certain_work_tiles - 1 (the
+    // start-up reaches past the first tile: with 1, fig12a and fig15 were still 19-26 cycles
+    // short with an interval 0 wide; with 3, exact on every seed measured); and
     // the last tile with a depth test and the tiles below it. The pipeline's start-up after the
     // fill (the first blocks' growths are larger than the steady state's) falls on the first
     // tile with work in the whole frame and, with that tile always drawn, on the same tile in
     // every sampled frame; so does the end before the drain. Extrapolated from a random tile
     // instead, the start-up was a bias of +0.06 to +0.09 % (docs/pipeline.md, "Sampled frames").
-    static constexpr int certain_work_tiles = 1;
+    static constexpr int certain_work_tiles = 3;
     // The tiles simulated before each drawn tile (if not drawn themselves) as an uncounted
     // warm-up. A tile's cycles depend on the backlog the tile before it leaves in the units:
     // where the load grows from band to band, a drawn tile that follows a lighter, distant tile

@@ -35,7 +35,7 @@ void place(std::vector<encoded_texture> maps, std::vector<uint8_t>& image, std::
 
 std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config) {
     frame_options frame = config.frame;
-    if (config.sample.enabled())  // a sampled frame: only the drawn tiles' blocks
+    if (config.sample.enabled())  // a sampled frame: only the simulated tiles' blocks
         frame.raster.kept_blocks = frame_sampler::kept_blocks(config.sample, scene, frame.raster);
     if (config.threads <= 1) return std::make_unique<raster_core_source>(scene, frame.raster);
     return std::make_unique<shading_ahead>(scene, frame, config.threads);
