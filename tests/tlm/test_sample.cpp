@@ -224,10 +224,11 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     REQUIRE(whole->sampler() == nullptr);
     frame_sampler& s = *sampled->sampler();
     const tile_grid grid(64, 4);
-    // the certainty strata (the first and the last tile have work) and round(0.25 x 14) drawn
-    REQUIRE(s.sample().certain_count() == 2);
-    REQUIRE(s.sample().chosen_count() == 2 + 4);
+    // the certainty strata (every tile has work: tiles 0 .. 2 and 15) and round(0.25 x 12) drawn
+    REQUIRE(s.sample().certain_count() == 4);
+    REQUIRE(s.sample().chosen_count() == 4 + 3);
     CHECK(s.sample().chosen(0));
+    CHECK(s.sample().chosen(2));
     CHECK(s.sample().chosen(15));
     int simulated = 0;
     for (int t = 0; t < grid.count(); ++t) {
@@ -261,7 +262,7 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
         double sum = 0;
         for (int t = 0; t < grid.count(); ++t) sum += s.tile_value(q, t);
         INFO(counted[q - 1]);
-        if (q == 2) CHECK(sum == Approx(6 * 4 * 64));  // fragments.shaded of the drawn tiles
+        if (q == 2) CHECK(sum == Approx(7 * 4 * 64));  // fragments.shaded of the drawn tiles
         CHECK(sum <= static_cast<double>(stat(*sampled, counted[q - 1])));
         // known before sampling (the depth pass): the shaded total is exact, without width
         const double truth = static_cast<double>(stat(*whole, counted[q - 1]));
@@ -281,15 +282,15 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     CHECK(cycles <= e[0].high);
     CHECK(sampled->frame_cycles() < (simulated + 1) * cycles / 16);
     // the report's section
-    CHECK(stat(*sampled, "sample.tiles") == 6);
+    CHECK(stat(*sampled, "sample.tiles") == 7);
     CHECK(stat(*sampled, "sample.tiles_total") == 16);
     CHECK(stat(*sampled, "sample.fragments_shaded.estimate") == 64 * 64);
     CHECK(sampled->stats().value("sample.fraction").real == 0.25);
 }
 
 TEST_CASE("a frame with work only in the certainty strata is estimated exactly, without width", "[sample][frame]") {
-    // Two quads, each within one band of 8 rows (the top and the bottom quarter of the screen):
-    // the first and the last tile with work, booked whole; the empty bands between are drawn.
+    // Two quads, each within one band of 4 rows (bands 2 and 13 of 16): the first and the last
+    // tile with work, booked whole; of the empty bands between, some are drawn.
     scene_data bands = test::full_screen_quad({64, 64});
     const auto squeeze = [&](size_t first_vertex, double low, double high) {
         for (size_t v = first_vertex; v < first_vertex + 4; ++v)
@@ -298,10 +299,10 @@ TEST_CASE("a frame with work only in the certainty strata is estimated exactly, 
     bands.vertices.insert(bands.vertices.end(), bands.vertices.begin(), bands.vertices.begin() + 4);
     bands.triangles.push_back({{4, 5, 6}, 0});
     bands.triangles.push_back({{4, 6, 7}, 0});
-    squeeze(0, 0.51, 0.74);
-    squeeze(4, -0.74, -0.51);
+    squeeze(0, 0.64, 0.74);
+    squeeze(4, -0.74, -0.64);
     pipeline_config sampled_config = test::small_config();
-    sampled_config.sample = {0.25, 3, 8};  // 8 bands of 8 rows
+    sampled_config.sample = {0.25, 3, 4};  // 16 bands of 4 rows
     auto whole = std::make_unique<pipeline>("whole", bands, test::small_config());
     auto sampled = std::make_unique<pipeline>("sampled", bands, sampled_config);
     simulate();
@@ -309,8 +310,8 @@ TEST_CASE("a frame with work only in the certainty strata is estimated exactly, 
     REQUIRE(sampled->finished());
     const frame_sampler& s = *sampled->sampler();
     REQUIRE(stat(*whole, "fragments.shaded") > 0);
-    CHECK(s.sample().certain_count() == 4);  // bands 0, 1 and 6, 7
-    CHECK(s.sample().chosen_count() == 6);
+    CHECK(s.sample().certain_count() == 8);  // bands 0 .. 4 (the first with work and two more) and 13 .. 15
+    CHECK(s.sample().chosen_count() == 10);  // and 2 of the 8 between
     const double truth = static_cast<double>(whole->frame_cycles());
     const interval_estimate e = sampled->sampler()->estimates()[0];
     INFO("whole " << truth << ", estimate " << e.estimate << " [" << e.low << ", " << e.high << "]");
