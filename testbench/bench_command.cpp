@@ -52,6 +52,8 @@ struct speed_options {
     std::string sizes = "256,1024,4096";
     int sweep_points = 100;  // 0: no sweep figure
     std::string json;
+    std::string presets;      // bare-loop presets, comma-separated (empty: every preset)
+    bool bare_only = false;   // the bare loop alone (profiling the numeric core)
 };
 
 parameters bench_parameters(const std::string& preset, bool float_mode, int size) {
@@ -137,6 +139,7 @@ int run_speed_bench(const speed_options& o) {
     std::printf("  %-15s %-6s %12s %10s %14s\n", "preset", "mode", "fragments", "seconds", "M fragments/s");
     double paper_bit_rate = 0;
     for (const preset& p : presets()) {
+        if (!o.presets.empty() && ("," + o.presets + ",").find("," + p.name + ",") == std::string::npos) continue;
         for (bool float_mode : {true, false}) {
             const loop_figure f = time_bare_loop(o, p.name, float_mode);
             const double r = rate(f.fragments, f.seconds);
@@ -148,6 +151,13 @@ int run_speed_bench(const speed_options& o) {
                                       {"fragments", f.fragments}, {"seconds", f.seconds},
                                       {"fragments_per_second", r}});
         }
+    }
+    if (o.bare_only) {
+        if (json_out) {
+            json_out->stream() << j.dump(2) << "\n";
+            json_out->commit();
+        }
+        return 0;
     }
 
     std::printf("\nSystemC pipeline, preset paper, bit-accurate (a `bumpsim run` process each; "
@@ -224,6 +234,8 @@ void add_bench_command(CLI::App& app, command_runner& run) {
         cmd->add_option("--loops", o->loops, "bare-loop repetitions (the fastest counts)")->check(CLI::Range(1, 100))->capture_default_str();
         cmd->add_option("--sizes", o->sizes, "frame sizes of the rate-against-size rows, comma-separated")->capture_default_str();
         cmd->add_option("--sweep-points", o->sweep_points, "points of the sweep figure (0: none)")->check(CLI::Range(0, 10000))->capture_default_str();
+        cmd->add_option("--presets", o->presets, "bare-loop presets, comma-separated (default: every preset)");
+        cmd->add_flag("--bare-only", o->bare_only, "time the bare loop only");
         cmd->add_option("--json", o->json, "also write every figure as JSON to FILE")->type_name("FILE");
     }
     bench->callback([&run, o, bench] {
