@@ -59,10 +59,5 @@ datapath_formats datapath_formats::for_width(int bits) {
     return f;
 }
 
-double wrap_signed_turns(double t) { return t - std::floor(t + 0.5); }
-double wrap_unsigned_turns(double t) {
-    const double w = t - std::floor(t);
-    return w >= 1.0 ? 0.0 : w;
-}
 
 }  // namespace bumpsim

@@ -79,12 +79,12 @@ struct fixed_arith {
     static value input(double x, const fixed_format& f) { return to_word(x, f); }
     static value constant(double c, const fixed_format& f) { return to_word(c, f); }
     static value exactly(double x) { return exact_word(x); }
-    static value add(value a, value b, const fixed_format& f) { return word_add(a, b, f); }
-    static value sub(value a, value b, const fixed_format& f) { return word_sub(a, b, f); }
-    static value mul(value a, value b, const fixed_format& f) { return word_mul(a, b, f); }
+    [[gnu::always_inline]] static value add(value a, value b, const fixed_format& f) { return word_add(a, b, f); }
+    [[gnu::always_inline]] static value sub(value a, value b, const fixed_format& f) { return word_sub(a, b, f); }
+    [[gnu::always_inline]] static value mul(value a, value b, const fixed_format& f) { return word_mul(a, b, f); }
     static value div(value a, value b, const fixed_format& f) { return word_div(a, b, f); }
     static value sqrt(value a, const fixed_format& f) { return word_sqrt(a, f); }
-    static value read(const lookup_table& t, value x) { return t.read_word(x); }
+    [[gnu::always_inline]] static value read(const lookup_table& t, value x) { return t.read_word(x); }
 };
 
 // Counting policies.
@@ -170,8 +170,11 @@ inline fixed_word offset(fixed_word x, double c) {
 }
 
 // Wrap an angle in turns into [-0.5, 0.5) and [0, 1).
-double wrap_signed_turns(double t);
-double wrap_unsigned_turns(double t);
+inline double wrap_signed_turns(double t) { return t - floor_exact(t + 0.5); }
+inline double wrap_unsigned_turns(double t) {
+    const double w = t - floor_exact(t);
+    return w >= 1.0 ? 0.0 : w;
+}
 inline fixed_word wrap_signed_turns(fixed_word t) {  // requires t.frac >= 1
     const int64_t turn = int64_t{1} << t.frac;
     return {((t.raw + turn / 2) & (turn - 1)) - turn / 2, t.frac};

@@ -78,47 +78,6 @@ uint32_t index_map::address_of(double x) const {
     return 0;
 }
 
-namespace {
-
-// x * 2^-s rounded to nearest, ties up (an adder of half an LSB and an arithmetic shift).
-__int128 round_shift(__int128 x, int s) {
-    if (s > 0) return (x + (static_cast<__int128>(1) << (s - 1))) >> s;
-    return times_pow2(x, -s);
-}
-
-}  // namespace
-
-uint32_t index_map::address_of(fixed_word w) const {
-    const uint32_t n = size();
-    switch (type) {
-        case kind::periodic:  // the bits below one turn, rounded at the address's LSB
-            return static_cast<uint32_t>(static_cast<uint64_t>(round_shift(w.raw, w.frac - bits))) & (n - 1);
-        case kind::linear: {
-            const __int128 offset = w.raw - times_pow2(static_cast<int64_t>(lo), w.frac);
-            const __int128 k = round_shift(offset * (n - 1), w.frac + range_log2);
-            return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
-        }
-        case kind::minifloat: {
-            const int mant_bits = bits - exp_bits;
-            const uint64_t m = static_cast<uint64_t>(w.raw < 0 ? -w.raw : w.raw);
-            if (m == 0) return 0;
-            const int lead = 63 - __builtin_clzll(m);  // leading-one detector
-            const int exponent = lead - w.frac;         // |x| in [2^exponent, 2^(exponent+1))
-            if (exponent >= emin + (1 << exp_bits) - 1) return n - 1;  // saturate
-            __int128 address;
-            if (exponent < emin) {  // subnormal: |x| / 2^emin in mant_bits bits
-                address = round_shift(m, w.frac + emin - mant_bits);
-            } else {
-                const int k = exponent - emin + 1;
-                const __int128 mant = round_shift(m - (uint64_t{1} << lead), lead - mant_bits);
-                address = (static_cast<__int128>(k) << mant_bits) + mant;  // carry ok
-            }
-            return static_cast<uint32_t>(address > n - 1 ? n - 1 : address);
-        }
-    }
-    return 0;
-}
-
 double index_map::grid_value(uint32_t address) const {
     const uint32_t n = size();
     switch (type) {

@@ -44,6 +44,47 @@ struct index_map {
     std::string describe() const;
 };
 
+// x * 2^-s rounded to nearest, ties up (an adder of half an LSB and an arithmetic shift).
+inline __int128 round_shift_nearest(__int128 x, int s) {
+    if (s > 0 && s < 62 && x > -(__int128{1} << 61) && x < (__int128{1} << 61))  // the same in 64 bits
+        return (static_cast<int64_t>(x) + (int64_t{1} << (s - 1))) >> s;
+    if (s > 0) return (x + (static_cast<__int128>(1) << (s - 1))) >> s;
+    return times_pow2(x, -s);
+}
+
+// Inline: every table read of the bit-accurate datapath forms an address.
+inline uint32_t index_map::address_of(fixed_word w) const {
+    const uint32_t n = size();
+    switch (type) {
+        case kind::periodic:  // the bits below one turn, rounded at the address's LSB
+            return static_cast<uint32_t>(static_cast<uint64_t>(round_shift_nearest(w.raw, w.frac - bits))) & (n - 1);
+        case kind::linear: {
+            const __int128 offset = w.raw - times_pow2(static_cast<int64_t>(lo), w.frac);
+            const __int128 k = round_shift_nearest(offset * (n - 1), w.frac + range_log2);
+            return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
+        }
+        case kind::minifloat: {
+            const int mant_bits = bits - exp_bits;
+            const uint64_t m = static_cast<uint64_t>(w.raw < 0 ? -w.raw : w.raw);
+            if (m == 0) return 0;
+            const int lead = 63 - __builtin_clzll(m);  // leading-one detector
+            const int exponent = lead - w.frac;         // |x| in [2^exponent, 2^(exponent+1))
+            if (exponent >= emin + (1 << exp_bits) - 1) return n - 1;  // saturate
+            __int128 address;
+            if (exponent < emin) {  // subnormal: |x| / 2^emin in mant_bits bits
+                address = round_shift_nearest(m, w.frac + emin - mant_bits);
+            } else {
+                const int k = exponent - emin + 1;
+                const __int128 mant = round_shift_nearest(m - (uint64_t{1} << lead), lead - mant_bits);
+                address = (static_cast<__int128>(k) << mant_bits) + mant;  // carry ok
+            }
+            return static_cast<uint32_t>(address > n - 1 ? n - 1 : address);
+        }
+    }
+    return 0;
+}
+
+
 class lookup_table {
 public:
     // `f` fills the entries; `exact` (default: f) is what float mode evaluates. They differ
@@ -55,7 +96,7 @@ public:
 
     // The ROM entry at the address of a datapath word, as a word of the entry format. Not
     // counted: the algorithms record their reads per call (record_accesses).
-    fixed_word read_word(fixed_word x) const { return {codes_[index_.address_of(x)], entry_.frac}; }
+    [[gnu::always_inline]] fixed_word read_word(fixed_word x) const { return {codes_[index_.address_of(x)], entry_.frac}; }
     void record_accesses(uint64_t n) const { accesses_ += n; }
 
     // Read in table mode: the entry at the address of x. Counts one access.

@@ -38,17 +38,8 @@ bool operator==(const fixed_format& a, const fixed_format& b) {
     return a.bits == b.bits && a.frac == b.frac && a.is_signed == b.is_signed;
 }
 
-fixed_word to_word(double x, const fixed_format& f) {
-    if (std::isnan(x)) throw model_bug("a NaN entered the datapath (a " + f.describe() + " word)");
-    const int64_t hi = f.max_raw(), lo = f.min_raw();
-    const double scaled = x * pow2(f.frac);  // exact unless it underflows (then |x| << LSB)
-    if (scaled >= static_cast<double>(hi)) return {hi, f.frac};
-    if (scaled <= static_cast<double>(lo)) return {lo, f.frac};
-    // |scaled| < 2^62 here: floor and the fraction are exact in double
-    const double whole = std::floor(scaled);
-    int64_t r = static_cast<int64_t>(whole) + (scaled - whole >= 0.5 ? 1 : 0);
-    if (r > hi) r = hi;
-    return {r, f.frac};
+void throw_nan_word(const fixed_format& f) {
+    throw model_bug("a NaN entered the datapath (a " + f.describe() + " word)");
 }
 
 fixed_word exact_word(double x) {
@@ -59,6 +50,15 @@ fixed_word exact_word(double x) {
     int64_t m = static_cast<int64_t>(std::ldexp(fr, 53));     // exact: 53 significant bits
     const int zeros = __builtin_ctzll(static_cast<uint64_t>(m));
     return {m >> zeros, 53 - e - zeros};
+}
+
+fixed_word word_add_wide(fixed_word a, fixed_word b, const fixed_format& f) {
+    const int point = a.frac > b.frac ? a.frac : b.frac;  // align the binary points
+    return round_to(times_pow2(a.raw, point - a.frac) + times_pow2(b.raw, point - b.frac), point, f);
+}
+
+fixed_word word_mul_wide(fixed_word a, fixed_word b, const fixed_format& f) {
+    return round_to(static_cast<__int128>(a.raw) * b.raw, a.frac + b.frac, f);
 }
 
 fixed_word word_div(fixed_word a, fixed_word b, const fixed_format& f) {

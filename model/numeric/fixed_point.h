@@ -84,21 +84,70 @@ inline fixed_word round_to(__int128 x, int from_frac, const fixed_format& f) {
 // fewest fraction bits that hold it). Throws model_bug for NaN or infinity.
 fixed_word exact_word(double x);
 
+// floor(x), exactly as std::floor (the sign of a zero result included), inline: the model's
+// innermost operations call it per value.
+inline double floor_exact(double x) {
+    if (!(x > -4503599627370496.0 && x < 4503599627370496.0)) return x;  // |x| >= 2^52: integral (or NaN)
+    double t = static_cast<double>(static_cast<int64_t>(x));              // truncation, exact here
+    if (t > x) t -= 1.0;
+    return __builtin_copysign(t, x);  // floor keeps the sign of x (floor(-0) = -0)
+}
+
+[[noreturn]] void throw_nan_word(const fixed_format& f);
+
 // A double entering the datapath (an input register): rounded and saturated into f, exactly
 // (no intermediate rounding). Throws model_bug for NaN: a NaN reaching the datapath is a bug.
-fixed_word to_word(double x, const fixed_format& f);
-
-// The exact word arithmetic of the bit-accurate datapath (results rounded into f).
-inline fixed_word word_add(fixed_word a, fixed_word b, const fixed_format& f) {
-    const int point = a.frac > b.frac ? a.frac : b.frac;  // align the binary points
-    return round_to(times_pow2(a.raw, point - a.frac) + times_pow2(b.raw, point - b.frac),
-                    point, f);
+inline fixed_word to_word(double x, const fixed_format& f) {
+    if (x != x) throw_nan_word(f);
+    const int64_t hi = f.max_raw(), lo = f.min_raw();
+    const double scaled = x * pow2(f.frac);  // exact unless it underflows (then |x| << LSB)
+    if (scaled >= static_cast<double>(hi)) return {hi, f.frac};
+    if (scaled <= static_cast<double>(lo)) return {lo, f.frac};
+    // |scaled| < 2^62 here: the truncation, the floor and the fraction are exact in double
+    int64_t whole = static_cast<int64_t>(scaled);
+    if (static_cast<double>(whole) > scaled) --whole;
+    int64_t r = whole + (scaled - static_cast<double>(whole) >= 0.5 ? 1 : 0);
+    if (r > hi) r = hi;
+    return {r, f.frac};
 }
-inline fixed_word word_sub(fixed_word a, fixed_word b, const fixed_format& f) {
+
+// The general forms of word_add and word_mul (128-bit sums and products), out of line.
+fixed_word word_add_wide(fixed_word a, fixed_word b, const fixed_format& f);
+fixed_word word_mul_wide(fixed_word a, fixed_word b, const fixed_format& f);
+
+// Whether |raw| < 2^k.
+inline bool below_pow2(int64_t raw, int k) {
+    return static_cast<uint64_t>(raw) + (uint64_t{1} << k) < (uint64_t{1} << (k + 1));
+}
+
+// The exact word arithmetic of the bit-accurate datapath (results rounded into f). Inline, the
+// common case in 64-bit integers: words below 2^31 (every format of the model's datapaths has
+// at most 32 bits), binary points at most 28 bits apart and a rounding shift below 62 bits;
+// the exact sum or product is then below 2^62 and the result is round_to's, bit for bit. Every
+// other case takes the 128-bit form.
+[[gnu::always_inline]] inline fixed_word word_add(fixed_word a, fixed_word b, const fixed_format& f) {
+    const int point = a.frac > b.frac ? a.frac : b.frac;  // align the binary points
+    const int sa = point - a.frac, sb = point - b.frac, s = point - f.frac;
+    if (sa < 28 && sb < 28 && s >= 0 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31)) {
+        const int64_t x = a.raw * (int64_t{1} << sa) + b.raw * (int64_t{1} << sb);
+        const int64_t r = s > 0 ? (x + (int64_t{1} << (s - 1))) >> s : x;  // add half an LSB, truncate
+        const int64_t hi = f.max_raw(), lo = f.min_raw();
+        return {r > hi ? hi : (r < lo ? lo : r), f.frac};
+    }
+    return word_add_wide(a, b, f);
+}
+[[gnu::always_inline]] inline fixed_word word_sub(fixed_word a, fixed_word b, const fixed_format& f) {
     return word_add(a, {-b.raw, b.frac}, f);
 }
-inline fixed_word word_mul(fixed_word a, fixed_word b, const fixed_format& f) {
-    return round_to(static_cast<__int128>(a.raw) * b.raw, a.frac + b.frac, f);
+[[gnu::always_inline]] inline fixed_word word_mul(fixed_word a, fixed_word b, const fixed_format& f) {
+    const int s = a.frac + b.frac - f.frac;
+    if (s >= 0 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31)) {
+        const int64_t x = a.raw * b.raw;
+        const int64_t r = s > 0 ? (x + (int64_t{1} << (s - 1))) >> s : x;
+        const int64_t hi = f.max_raw(), lo = f.min_raw();
+        return {r > hi ? hi : (r < lo ? lo : r), f.frac};
+    }
+    return word_mul_wide(a, b, f);
 }
 // A divider saturates on a zero divisor: +-max (0 for 0 / 0). The quotient is rounded once,
 // from the exact ratio.

@@ -1,5 +1,7 @@
 #include "model/numeric/polar.h"
 
+#include "model/numeric/fixed_point.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -7,7 +9,7 @@
 
 namespace bumpsim {
 
-double wrap_phi(double phi) {
+double wrap_phi_out_of_range(double phi) {
     double w = std::fmod(phi, two_pi);
     if (w < 0.0) w += two_pi;
     if (w >= two_pi) w = 0.0;  // fmod of a value just below a multiple can round up
@@ -36,13 +38,13 @@ double angle_between(const polar& a, const polar& b) {
 }
 
 polar_encoding::code polar_encoding::encode(const polar& p) const {
-    const double phi_codes = std::ldexp(1.0, phi_bits);
-    const double theta_max = std::ldexp(1.0, theta_bits) - 1.0;
+    const double phi_codes = pow2(phi_bits);  // 2^bits: the same double as ldexp(1, bits)
+    const double theta_max = pow2(theta_bits) - 1.0;
     code c;
-    const double k = std::floor(wrap_phi(p.phi) / two_pi * phi_codes + 0.5);
-    c.phi = static_cast<uint32_t>(std::fmod(k, phi_codes));
+    const double k = floor_exact(wrap_phi(p.phi) / two_pi * phi_codes + 0.5);
+    c.phi = static_cast<uint32_t>(k >= phi_codes ? k - phi_codes : k);  // k in [0, 2^bits]: k mod 2^bits
     const double t = std::clamp(p.theta, 0.0, pi) / pi * theta_max;
-    c.theta = static_cast<uint32_t>(std::floor(t + 0.5));
+    c.theta = static_cast<uint32_t>(floor_exact(t + 0.5));
     return c;
 }
 
@@ -50,8 +52,8 @@ polar polar_encoding::decode(const code& c) const {
     return {c.phi * phi_step(), c.theta * theta_step()};
 }
 
-double polar_encoding::phi_step() const { return two_pi / std::ldexp(1.0, phi_bits); }
-double polar_encoding::theta_step() const { return pi / (std::ldexp(1.0, theta_bits) - 1.0); }
+double polar_encoding::phi_step() const { return two_pi / pow2(phi_bits); }
+double polar_encoding::theta_step() const { return pi / (pow2(theta_bits) - 1.0); }
 
 polar tangent_to_spherical_frame(const polar& bump, double twist, double w) {
     return {wrap_phi(w < 0.0 ? twist - bump.phi : twist + bump.phi), bump.theta};

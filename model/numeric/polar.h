@@ -18,8 +18,10 @@ constexpr double turns_to_radians(double t) { return t * two_pi; }
 constexpr double degrees(double r) { return r * 180.0 / pi; }
 constexpr double radians(double d) { return d * pi / 180.0; }
 
-// phi into [0, 2 pi)
-double wrap_phi(double phi);
+// phi into [0, 2 pi). Inline for the common case of an angle already in range (what fmod
+// returns then: the angle itself).
+double wrap_phi_out_of_range(double phi);
+inline double wrap_phi(double phi) { return phi >= 0.0 && phi < two_pi ? phi : wrap_phi_out_of_range(phi); }
 
 struct polar {
     double phi = 0.0;    // radians, [0, 2 pi)
