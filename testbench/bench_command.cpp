@@ -123,7 +123,16 @@ int run_speed_bench(const speed_options& o) {
             sizes.push_back(static_cast<int>(v));
         }
     }
-    // Checked before anything runs: the scene, and the JSON output's path.
+    // Checked before anything runs: the presets, the scene, and the JSON output's path.
+    if (!o.presets.empty()) {
+        std::stringstream ss(o.presets);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            bool known = false;
+            for (const preset& p : presets()) known = known || p.name == item;
+            if (!known) throw user_error("bench: --presets: '" + item + "' is not a built-in preset");
+        }
+    }
     (void)resolve_scene(o.scene, bench_parameters("paper", false, o.size));
     std::unique_ptr<atomic_output_file> json_out;  // created first: a bad path fails before the minutes of timing
     if (!o.json.empty()) json_out = std::make_unique<atomic_output_file>(o.json);
