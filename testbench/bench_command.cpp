@@ -52,6 +52,8 @@ struct speed_options {
     std::string sizes = "256,1024,4096";
     int sweep_points = 100;  // 0: no sweep figure
     std::string json;
+    std::string presets;      // bare-loop presets, comma-separated (empty: every preset)
+    bool bare_only = false;   // the bare loop alone (profiling the numeric core)
 };
 
 parameters bench_parameters(const std::string& preset, bool float_mode, int size) {
@@ -121,7 +123,16 @@ int run_speed_bench(const speed_options& o) {
             sizes.push_back(static_cast<int>(v));
         }
     }
-    // Checked before anything runs: the scene, and the JSON output's path.
+    // Checked before anything runs: the presets, the scene, and the JSON output's path.
+    if (!o.presets.empty()) {
+        std::stringstream ss(o.presets);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            bool known = false;
+            for (const preset& p : presets()) known = known || p.name == item;
+            if (!known) throw user_error("bench: --presets: '" + item + "' is not a built-in preset");
+        }
+    }
     (void)resolve_scene(o.scene, bench_parameters("paper", false, o.size));
     std::unique_ptr<atomic_output_file> json_out;  // created first: a bad path fails before the minutes of timing
     if (!o.json.empty()) json_out = std::make_unique<atomic_output_file>(o.json);
@@ -137,6 +148,7 @@ int run_speed_bench(const speed_options& o) {
     std::printf("  %-15s %-6s %12s %10s %14s\n", "preset", "mode", "fragments", "seconds", "M fragments/s");
     double paper_bit_rate = 0;
     for (const preset& p : presets()) {
+        if (!o.presets.empty() && ("," + o.presets + ",").find("," + p.name + ",") == std::string::npos) continue;
         for (bool float_mode : {true, false}) {
             const loop_figure f = time_bare_loop(o, p.name, float_mode);
             const double r = rate(f.fragments, f.seconds);
@@ -148,6 +160,13 @@ int run_speed_bench(const speed_options& o) {
                                       {"fragments", f.fragments}, {"seconds", f.seconds},
                                       {"fragments_per_second", r}});
         }
+    }
+    if (o.bare_only) {
+        if (json_out) {
+            json_out->stream() << j.dump(2) << "\n";
+            json_out->commit();
+        }
+        return 0;
     }
 
     std::printf("\nSystemC pipeline, preset paper, bit-accurate (a `bumpsim run` process each; "
@@ -224,6 +243,8 @@ void add_bench_command(CLI::App& app, command_runner& run) {
         cmd->add_option("--loops", o->loops, "bare-loop repetitions (the fastest counts)")->check(CLI::Range(1, 100))->capture_default_str();
         cmd->add_option("--sizes", o->sizes, "frame sizes of the rate-against-size rows, comma-separated")->capture_default_str();
         cmd->add_option("--sweep-points", o->sweep_points, "points of the sweep figure (0: none)")->check(CLI::Range(0, 10000))->capture_default_str();
+        cmd->add_option("--presets", o->presets, "bare-loop presets, comma-separated (default: every preset)");
+        cmd->add_flag("--bare-only", o->bare_only, "time the bare loop only");
         cmd->add_option("--json", o->json, "also write every figure as JSON to FILE")->type_name("FILE");
     }
     bench->callback([&run, o, bench] {
