@@ -89,33 +89,39 @@ bool warms_up(const tile_sample& s, int tile) {
     return false;
 }
 
+// A tile simulated: drawn, or a warm-up before a drawn one.
+bool simulated_in(const tile_sample& s, int tile) { return s.chosen(tile) || warms_up(s, tile); }
+
 }  // namespace
 
-bool frame_sampler::simulated(int tile) const { return sample_.chosen(tile) || warms_up(sample_, tile); }
+bool frame_sampler::simulated(int tile) const { return simulated_in(sample_, tile); }
 
-std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const tile_sample_options& o, const scene_data& scene,
+frame_sampler::sample_plan frame_sampler::plan(const tile_sample_options& o, const scene_data& scene,
+                                               const raster_options& raster) {
+    const tile_grid grid = grid_of(o, scene.height, raster);
+    known_tiles known = depth_pass_tiles(scene, raster, grid);
+    tile_sample sample = draw_tiles(o, grid, known.depth_tests);
+    return {grid, std::move(known), std::move(sample)};
+}
+
+std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const sample_plan& p, int width, int height,
                                                                     const raster_options& blocks) {
-    const tile_grid grid = grid_of(o, scene.height, blocks);
-    const tile_sample sample = draw_tiles(o, grid, depth_pass_tiles(scene, blocks, grid).depth_tests);
-    const int bx = (scene.width + blocks.block_width - 1) / blocks.block_width;
-    const int by = (scene.height + blocks.block_height - 1) / blocks.block_height;
+    const int bx = (width + blocks.block_width - 1) / blocks.block_width;
+    const int by = (height + blocks.block_height - 1) / blocks.block_height;
     auto kept = std::make_shared<std::vector<bool>>(static_cast<size_t>(bx) * by);
     for (int b = 0; b < bx * by; ++b)
-    {
-        const int tile = grid.tile_at((b / bx) * blocks.block_height);
-        (*kept)[static_cast<size_t>(b)] = sample.chosen(tile) || warms_up(sample, tile);
-    }
+        (*kept)[static_cast<size_t>(b)] = simulated_in(p.sample, p.grid.tile_at((b / bx) * blocks.block_height));
     return kept;
 }
 
-frame_sampler::frame_sampler(const tile_sample_options& o, const scene_data& scene, const raster_options& raster,
+frame_sampler::frame_sampler(const tile_sample_options& o, sample_plan plan, int width, const raster_options& raster,
                              std::vector<quantity> quantities)
     : options_(o),
-      grid_(grid_of(o, scene.height, raster)),
-      blocks_x_((scene.width + raster.block_width - 1) / raster.block_width),
+      grid_(plan.grid),
+      blocks_x_((width + raster.block_width - 1) / raster.block_width),
       block_height_(raster.block_height),
-      known_(depth_pass_tiles(scene, raster, grid_)),
-      sample_(draw_tiles(o, grid_, known_.depth_tests)),
+      known_(std::move(plan.known)),
+      sample_(std::move(plan.sample)),
       quantities_(std::move(quantities)),
       last_(quantities_.size(), 0.0),
       per_tile_(quantities_.size(), std::vector<double>(static_cast<size_t>(grid_.count()), 0.0)),

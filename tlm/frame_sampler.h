@@ -34,10 +34,6 @@ public:
     // Throws user_error naming sim.sample when it is not in (0, 1].
     static tile_sample_options read_parameters(const parameter_set& p);
 
-    // The blocks a sampled frame rasterizes (one flag per block of the frame cut into
-    // `blocks`' batch shape): those whose top row is in a drawn or a warm-up tile.
-    static std::shared_ptr<const std::vector<bool>> kept_blocks(const tile_sample_options& o, const scene_data& scene,
-                                                                const raster_options& blocks);
 
     // The certainty strata (model/render/tile_sample.h), all simulated and booked whole: the
     // tiles above the first tile with a depth test, it and the next certain_work_tiles - 1 (the
@@ -60,6 +56,19 @@ public:
     struct known_tiles {
         std::vector<double> depth_tests, visible;
     };
+    // A sampled frame's draw, made once before elaboration: its tiles, what the depth pass knows
+    // of each, and the tiles drawn (with the certainty strata).
+    struct sample_plan {
+        tile_grid grid;
+        known_tiles known;
+        tile_sample sample;
+    };
+    // `raster`: the frame's raster options (the block shape; kept_blocks not set).
+    static sample_plan plan(const tile_sample_options& o, const scene_data& scene, const raster_options& raster);
+    // The blocks a sampled frame rasterizes (one flag per block of a `width` x `height` frame
+    // cut into `blocks`' batch shape): those whose top row is in a drawn or a warm-up tile.
+    static std::shared_ptr<const std::vector<bool>> kept_blocks(const sample_plan& p, int width, int height,
+                                                                const raster_options& blocks);
 
     // What is known of every tile before sampling, from the raster core's depth pass over the
     // whole frame (raster_core::depth_pass: no fragment formed, nothing shaded or timed).
@@ -77,8 +86,8 @@ public:
         known follows = known::nothing;
         bool paid_once = false;
     };
-    // `raster`: the frame's raster options (the block shape; kept_blocks not set).
-    frame_sampler(const tile_sample_options& o, const scene_data& scene, const raster_options& raster,
+    // `plan`: the frame's draw (plan() above) for a `width`-pixel-wide frame in `raster`'s block shape.
+    frame_sampler(const tile_sample_options& o, sample_plan plan, int width, const raster_options& raster,
                   std::vector<quantity> quantities);
 
     // After block `block` has gone down the pipeline (rasterizer::on_block_done).

@@ -33,10 +33,14 @@ void place(std::vector<encoded_texture> maps, std::vector<uint8_t>& image, std::
 
 }  // namespace
 
-std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config) {
+std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config,
+                                                      const frame_sampler::sample_plan* plan) {
     frame_options frame = config.frame;
-    if (config.sample.enabled())  // a sampled frame: only the simulated tiles' blocks
-        frame.raster.kept_blocks = frame_sampler::kept_blocks(config.sample, scene, frame.raster);
+    if (config.sample.enabled()) {  // a sampled frame: only the simulated tiles' blocks
+        std::optional<frame_sampler::sample_plan> own;
+        if (!plan) plan = &own.emplace(frame_sampler::plan(config.sample, scene, frame.raster));
+        frame.raster.kept_blocks = frame_sampler::kept_blocks(*plan, scene.width, scene.height, frame.raster);
+    }
     if (config.threads <= 1) return std::make_unique<raster_core_source>(scene, frame.raster);
     return std::make_unique<shading_ahead>(scene, frame, config.threads);
 }
@@ -55,10 +59,12 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
       clock_(config.clock_mhz),
       images_(lay_out(scene, config.frame.texture)),
       replayed_(source != nullptr),
+      sample_plan_(config.sample.enabled() ? std::optional(frame_sampler::plan(config.sample, scene, config.frame.raster))
+                                           : std::nullopt),
       memory(pipeline_instance_names::memories, clock_, config, std::move(images_.bvf), std::move(images_.texture),
              cleared_framebuffer(scene), scene.width, scene.height, reads_light_maps(config.frame.shading.illumination)),
       raster(pipeline_instance_names::raster, clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster,
-             source ? std::move(source) : make_fragment_source(scene, config)),
+             source ? std::move(source) : make_fragment_source(scene, config, sample_plan_ ? &*sample_plan_ : nullptr)),
       bvf(pipeline_instance_names::bvf, clock_, config.bvf, config.latency_of(config.bvf_vru), config.frame.texture, config.cache,
           scene.objects, images_.bump_maps, images_.color_maps, config.raster_bvf.depth),
       vru(pipeline_instance_names::vru, clock_, config.vru, config.latency_of(config.vru_iu), config.frame.shading.rotation,
@@ -122,7 +128,8 @@ void pipeline::start_sampling(const scene_data& scene, const pipeline_config& co
         {"bvf_bytes_read", stat_unit::bytes, "memory.bvf.bytes_read of the whole frame", total("memory.bvf.bytes_read"),
          known::visible_fragments},
     };
-    sampler_ = std::make_unique<frame_sampler>(config.sample, scene, config.frame.raster, std::move(q));
+    sampler_ = std::make_unique<frame_sampler>(config.sample, std::move(*sample_plan_), scene.width, config.frame.raster,
+                                               std::move(q));
     raster.on_block_done([s = sampler_.get()](int block) { s->block_done(block); });
     sampler_->register_stats(stats_.group("sample"), [this] { return finished(); });
 }

@@ -129,6 +129,8 @@ private:
     clock_domain clock_;
     memory_images images_;
     bool replayed_;  // the fragments come from a recorded stream (set before `raster` takes it)
+    // sim.sample < 1: the draw, made once for the rasterizer's blocks and the sampler (before `raster`).
+    std::optional<frame_sampler::sample_plan> sample_plan_;
     std::optional<cycle_reference_result> reference_;
 
 public:
@@ -164,8 +166,10 @@ private:
 };
 
 // The fragment source of a pipeline given none: the raster core, or with config.threads > 1 the
-// threads that rasterize and shade ahead (model/render/block_shading.h).
-std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config);
+// threads that rasterize and shade ahead (model/render/block_shading.h). A sampled frame keeps
+// the blocks of `plan`'s tiles (null: the draw is made here).
+std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config,
+                                                      const frame_sampler::sample_plan* plan = nullptr);
 
 // Run the simulation until every pipeline built so far has finished its frame.
 void simulate();
