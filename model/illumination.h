@@ -61,7 +61,7 @@ public:
     // `accumulates` accumulate_light() calls.
     void count_calls(bool with_h, uint64_t shades, uint64_t accumulates) {
         record(shade_path_counts(with_h).times(shades));
-        record(accumulate_path_.times(accumulates));
+        if (accumulates) record(accumulate_path_.times(accumulates));  // none with one light
     }
     // The same results, counting each operation as it is performed into `each` (counts() is
     // left alone): what the path tables are checked against (tests/core/test_counts.cpp).

@@ -69,15 +69,13 @@ uint64_t illumination_unit::work_items(const fragment_batch& batch) const {
 
 cycle_count illumination_unit::process(fragment_batch& batch, stage_slot& slot) {
     cycle_count ready = 0;
-    for (size_t i = 0; i < batch.fragments.size(); ++i) {
-        fragment& f = batch.fragments[i];
-        illumination_algorithm& a = illumination_.for_object(f.object);
-        if (batch.shaded_ahead)
-            count_illumination(a, f);
-        else
-            illuminate_fragment(a, f);
-        if (map_mem) ready = std::max(ready, read_light_maps(f, stage_.issue(slot, i)));
-    }
+    std::vector<fragment>& fs = batch.fragments;
+    if (batch.shaded_ahead)
+        count_illumination(illumination_, fs.data(), fs.data() + fs.size());
+    else
+        for (fragment& f : fs) illuminate_fragment(illumination_.for_object(f.object), f);
+    if (map_mem)
+        for (size_t i = 0; i < fs.size(); ++i) ready = std::max(ready, read_light_maps(fs[i], stage_.issue(slot, i)));
     if (tap) tap->shaded(batch);  // fragment tap (traces/fragment_tap.h)
     return ready;
 }

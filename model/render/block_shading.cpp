@@ -73,7 +73,6 @@ shading_ahead::~shading_ahead() {
 void shading_ahead::shade_range(block_shader& shader, std::vector<int32_t>& winner, int64_t number,
                                 range& r) const {
     r.blocks.clear();
-    r.fragments.clear();
     r.depth.clear();
     r.counts = {};
     const int begin = static_cast<int>(number * blocks_per_range);
@@ -81,13 +80,15 @@ void shading_ahead::shade_range(block_shader& shader, std::vector<int32_t>& winn
     for (int b = begin; b < end; ++b) {
         if (!core_.block_has_triangles(b)) continue;
         const raster_block blk = core_.block(b);
-        block_out out{b, {}, static_cast<uint32_t>(r.fragments.size()), static_cast<uint32_t>(r.depth.size())};
+        block_out out{b, {}, static_cast<uint32_t>(r.depth.size())};
         r.depth.resize(r.depth.size() + static_cast<size_t>(blk.width) * blk.height, depth_clear);
-        out.result = core_.process_block(b, r.depth.data() + out.first_depth, r.fragments, winner, r.counts);
+        if (r.fragments.size() <= r.blocks.size()) r.fragments.emplace_back();
+        std::vector<fragment>& fragments = r.fragments[r.blocks.size()];
+        fragments.clear();  // keeps its buffer: no allocation in steady state
+        out.result = core_.process_block(b, r.depth.data() + out.first_depth, fragments, winner, r.counts);
+        shader.shade(maps_, fragments);
         r.blocks.push_back(out);
     }
-    // Shaded in one pass over the range's fragments: the same per-fragment text as a block at a time.
-    shader.shade(maps_, r.fragments);
 }
 
 void shading_ahead::work(block_shader& shader) {
@@ -160,9 +161,11 @@ block_result shading_ahead::process_block(int index, uint32_t* depth, std::vecto
     if (std::any_of(depth, depth + words, [](uint32_t d) { return d != depth_clear; }))
         throw model_bug("shading_ahead: the depth buffer was not clear (one frame per pipeline)");
     std::copy_n(r.depth.begin() + b.first_depth, words, depth);
-    const size_t last = current_block_ + 1 < r.blocks.size() ? r.blocks[current_block_ + 1].first_fragment
-                                                              : r.fragments.size();
-    out.insert(out.end(), r.fragments.begin() + b.first_fragment, r.fragments.begin() + last);
+    std::vector<fragment>& fragments = r.fragments[current_block_];
+    if (out.empty())
+        std::swap(out, fragments);  // taken once: out's buffer goes back to the slot for a later range
+    else
+        out.insert(out.end(), fragments.begin(), fragments.end());
     counts_.depth_tests += b.result.depth_tests;
     counts_.depth_updates += b.result.depth_updates;
     counts_.fragments_shaded += b.result.shaded;

@@ -79,14 +79,15 @@ private:
     struct block_out {
         int index;
         block_result result;
-        uint32_t first_fragment;  // into range::fragments
-        uint32_t first_depth;     // into range::depth
+        uint32_t first_depth;  // into range::depth
     };
     struct range {  // the blocks [begin, end) of the frame, shaded by one worker
         int64_t number = -1;  // which range the slot holds; -1: none yet
         bool ready = false;
         std::vector<block_out> blocks;  // those with triangles, in order
-        std::vector<fragment> fragments;
+        // blocks[k]'s fragments; handed to the consumer by a swap of vectors (no copy), so the
+        // buffers circulate between the slots and the consumer's batches
+        std::vector<std::vector<fragment>> fragments;
         std::vector<uint32_t> depth;
         raster_counts counts;
         std::exception_ptr error;

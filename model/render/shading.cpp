@@ -30,8 +30,17 @@ void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
     f.pixel = modulate(f.base_color, intensity);
 }
 
-void count_illumination(illumination_algorithm& illumination, const fragment& f) {
-    illumination.count_calls(f.specular, f.light_count, f.light_count - 1u);
+void count_illumination(illumination_bank& bank, const fragment* first, const fragment* last) {
+    while (first != last) {
+        illumination_algorithm& a = bank.for_object(first->object);
+        const bool specular = first->specular;
+        uint64_t fragments = 0, lights = 0;
+        for (; first != last && first->specular == specular && &bank.for_object(first->object) == &a; ++first) {
+            ++fragments;
+            lights += first->light_count;
+        }
+        a.count_calls(specular, lights, lights - fragments);  // shade per light, accumulate per light after the first
+    }
 }
 
 uint64_t rotations_of(const fragment& f) {

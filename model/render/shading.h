@@ -39,10 +39,6 @@ const polar& shading_half(const fragment& f, int k);
 // Phong through the light tables for every light (ambient once), times the base color:
 // f.intensity and f.pixel. An unrotated fragment is shaded from n, l, h directly.
 void illuminate_fragment(illumination_algorithm& illumination, fragment& f);
-// The operations illuminate_fragment counts, without computing: for fragments shaded ahead by
-// other threads (model/render/block_shading.h). Rotations: rotation_algorithm::count_calls of
-// rotations_of.
-void count_illumination(illumination_algorithm& illumination, const fragment& f);
 // The illumination unit's algorithm for every object: one instance (with its light tables) per
 // distinct material, since the diffuse and specular tables hold ka, kd, ks and n.
 class illumination_bank {
@@ -59,6 +55,12 @@ private:
     std::vector<std::unique_ptr<illumination_algorithm>> algorithms_;
     std::vector<size_t> of_object_;
 };
+
+// The operations illuminate_fragment counts for the fragments [first, last), without computing:
+// for fragments shaded ahead by other threads (model/render/block_shading.h). One count per run
+// of fragments with the same algorithm and specular flag (a batch is mostly one run), from the
+// path tables. Rotations: rotation_algorithm::count_calls of rotations_of.
+void count_illumination(illumination_bank& bank, const fragment* first, const fragment* last);
 
 // The bump vector of a fragment in N's spherical frame: the texel as sampled (tangent frame),
 // turned by the fragment's twist when `twist_correction` (E7), taken as it is otherwise.
