@@ -87,8 +87,9 @@ loop_figure time_bare_loop(const speed_options& o, const std::string& preset, bo
 struct pipeline_figure {
     int size, threads;
     uint64_t fragments;
-    double seconds;  // elaboration + simulation, from the child's report.json
-    double wall_seconds, peak_mib;
+    double seconds;      // elaboration + simulation, from the child's report.json
+    double sim_seconds;  // the simulation alone (host.seconds)
+    double wall_seconds, peak_mib;  // the whole process: start-up, scene, elaboration, simulation, outputs
     int resolved_threads;
 };
 
@@ -103,7 +104,7 @@ pipeline_figure time_pipeline(const speed_options& o, int size, int threads, con
     pipeline_figure f{size, threads, report["fragments"]["shaded"].get<uint64_t>(),
                       report["host"]["seconds"].get<double>() +
                           report["host"]["elaboration_seconds"].get<double>(),
-                      c.wall_seconds, c.peak_mib, report["host"]["threads"].get<int>()};
+                      report["host"]["seconds"].get<double>(), c.wall_seconds, c.peak_mib, report["host"]["threads"].get<int>()};
     fs::remove_all(out);
     return f;
 }
@@ -171,18 +172,24 @@ int run_speed_bench(const speed_options& o) {
 
     std::printf("\nSystemC pipeline, preset paper, bit-accurate (a `bumpsim run` process each; "
                 "elaboration + simulation)\n");
-    std::printf("  %-11s %8s %12s %10s %14s %10s %10s\n", "frame", "threads", "fragments", "seconds",
-                "M fragments/s", "vs bare", "peak MiB");
+    std::printf("  (M fragments/s of elaboration + simulation; sim: of the simulation alone; process: of the "
+                "whole process's wall time, start-up, scene and frame.png included)\n");
+    std::printf("  %-11s %8s %12s %10s %14s %10s %10s %10s %10s\n", "frame", "threads", "fragments", "seconds",
+                "M fragments/s", "sim", "process", "vs bare", "peak MiB");
     auto print_pipeline = [&](const pipeline_figure& f) {
         const double r = rate(f.fragments, f.seconds);
+        const double sim = rate(f.fragments, f.sim_seconds), process = rate(f.fragments, f.wall_seconds);
         const std::string frame = std::to_string(f.size) + "x" + std::to_string(f.size);
-        std::printf("  %-11s %8d %12llu %10.3f %14.3f %10.3f %10.1f\n", frame.c_str(), f.resolved_threads,
-                    static_cast<unsigned long long>(f.fragments), f.seconds, r * 1e-6,
-                    f.size == o.size && paper_bit_rate > 0 ? r / paper_bit_rate : 0.0, f.peak_mib);
+        std::printf("  %-11s %8d %12llu %10.3f %14.3f %10.3f %10.3f %10.3f %10.1f\n", frame.c_str(),
+                    f.resolved_threads, static_cast<unsigned long long>(f.fragments), f.seconds, r * 1e-6,
+                    sim * 1e-6, process * 1e-6, f.size == o.size && paper_bit_rate > 0 ? r / paper_bit_rate : 0.0,
+                    f.peak_mib);
         std::fflush(stdout);
         j["pipeline"].push_back({{"frame", frame}, {"threads", f.resolved_threads}, {"fragments", f.fragments},
                                  {"seconds", f.seconds}, {"fragments_per_second", r},
-                                 {"wall_seconds", f.wall_seconds}, {"peak_mib", f.peak_mib}});
+                                 {"sim_seconds", f.sim_seconds}, {"sim_fragments_per_second", sim},
+                                 {"wall_seconds", f.wall_seconds}, {"process_fragments_per_second", process},
+                                 {"peak_mib", f.peak_mib}});
         return r;
     };
     const double one = print_pipeline(time_pipeline(o, o.size, 1, dir.path));
@@ -193,14 +200,19 @@ int run_speed_bench(const speed_options& o) {
                    {"pipeline_all_cores_over_1_thread", all / one}};
 
     std::printf("\nfragment rate against frame size (all cores)\n");
-    double lo = 1e300, hi = 0;
+    double lo = 1e300, hi = 0, sim_lo = 1e300, sim_hi = 0;
     for (int size : sizes) {
-        const double r = print_pipeline(time_pipeline(o, size, 0, dir.path));
+        const pipeline_figure f = time_pipeline(o, size, 0, dir.path);
+        const double r = print_pipeline(f), sim = rate(f.fragments, f.sim_seconds);
         lo = std::min(lo, r);
         hi = std::max(hi, r);
+        sim_lo = std::min(sim_lo, sim);
+        sim_hi = std::max(sim_hi, sim);
     }
-    std::printf("  fastest / slowest rate: %.3f\n", lo > 0 ? hi / lo : 0.0);
+    std::printf("  fastest / slowest rate: %.3f (sim alone: %.3f)\n", lo > 0 ? hi / lo : 0.0,
+                sim_lo > 0 ? sim_hi / sim_lo : 0.0);
     j["size_flatness"] = lo > 0 ? hi / lo : 0.0;
+    j["size_flatness_sim"] = sim_lo > 0 ? sim_hi / sim_lo : 0.0;
 
     if (o.sweep_points > 0) {
         const fs::path spec = dir.path / "sweep.toml";

@@ -17,15 +17,15 @@ constexpr uint64_t map_alignment = 4096;  // bytes: maps start on their own page
 uint64_t align_up(uint64_t x, uint64_t a) { return (x + a - 1) / a * a; }
 
 // Place encoded maps one after the other in one memory image.
-void place(std::vector<encoded_texture> maps, std::vector<uint8_t>& image, std::vector<mapped_texture>& placed) {
-    for (encoded_texture& t : maps) {
+void place(const std::vector<encoded_texture>& maps, std::vector<uint8_t>& image, std::vector<mapped_texture>& placed) {
+    for (const encoded_texture& t : maps) {
         mapped_texture m;
         m.base = image.size();
         image.resize(align_up(image.size() + t.bytes.size(), map_alignment), 0);
         std::copy(t.bytes.begin(), t.bytes.end(), image.begin() + m.base);
-        t.bytes.clear();
-        t.bytes.shrink_to_fit();
-        m.format = std::move(t);
+        m.format = t;
+        m.format.bytes.clear();  // the bytes are the memory's
+        m.format.bytes.shrink_to_fit();
         placed.push_back(std::move(m));
     }
     if (image.empty()) image.resize(map_alignment, 0);
@@ -34,7 +34,8 @@ void place(std::vector<encoded_texture> maps, std::vector<uint8_t>& image, std::
 }  // namespace
 
 std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config,
-                                                      const frame_sampler::sample_plan* plan) {
+                                                      const frame_sampler::sample_plan* plan,
+                                                      std::optional<frame_textures> maps) {
     frame_options frame = config.frame;
     if (config.sample.enabled()) {  // a sampled frame: only the simulated tiles' blocks
         std::optional<frame_sampler::sample_plan> own;
@@ -42,14 +43,14 @@ std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, c
         frame.raster.kept_blocks = frame_sampler::kept_blocks(*plan, scene.width, scene.height, frame.raster);
     }
     if (config.threads <= 1) return std::make_unique<raster_core_source>(scene, frame.raster);
-    return std::make_unique<shading_ahead>(scene, frame, config.threads);
+    return std::make_unique<shading_ahead>(scene, frame, config.threads, std::move(maps));
 }
 
 pipeline::memory_images pipeline::lay_out(const scene_data& scene, const texture_options& options) {
-    frame_textures encoded = encode_textures(scene, options);
     memory_images m;
-    place(std::move(encoded.bump_maps), m.bvf, m.bump_maps);
-    place(std::move(encoded.color_maps), m.texture, m.color_maps);
+    m.encoded = encode_textures(scene, options);
+    place(m.encoded.bump_maps, m.bvf, m.bump_maps);
+    place(m.encoded.color_maps, m.texture, m.color_maps);
     return m;
 }
 
@@ -64,7 +65,8 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
       memory(pipeline_instance_names::memories, clock_, config, std::move(images_.bvf), std::move(images_.texture),
              cleared_framebuffer(scene), scene.width, scene.height, reads_light_maps(config.frame.shading.illumination)),
       raster(pipeline_instance_names::raster, clock_, config.raster, config.latency_of(config.raster_bvf), scene, config.frame.raster,
-             source ? std::move(source) : make_fragment_source(scene, config, sample_plan_ ? &*sample_plan_ : nullptr)),
+             source ? std::move(source) : make_fragment_source(scene, config, sample_plan_ ? &*sample_plan_ : nullptr,
+                                                                     std::move(images_.encoded))),
       bvf(pipeline_instance_names::bvf, clock_, config.bvf, config.latency_of(config.bvf_vru), config.frame.texture, config.cache,
           scene.objects, images_.bump_maps, images_.color_maps, config.raster_bvf.depth),
       vru(pipeline_instance_names::vru, clock_, config.vru, config.latency_of(config.vru_iu), config.frame.shading.rotation,

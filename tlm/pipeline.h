@@ -122,6 +122,7 @@ public:
     struct memory_images {
         std::vector<uint8_t> bvf, texture;
         std::vector<mapped_texture> bump_maps, color_maps;
+        frame_textures encoded;  // the maps as encoded: handed to the threads that shade ahead (encoded once)
     };
     static memory_images lay_out(const scene_data& scene, const texture_options& options);
 
@@ -167,9 +168,11 @@ private:
 
 // The fragment source of a pipeline given none: the raster core, or with config.threads > 1 the
 // threads that rasterize and shade ahead (model/render/block_shading.h). A sampled frame keeps
-// the blocks of `plan`'s tiles (null: the draw is made here).
+// the blocks of `plan`'s tiles (null: the draw is made here). `maps`: the scene's maps encoded
+// already for config.frame.texture (none: encoded here when the threads need them).
 std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config,
-                                                      const frame_sampler::sample_plan* plan = nullptr);
+                                                      const frame_sampler::sample_plan* plan = nullptr,
+                                                      std::optional<frame_textures> maps = std::nullopt);
 
 // Run the simulation until every pipeline built so far has finished its frame.
 void simulate();

@@ -50,8 +50,11 @@ void block_shader::shade(const frame_textures& maps, std::vector<fragment>& batc
     }
 }
 
-shading_ahead::shading_ahead(const scene_data& scene, const frame_options& options, int threads)
-    : core_(scene, options.raster), maps_(encode_textures(scene, options.texture)), counts_(core_.counts()) {
+shading_ahead::shading_ahead(const scene_data& scene, const frame_options& options, int threads,
+                             std::optional<frame_textures> maps)
+    : core_(scene, options.raster),
+      maps_(maps ? std::move(*maps) : encode_textures(scene, options.texture)),
+      counts_(core_.counts()) {
     if (threads < 1) throw model_bug("shading_ahead: fewer than one thread");
     shaders_.reserve(threads);
     for (int t = 0; t < threads; ++t) shaders_.emplace_back(scene, options);

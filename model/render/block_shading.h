@@ -14,6 +14,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -63,7 +64,9 @@ private:
 // (checked: each block's depth words must be depth_clear when the consumer takes the block).
 class shading_ahead final : public fragment_source {
 public:
-    shading_ahead(const scene_data& scene, const frame_options& options, int threads);
+    // `maps`: the scene's maps encoded for options.texture (none: encoded here).
+    shading_ahead(const scene_data& scene, const frame_options& options, int threads,
+                  std::optional<frame_textures> maps = std::nullopt);
     ~shading_ahead() override;
     shading_ahead(const shading_ahead&) = delete;
     shading_ahead& operator=(const shading_ahead&) = delete;
