@@ -120,20 +120,31 @@ inline bool below_pow2(int64_t raw, int k) {
     return static_cast<uint64_t>(raw) + (uint64_t{1} << k) < (uint64_t{1} << (k + 1));
 }
 
+// round_to in 64 bits, bit for bit, for |x| < 2^62 and |s| < 62 (s = from_frac - f.frac): a
+// rounding right shift (s > 0), or an exact left shift saturated before it can overflow
+// (s < 0: e.g. ROM words of few fraction bits summed into a wider format).
+[[gnu::always_inline]] inline fixed_word round_to_64(int64_t x, int s, const fixed_format& f) {
+    const int64_t hi = f.max_raw(), lo = f.min_raw();
+    if (s < 0) {
+        const int k = -s;
+        if (x > (hi >> k)) return {hi, f.frac};
+        if (x < -((-lo) >> k)) return {lo, f.frac};
+        return {x * (int64_t{1} << k), f.frac};
+    }
+    const int64_t r = s > 0 ? (x + (int64_t{1} << (s - 1))) >> s : x;  // add half an LSB, truncate
+    return {r > hi ? hi : (r < lo ? lo : r), f.frac};
+}
+
 // The exact word arithmetic of the bit-accurate datapath (results rounded into f). Inline, the
 // common case in 64-bit integers: words below 2^31 (every format of the model's datapaths has
-// at most 32 bits), binary points at most 28 bits apart and a rounding shift below 62 bits;
-// the exact sum or product is then below 2^62 and the result is round_to's, bit for bit. Every
-// other case takes the 128-bit form.
+// at most 32 bits), binary points at most 28 bits apart and a rounding shift of fewer than 62
+// bits either way; the exact sum or product is then below 2^62 and the result is round_to's,
+// bit for bit. Every other case takes the 128-bit form.
 [[gnu::always_inline]] inline fixed_word word_add(fixed_word a, fixed_word b, const fixed_format& f) {
     const int point = a.frac > b.frac ? a.frac : b.frac;  // align the binary points
     const int sa = point - a.frac, sb = point - b.frac, s = point - f.frac;
-    if (sa < 28 && sb < 28 && s >= 0 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31)) {
-        const int64_t x = a.raw * (int64_t{1} << sa) + b.raw * (int64_t{1} << sb);
-        const int64_t r = s > 0 ? (x + (int64_t{1} << (s - 1))) >> s : x;  // add half an LSB, truncate
-        const int64_t hi = f.max_raw(), lo = f.min_raw();
-        return {r > hi ? hi : (r < lo ? lo : r), f.frac};
-    }
+    if (sa < 28 && sb < 28 && s > -62 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31))
+        return round_to_64(a.raw * (int64_t{1} << sa) + b.raw * (int64_t{1} << sb), s, f);
     return word_add_wide(a, b, f);
 }
 [[gnu::always_inline]] inline fixed_word word_sub(fixed_word a, fixed_word b, const fixed_format& f) {
@@ -141,12 +152,8 @@ inline bool below_pow2(int64_t raw, int k) {
 }
 [[gnu::always_inline]] inline fixed_word word_mul(fixed_word a, fixed_word b, const fixed_format& f) {
     const int s = a.frac + b.frac - f.frac;
-    if (s >= 0 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31)) {
-        const int64_t x = a.raw * b.raw;
-        const int64_t r = s > 0 ? (x + (int64_t{1} << (s - 1))) >> s : x;
-        const int64_t hi = f.max_raw(), lo = f.min_raw();
-        return {r > hi ? hi : (r < lo ? lo : r), f.frac};
-    }
+    if (s > -62 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31))
+        return round_to_64(a.raw * b.raw, s, f);
     return word_mul_wide(a, b, f);
 }
 // A divider saturates on a zero divisor: +-max (0 for 0 / 0). The quotient is rounded once,

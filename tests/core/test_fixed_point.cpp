@@ -134,6 +134,60 @@ TEST_CASE("word arithmetic: exact before one rounding, ties up, saturated", "[fi
     CHECK(value_of(to_word(1.0 / 3.0, small)) == std::floor(256.0 / 3.0 + 0.5) / 256.0);
 }
 
+// The exact value raw * 2^-from_frac rounded (ties up) and saturated into f, by the integer
+// floor division above: the reference for any shift, left (from_frac < f.frac) or right.
+namespace {
+
+int64_t reference_round(__int128 raw, int from_frac, const fixed_format& f) {
+    const int s = from_frac - f.frac;
+    __int128 q;
+    if (s > 0)
+        q = floor_div(2 * raw + (static_cast<__int128>(1) << s), static_cast<__int128>(1) << (s + 1));
+    else if (-s < 64)
+        q = raw * (static_cast<__int128>(1) << -s);  // |raw| < 2^63: no overflow
+    else
+        q = raw == 0 ? 0 : (raw > 0 ? f.max_raw() : f.min_raw());
+    return static_cast<int64_t>(std::clamp<__int128>(q, f.min_raw(), f.max_raw()));
+}
+
+}  // namespace
+
+TEST_CASE("word arithmetic: results with more fraction bits than the operands", "[fixed_point]") {
+    // e.g. two 16-bit ROM words (14 fraction bits) summed into a 32-bit word of 28, and results
+    // rounded or shifted into formats of every width and binary point
+    testing::sample_generator g(11);
+    int wrong = 0, left_shifts = 0, saturated = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const int bits_a = 2 + static_cast<int>(g.next_u64() % 31), bits_b = 2 + static_cast<int>(g.next_u64() % 31);
+        const int64_t half_a = int64_t{1} << (bits_a - 1), half_b = int64_t{1} << (bits_b - 1);
+        const fixed_word a{static_cast<int64_t>(g.next_u64() % (2 * half_a)) - half_a, static_cast<int>(g.next_u64() % 40) - 6};
+        const fixed_word b{static_cast<int64_t>(g.next_u64() % (2 * half_b)) - half_b, a.frac + static_cast<int>(g.next_u64() % 27) - 13};
+        const fixed_format f{2 + static_cast<int>(g.next_u64() % 31), static_cast<int>(g.next_u64() % 70) - 10,
+                             g.next_u64() % 4 != 0};
+        const int point = std::max(a.frac, b.frac);
+        const __int128 sum = a.raw * (static_cast<__int128>(1) << (point - a.frac)) +
+                             b.raw * (static_cast<__int128>(1) << (point - b.frac));
+        const int64_t want_sum = reference_round(sum, point, f);
+        const int64_t want_product = reference_round(static_cast<__int128>(a.raw) * b.raw, a.frac + b.frac, f);
+        if (word_add(a, b, f).raw != want_sum || word_add(a, b, f).frac != f.frac) ++wrong;
+        if (word_mul(a, b, f).raw != want_product || word_mul(a, b, f).frac != f.frac) ++wrong;
+        if (point < f.frac) ++left_shifts;
+        if (want_sum == f.max_raw() || want_sum == f.min_raw()) ++saturated;
+    }
+    CHECK(wrong == 0);
+    CHECK(left_shifts > 20000);  // the case is well covered
+    CHECK(saturated > 20000);
+    // 16-bit ROM words into a 32-bit sum: exact, and saturated only past the format's range
+    const fixed_format v{32, 28, true};
+    CHECK(word_add({16384, 14}, {-8192, 14}, v).raw == int64_t{1} << 27);
+    const fixed_format two{32, 30, true};  // [-2, 2): the sum of two values near +-2 saturates
+    CHECK(word_add({32767, 14}, {32767, 14}, two).raw == two.max_raw());
+    CHECK(word_add({-32768, 14}, {-32768, 14}, two).raw == two.min_raw());
+    CHECK(word_add({16384, 14}, {-32768, 14}, two).raw == -(int64_t{1} << 30));
+    CHECK(word_mul({3, 2}, {5, 3}, v).raw == int64_t{15} << 23);
+    CHECK(word_add({-1, 0}, {0, 0}, {16, 4, false}).raw == 0);  // unsigned: saturates at 0
+}
+
 TEST_CASE("fixed_format::for_range picks the narrowest integer part", "[fixed_point]") {
     CHECK(fixed_format::for_range(16, 1.0, true) == fixed_format{16, 14, true});
     CHECK(fixed_format::for_range(16, 0.99, true) == fixed_format{16, 15, true});
