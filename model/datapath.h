@@ -123,12 +123,13 @@ public:
     // (exact: no rounding). Not counted.
     value exactly(double x) const { return Arith::exactly(x); }
 
-    value add(value a, value b, const fixed_format& f) { count_.add(); return Arith::add(a, b, f); }
-    value sub(value a, value b, const fixed_format& f) { count_.add(); return Arith::sub(a, b, f); }
-    value mul(value a, value b, const fixed_format& f) { count_.mul(); return Arith::mul(a, b, f); }
+    // Inline (the operations of the bit-accurate datapath are a few integer instructions each).
+    [[gnu::always_inline]] value add(value a, value b, const fixed_format& f) { count_.add(); return Arith::add(a, b, f); }
+    [[gnu::always_inline]] value sub(value a, value b, const fixed_format& f) { count_.add(); return Arith::sub(a, b, f); }
+    [[gnu::always_inline]] value mul(value a, value b, const fixed_format& f) { count_.mul(); return Arith::mul(a, b, f); }
     value div(value a, value b, const fixed_format& f) { count_.div(); return Arith::div(a, b, f); }
     value sqrt(value a, const fixed_format& f) { count_.sqrt(); return Arith::sqrt(a, f); }
-    value read(table_id id, value x) {
+    [[gnu::always_inline]] value read(table_id id, value x) {
         count_.read(id);
         return Arith::read(tables_[id], x);
     }

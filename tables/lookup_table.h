@@ -53,7 +53,7 @@ inline __int128 round_shift_nearest(__int128 x, int s) {
 }
 
 // Inline: every table read of the bit-accurate datapath forms an address.
-inline uint32_t index_map::address_of(fixed_word w) const {
+[[gnu::always_inline]] inline uint32_t index_map::address_of(fixed_word w) const {
     const uint32_t n = size();
     switch (type) {
         case kind::periodic:  // the bits below one turn, rounded at the address's LSB
