@@ -11,8 +11,8 @@
 // (with_datapath).
 //
 // Counting costs nothing per operation: every algorithm has a single path per call (the same
-// operations for every input), stated once as a table (its path_counts), and the algorithm
-// adds that table to its counts once per call. The count_each_op policy counts every
+// operations for every input), stated once as a table (its path_counts); the algorithm tallies
+// its calls per path and adds the tables times the calls when its counts are read (path_tally). The count_each_op policy counts every
 // operation as it is performed; tests/core/test_counts.cpp checks the path tables against it.
 #pragma once
 
@@ -47,6 +47,30 @@ op_counts make_op_counts(uint64_t multiplies, uint64_t adds,
 
 // Adds the table reads of `c` to the tables' own access counters.
 void record_table_accesses(const table_set& tables, const op_counts& c);
+
+// The calls of an algorithm's paths, tallied as one increment per call and folded into its
+// op_counts and its tables' access counters only when the counts are read: exact, and nearly
+// free per call (the algorithms fold when counts() or tables() is asked for).
+template <size_t Paths>
+class path_tally {
+public:
+    void add(size_t path, uint64_t calls = 1) { pending_[path] += calls; }
+    // Adds the pending calls of every path (paths[i]: the operations of one call of path i) to
+    // `counts` and to the tables' access counters, and clears them.
+    void fold(const std::array<const op_counts*, Paths>& paths, op_counts& counts, const table_set& tables) {
+        for (size_t i = 0; i < Paths; ++i) {
+            if (!pending_[i]) continue;
+            const op_counts c = paths[i]->times(pending_[i]);
+            counts += c;
+            record_table_accesses(tables, c);
+            pending_[i] = 0;
+        }
+    }
+    void clear() { pending_ = {}; }
+
+private:
+    std::array<uint64_t, Paths> pending_{};
+};
 
 // The word formats of a datapath of `bits`-bit adders and multipliers.
 struct datapath_formats {

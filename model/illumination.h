@@ -45,7 +45,7 @@ public:
     // (ks = 0: nothing is read or computed for it). Adds shade_path_counts(h) to counts().
     shade_result shade(const polar& l, const polar* h, const polar& n_perturbed) {
         const shade_result r = gated(compute_shade(l, h, n_perturbed, nullptr));
-        record(h ? shade_path_with_h_ : shade_path_);
+        tally_.add(h ? with_h_path : shade_path);
         return r;
     }
     // Several lights (all of intensity Ii): the intensity of light k > 0, from shade(), added
@@ -53,15 +53,15 @@ public:
     // Ia ka into every light): sum + (intensity - Ia ka), two adders.
     double accumulate_light(double sum, double intensity) {
         const double r = compute_accumulate(sum, intensity, nullptr);
-        record(accumulate_path_);
+        tally_.add(accumulate_path);
         return r;
     }
     // Counts calls that were computed elsewhere on this one's behalf (by the threads that shade
     // ahead, model/render/block_shading.h): `shades` shade() calls with or without H and
     // `accumulates` accumulate_light() calls.
     void count_calls(bool with_h, uint64_t shades, uint64_t accumulates) {
-        record(shade_path_counts(with_h).times(shades));
-        record(accumulate_path_.times(accumulates));
+        tally_.add(with_h ? with_h_path : shade_path, shades);
+        tally_.add(accumulate_path, accumulates);
     }
     // The same results, counting each operation as it is performed into `each` (counts() is
     // left alone): what the path tables are checked against (tests/core/test_counts.cpp).
@@ -75,12 +75,20 @@ public:
     const op_counts& shade_path_counts(bool with_h) const { return with_h ? shade_path_with_h_ : shade_path_; }
     const op_counts& accumulate_path_counts() const { return accumulate_path_; }
 
-    const op_counts& counts() const { return counts_; }
+    const op_counts& counts() const {
+        fold_calls();
+        return counts_;
+    }
     void reset_counts() {
+        tally_.clear();
         counts_ = {};
         tables_.reset_accesses();
     }
-    const table_set& tables() const { return tables_; }
+    // The tables, their access counters up to date.
+    const table_set& tables() const {
+        fold_calls();
+        return tables_;
+    }
     const phong_params& phong() const { return phong_; }
 
     // The vector-indexed light maps of the map designs (imem, visa; none for the table designs):
@@ -102,7 +110,6 @@ protected:
     table_set tables_;
     phong_params phong_;
     op_counts shade_path_, shade_path_with_h_, accumulate_path_;  // set by the implementations
-    op_counts counts_;
 
 private:
     // The specular gate: where N'.L' <= 0 the intensity is the diffuse table's value alone (the
@@ -116,10 +123,13 @@ private:
     }
     bool specular_gate_ = false;
 
-    void record(const op_counts& c) {
-        counts_ += c;
-        record_table_accesses(tables_, c);
+    // The calls of each path not yet in counts_ and the tables' counters.
+    enum : size_t { shade_path, with_h_path, accumulate_path };
+    void fold_calls() const {
+        tally_.fold({&shade_path_, &shade_path_with_h_, &accumulate_path_}, counts_, tables_);
     }
+    mutable path_tally<3> tally_;
+    mutable op_counts counts_;
 };
 
 const std::vector<std::string>& illumination_algorithm_names();

@@ -30,17 +30,12 @@ public:
     // phi in [0, 2 pi), theta in [0, pi]. Adds path_counts() to counts().
     polar rotate(const polar& a, const polar& n, const polar* tangent = nullptr) {
         const polar r = compute(a, n, tangent, nullptr);
-        counts_ += path_counts_;
-        record_table_accesses(tables_, path_counts_);
+        tally_.add(0);
         return r;
     }
     // Counts `calls` rotations that were computed elsewhere on this one's behalf (by the threads
     // that shade ahead, model/render/block_shading.h): the counts of as many rotate() calls.
-    void count_calls(uint64_t calls) {
-        const op_counts c = path_counts_.times(calls);
-        counts_ += c;
-        record_table_accesses(tables_, c);
-    }
+    void count_calls(uint64_t calls) { tally_.add(0, calls); }
     // The same result, counting each operation as it is performed into `each` (counts() is
     // left alone): what the path table is checked against (tests/core/test_counts.cpp).
     polar rotate_counting_each_op(const polar& a, const polar& n, const polar* tangent, op_counts& each) {
@@ -50,12 +45,20 @@ public:
     const op_counts& path_counts() const { return path_counts_; }
 
     // Operations performed by all calls so far.
-    const op_counts& counts() const { return counts_; }
+    const op_counts& counts() const {
+        fold_calls();
+        return counts_;
+    }
     void reset_counts() {
+        tally_.clear();
         counts_ = {};
         tables_.reset_accesses();
     }
-    const table_set& tables() const { return tables_; }
+    // The tables, their access counters up to date.
+    const table_set& tables() const {
+        fold_calls();
+        return tables_;
+    }
 
 protected:
     // The algorithm itself; `each` non-null counts every operation into it.
@@ -63,7 +66,11 @@ protected:
 
     table_set tables_;
     op_counts path_counts_;  // set by each implementation's constructor
-    op_counts counts_;
+
+private:
+    void fold_calls() const { tally_.fold({&path_counts_}, counts_, tables_); }
+    mutable path_tally<1> tally_;  // calls not yet in counts_ and the tables' counters
+    mutable op_counts counts_;
 };
 
 // Options for study: reproduce an erratum of the paper as printed (docs/errata.md).

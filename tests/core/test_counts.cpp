@@ -227,3 +227,40 @@ TEST_CASE("path tables equal the per-operation counts on every input", "[counts]
         }
     }
 }
+
+// Calls are tallied per path and folded into the counts when they are read: a batch of calls
+// read once counts the same as calls read one by one, and reading again adds nothing.
+TEST_CASE("op counts of a batch of calls, read once", "[counts]") {
+    const numeric_config c = table_config(10);
+    const auto inputs = random_rotation_inputs(300, 44);
+    auto r = make_rotation("exact-angular", c);
+    for (const auto& in : inputs) (void)r->rotate(in.a, in.n);
+    r->count_calls(7);  // rotations computed elsewhere on its behalf
+    const op_counts want_rotations = r->path_counts().times(inputs.size() + 7);
+    CHECK(r->tables()[table_id::sin].accesses() == want_rotations.table_reads[static_cast<int>(table_id::sin)]);
+    CHECK(r->counts() == want_rotations);
+    CHECK(r->counts() == want_rotations);  // folded once
+    for (int i = 0; i < table_count; ++i)
+        CHECK(r->tables()[static_cast<table_id>(i)].accesses() == want_rotations.table_reads[i]);
+    (void)r->rotate(inputs[0].a, inputs[0].n);
+    r->reset_counts();  // drops the calls not yet folded too
+    CHECK(r->counts() == op_counts{});
+
+    const phong_params ph;
+    auto u = make_illumination("paper", c, ph);
+    const auto shades = random_shade_inputs(200, 45);
+    for (const auto& in : shades) {
+        (void)u->shade(in.l, &in.h, in.n);
+        (void)u->shade(in.l, nullptr, in.n);
+        (void)u->accumulate_light(0.5, 0.25);
+    }
+    u->count_calls(true, 3, 2);
+    op_counts want = u->shade_path_counts(true).times(shades.size() + 3);
+    want += u->shade_path_counts(false).times(shades.size());
+    want += u->accumulate_path_counts().times(shades.size() + 2);
+    CHECK(want.table_accesses() > 0u);
+    for (int i = 0; i < table_count; ++i)
+        CHECK(u->tables()[static_cast<table_id>(i)].accesses() == want.table_reads[i]);
+    CHECK(u->counts() == want);
+    CHECK(u->counts() == want);
+}
