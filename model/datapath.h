@@ -71,6 +71,9 @@ struct float_arith {
     }
     static value sqrt(value a, const fixed_format&) { return a > 0.0 ? std::sqrt(a) : 0.0; }
     static value read(const lookup_table& t, value x) { return t.exact(x); }
+    static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
+        return t.exact_pair(a, b, x);
+    }
 };
 
 // Bit-accurate mode: integer words, ROM words.
@@ -85,6 +88,9 @@ struct fixed_arith {
     static value div(value a, value b, const fixed_format& f) { return word_div(a, b, f); }
     static value sqrt(value a, const fixed_format& f) { return word_sqrt(a, f); }
     [[gnu::always_inline]] static value read(const lookup_table& t, value x) { return t.read_word(x); }
+    static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
+        return {read(t[a], x), read(t[b], x)};
+    }
 };
 
 // Counting policies.
@@ -131,6 +137,14 @@ public:
     value read(table_id id, value x) {
         count_.read(id);
         return Arith::read(tables_[id], x);
+    }
+    // Two tables read at one address, e.g. sin and cos of one angle (the words of a sin & cos
+    // ROM): {read(a, x), read(b, x)}, counted as two reads. Float mode computes sin and cos
+    // together (table_set::exact_pair).
+    std::pair<value, value> read_pair(table_id a, table_id b, value x) {
+        count_.read(a);
+        count_.read(b);
+        return Arith::read_pair(tables_, a, b, x);
     }
 
 private:

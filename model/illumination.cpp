@@ -130,8 +130,10 @@ public:
     V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         const auto& f = dp.formats();
         const V dphi = dp.sub(a.phi, n.phi, f.angle);
-        const V cc = dp.mul(dp.read(table_id::cos, a.theta), dp.read(table_id::cos, n.theta), f.value);
-        const V ss = dp.mul(dp.read(table_id::sin, a.theta), dp.read(table_id::sin, n.theta), f.value);
+        const auto [cos_a, sin_a] = dp.read_pair(table_id::cos, table_id::sin, a.theta);
+        const auto [cos_n, sin_n] = dp.read_pair(table_id::cos, table_id::sin, n.theta);
+        const V cc = dp.mul(cos_a, cos_n, f.value);
+        const V ss = dp.mul(sin_a, sin_n, f.value);
         return dp.add(cc, dp.mul(ss, dp.read(table_id::cos, dphi), f.value), f.value);
     }
 };

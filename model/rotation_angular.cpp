@@ -65,10 +65,8 @@ polar paper_rotation::run(Dp& dp, const polar& a, const polar& n) const {
         x_angle = half(x_angle);
         y_angle = half(y_angle);
     }
-    const value sin_x = dp.read(table_id::sin, x_angle);
-    const value cos_x = dp.read(table_id::cos, x_angle);
-    const value sin_y = dp.read(table_id::sin, y_angle);
-    const value cos_y = dp.read(table_id::cos, y_angle);
+    const auto [sin_x, cos_x] = dp.read_pair(table_id::sin, table_id::cos, x_angle);
+    const auto [sin_y, cos_y] = dp.read_pair(table_id::sin, table_id::cos, y_angle);
     // (sin X + sin Y) / 2 = sin theta_A cos dphi, the x of A_z (eq. 7's argument)
     const value ax = half(dp.add(sin_x, sin_y, f.value));  // adder 4
     // (cos Y - cos X) / 2 = sin theta_A sin dphi, the y of A_z and of A' (eq. 10's numerator)
@@ -84,8 +82,7 @@ polar paper_rotation::run(Dp& dp, const polar& a, const polar& n) const {
     // Z = theta_x - theta_N (eq. 9), wrapped to [-180, 180) deg by the adder's overflow.
     const value z = wrap_signed_turns(dp.sub(theta_x, in.theta_n, f.angle));  // adder 6
     // 1/sin Z and 1/cos Z saturate in the ROM (E5: sin Z = 0, cos Z = 0).
-    const value inv_sin_z = dp.read(table_id::rsin, z);
-    const value inv_cos_z = dp.read(table_id::rcos, z);
+    const auto [inv_sin_z, inv_cos_z] = dp.read_pair(table_id::rsin, table_id::rcos, z);  // one ROM
 
     // eq. 10: phi' = atan(y / sin Z), quadrant from the signs of y and sin Z (= sign of Z).
     const value tan_phi = dp.mul(ay, inv_sin_z, f.ratio);  // multiplier 1
@@ -167,16 +164,18 @@ reference_components<V> components_in_frame(Dp& dp, const angular_inputs<V>& in)
     const V y_angle = dp.sub(in.theta_a, dphi, f.angle);
     const V sum_p = dp.add(in.theta_n, in.theta_a, f.angle);   // thN + thA
     const V diff_m = dp.sub(in.theta_n, in.theta_a, f.angle);  // thN - thA
+    const auto [sin_x, cos_x] = dp.read_pair(table_id::sin, table_id::cos, x_angle);
+    const auto [sin_y, cos_y] = dp.read_pair(table_id::sin, table_id::cos, y_angle);
+    const auto [sin_p, cos_p] = dp.read_pair(table_id::sin, table_id::cos, sum_p);   // cos(thA + thN)
+    const auto [sin_m, cos_m] = dp.read_pair(table_id::sin, table_id::cos, diff_m);  // cos(thA - thN)
     // sin thA cos dphi and sin thA sin dphi, as in the paper's unit
-    const V sa_cd = half(dp.add(dp.read(table_id::sin, x_angle), dp.read(table_id::sin, y_angle), f.value));
-    const V y_ref = half(dp.sub(dp.read(table_id::cos, y_angle), dp.read(table_id::cos, x_angle), f.value));
+    const V sa_cd = half(dp.add(sin_x, sin_y, f.value));
+    const V y_ref = half(dp.sub(cos_y, cos_x, f.value));
     // cos thA sin thN = 1/2 [sin(thN + thA) + sin(thN - thA)]
-    const V ca_sn = half(dp.add(dp.read(table_id::sin, sum_p), dp.read(table_id::sin, diff_m), f.value));
+    const V ca_sn = half(dp.add(sin_p, sin_m, f.value));
     const V cos_n = dp.read(table_id::cos, in.theta_n);
     const V x_ref = dp.sub(dp.mul(sa_cd, cos_n, f.value), ca_sn, f.value);
 
-    const V cos_m = dp.read(table_id::cos, diff_m);  // cos(thA - thN)
-    const V cos_p = dp.read(table_id::cos, sum_p);   // cos(thA + thN)
     const V cos_d = dp.read(table_id::cos, dphi);
     const V even = dp.add(cos_m, cos_p, f.value);
     const V odd = dp.sub(cos_m, cos_p, f.value);

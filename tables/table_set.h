@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace bumpsim {
 
@@ -82,6 +83,10 @@ public:
         const std::unique_ptr<lookup_table>& t = tables_[static_cast<int>(id)];
         return t ? *t : build(id);
     }
+    // Float mode's reads of two tables at one argument: {(*this)[a].exact(x), (*this)[b].exact(x)}.
+    // sin and cos (either order), and 1/sin and 1/cos, come from one glibc sincos, which gives
+    // the same doubles as sin and cos (checked by tests/core/test_tables.cpp).
+    std::pair<double, double> exact_pair(table_id a, table_id b, double x) const;
     // Whether table `id` has been generated (read at least once).
     bool built(table_id id) const { return tables_[static_cast<int>(id)] != nullptr; }
     const numeric_config& config() const { return config_; }

@@ -9,7 +9,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <utility>
 
 using namespace bumpsim;
 
@@ -72,6 +74,55 @@ TEST_CASE("datapath: bit-accurate operations are quantised, float ones exact, co
     CHECK(sum.adds == n.adds + m.adds);
     CHECK(sum.table_accesses() == 2u);
     CHECK_FALSE(sum == n);
+}
+
+TEST_CASE("paired reads: two reads at one address, the same values and counts", "[datapath]") {
+    // Bit-accurate: the two ROM words at the word's address.
+    numeric_config c;
+    const table_set tables(c);
+    op_counts n;
+    basic_datapath<fixed_arith, count_each_op> dp(tables, {&n});
+    testing::sample_generator g(21);
+    for (int i = 0; i < 2000; ++i) {
+        const fixed_word x = dp.input(g.uniform(-4.0, 4.0), dp.formats().angle);
+        const auto [s, co] = dp.read_pair(table_id::sin, table_id::cos, x);
+        CHECK(s.raw == tables[table_id::sin].read_word(x).raw);
+        CHECK(co.raw == tables[table_id::cos].read_word(x).raw);
+    }
+    CHECK(n.table_reads[static_cast<int>(table_id::sin)] == 2000u);
+    CHECK(n.table_reads[static_cast<int>(table_id::cos)] == 2000u);
+    CHECK(n.table_accesses() == 4000u);
+
+    // Float mode: sin and cos (either order) and 1/sin and 1/cos come from one sincos; they
+    // must be the very doubles of the single reads (glibc's sincos and sin, cos agree), on
+    // every angle the datapath can hold (+-4 turns), small ones and the reciprocals' poles.
+    numeric_config fc;
+    fc.float_mode = true;
+    const table_set ft(fc);
+    op_counts m;
+    basic_datapath<float_arith, count_each_op> fdp(ft, {&m});
+    const std::pair<table_id, table_id> pairs[] = {{table_id::sin, table_id::cos},
+                                                   {table_id::cos, table_id::sin},
+                                                   {table_id::rsin, table_id::rcos},
+                                                   {table_id::asin, table_id::tprop}};  // no identity: two reads
+    uint64_t differ = 0, reads = 0;
+    auto check_at = [&](double x) {
+        for (const auto& [a, b] : pairs) {
+            const auto [va, vb] = fdp.read_pair(a, b, x);
+            const double wa = ft[a].exact(x), wb = ft[b].exact(x);
+            if (std::memcmp(&va, &wa, sizeof va) != 0 || std::memcmp(&vb, &wb, sizeof vb) != 0) ++differ;
+            reads += 2;
+        }
+    };
+    for (int i = 0; i < 1000000; ++i) check_at(g.uniform(-4.0, 4.0));
+    for (int e = 1; e < 60; ++e) {
+        check_at(std::ldexp(1.0, -e));
+        check_at(-std::ldexp(3.0, -e));
+    }
+    for (double x : {0.0, 0.25, 0.5, 0.75, 1.0, -0.25}) check_at(x);
+    CHECK(differ == 0u);
+    CHECK(m.table_accesses() == reads);
+    CHECK(m.table_reads[static_cast<int>(table_id::rcos)] == reads / 8);
 }
 
 TEST_CASE("wiring on words equals wiring on their values", "[datapath]") {
