@@ -63,23 +63,35 @@ parameters bench_parameters(const std::string& preset, bool float_mode, int size
     return effective_parameters(cli, preset);
 }
 
+// The bare loop's figures: the frame's setup (model/render/reference_loop.h: triangle setup,
+// maps encoded, the units' algorithms), the first frame (which also generates every ROM it
+// reads), and the steady state: the fastest of `loops` further frames, the per-fragment work.
 struct loop_figure {
     std::string preset;
     bool float_mode;
     uint64_t fragments;
-    double seconds;
+    double setup_seconds, first_frame_seconds, seconds;
 };
 
 loop_figure time_bare_loop(const speed_options& o, const std::string& preset, bool float_mode) {
     const parameters params = bench_parameters(preset, float_mode, o.size);
     const pipeline_config config = pipeline_config_from(params);
     const scene_data scene = resolve_scene(o.scene, params);
-    loop_figure f{preset, float_mode, 0, 1e300};
+    loop_figure f{preset, float_mode, 0, 0.0, 0.0, 1e300};
+    auto t0 = steady::now();
+    reference_renderer renderer(scene, config.frame);
+    f.setup_seconds = seconds_since(t0);
+    t0 = steady::now();
+    const reference_result first = renderer.render();
+    f.first_frame_seconds = seconds_since(t0);
+    f.fragments = first.raster.fragments_shaded;
     for (int i = 0; i < o.loops; ++i) {
-        const auto t0 = steady::now();
-        const reference_result r = render_reference(scene, config.frame);
+        t0 = steady::now();
+        const reference_result r = renderer.render();
         f.seconds = std::min(f.seconds, seconds_since(t0));
-        f.fragments = r.raster.fragments_shaded;
+        if (r.rgba != first.rgba || !(r.rotation_ops == first.rotation_ops) ||
+            !(r.illumination_ops == first.illumination_ops))
+            throw model_bug("bench: the bare loop's frames differ from one render to the next");
     }
     return f;
 }
@@ -144,8 +156,10 @@ int run_speed_bench(const speed_options& o) {
     j["cores"] = cores;
 
     std::printf("bumpsim bench speed: scene %s, %d x %d, %u cores\n\n", o.scene.c_str(), o.size, o.size, cores);
-    std::printf("bare loop (this process, one thread, best of %d)\n", o.loops);
-    std::printf("  %-15s %-6s %12s %10s %14s\n", "preset", "mode", "fragments", "seconds", "M fragments/s");
+    std::printf("bare loop (this process, one thread; setup and first frame once, then the best of %d frames)\n",
+                o.loops);
+    std::printf("  %-15s %-6s %12s %9s %11s %10s %14s\n", "preset", "mode", "fragments", "setup s",
+                "1st frame s", "frame s", "M fragments/s");
     double paper_bit_rate = 0;
     for (const preset& p : presets()) {
         if (!o.presets.empty() && ("," + o.presets + ",").find("," + p.name + ",") == std::string::npos) continue;
@@ -153,11 +167,13 @@ int run_speed_bench(const speed_options& o) {
             const loop_figure f = time_bare_loop(o, p.name, float_mode);
             const double r = rate(f.fragments, f.seconds);
             if (p.name == "paper" && !float_mode) paper_bit_rate = r;
-            std::printf("  %-15s %-6s %12llu %10.3f %14.3f\n", p.name.c_str(), float_mode ? "float" : "bit",
-                        static_cast<unsigned long long>(f.fragments), f.seconds, r * 1e-6);
+            std::printf("  %-15s %-6s %12llu %9.4f %11.4f %10.4f %14.3f\n", p.name.c_str(),
+                        float_mode ? "float" : "bit", static_cast<unsigned long long>(f.fragments),
+                        f.setup_seconds, f.first_frame_seconds, f.seconds, r * 1e-6);
             std::fflush(stdout);
             j["bare_loop"].push_back({{"preset", p.name}, {"mode", float_mode ? "float" : "bit"},
-                                      {"fragments", f.fragments}, {"seconds", f.seconds},
+                                      {"fragments", f.fragments}, {"setup_seconds", f.setup_seconds},
+                                      {"first_frame_seconds", f.first_frame_seconds}, {"seconds", f.seconds},
                                       {"fragments_per_second", r}});
         }
     }
@@ -240,7 +256,7 @@ void add_bench_command(CLI::App& app, command_runner& run) {
     for (CLI::App* cmd : {bench, speed}) {
         cmd->add_option("--scene", o->scene, "built-in scene or scene file")->capture_default_str();
         cmd->add_option("--size", o->size, "bench frame: SIZE x SIZE pixels")->check(CLI::Range(16, 4096))->capture_default_str();
-        cmd->add_option("--loops", o->loops, "bare-loop repetitions (the fastest counts)")->check(CLI::Range(1, 100))->capture_default_str();
+        cmd->add_option("--loops", o->loops, "bare-loop frames after the first (the fastest counts)")->check(CLI::Range(1, 100))->capture_default_str();
         cmd->add_option("--sizes", o->sizes, "frame sizes of the rate-against-size rows, comma-separated")->capture_default_str();
         cmd->add_option("--sweep-points", o->sweep_points, "points of the sweep figure (0: none)")->check(CLI::Range(0, 10000))->capture_default_str();
         cmd->add_option("--presets", o->presets, "bare-loop presets, comma-separated (default: every preset)");

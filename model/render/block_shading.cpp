@@ -30,6 +30,12 @@ block_shader::block_shader(const scene_data& scene, const frame_options& options
       rotation_(make_rotation(options.shading.rotation, options.shading.numeric)),
       illumination_(scene, options.shading) {}
 
+void block_shader::reset_counts() {
+    rotation_->reset_counts();
+    illumination_.reset_counts();
+    bump_samples_ = color_samples_ = 0;
+}
+
 void block_shader::shade(const frame_textures& maps, std::vector<fragment>& batch) {
     for (fragment& f : batch) {
         const scene_object& obj = objects_[f.object];

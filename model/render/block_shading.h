@@ -45,6 +45,8 @@ public:
     const illumination_bank& illumination() const { return illumination_; }
     uint64_t bump_samples() const { return bump_samples_; }
     uint64_t color_samples() const { return color_samples_; }
+    // Counts and samples back to zero, for another frame; the tables stay built.
+    void reset_counts();
 
 private:
     std::vector<scene_object> objects_;

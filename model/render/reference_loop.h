@@ -21,6 +21,29 @@ struct reference_result {
     uint64_t bump_samples = 0, color_samples = 0;
 };
 
+// The frame's setup made once (the rasterizer's triangle setup and bins, the maps encoded in
+// their formats, the units' algorithms; each ROM is generated when first read, i.e. by the
+// first render), so that render() is the per-fragment work alone: what the bench times as the
+// steady state (`bumpsim bench`). Every render() gives the same result, counts included.
+// Keeps a reference to the scene.
+class reference_renderer {
+public:
+    reference_renderer(const scene_data& scene, const frame_options& options);
+    reference_result render();
+
+private:
+    const scene_data& scene_;
+    raster_core raster_;
+    raster_counts setup_counts_;  // the triangle setup's, before any block
+    frame_textures maps_;
+    block_shader shader_;
+    // scratch, kept between frames
+    std::vector<uint32_t> depth_, block_depth_;
+    std::vector<int32_t> winner_;
+    std::vector<fragment> batch_;
+};
+
+// One frame: reference_renderer(scene, options).render().
 reference_result render_reference(const scene_data& scene, const frame_options& options);
 
 }  // namespace bumpsim

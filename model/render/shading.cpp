@@ -62,6 +62,10 @@ op_counts illumination_bank::counts() const {
     return sum;
 }
 
+void illumination_bank::reset_counts() {
+    for (const auto& a : algorithms_) a->reset_counts();
+}
+
 polar bump_vector_in_reference_frame(const polar& texel, const fragment& f, bool twist_correction) {
     return twist_correction ? tangent_to_spherical_frame(texel, f.twist, f.handedness) : texel;
 }

@@ -51,6 +51,7 @@ public:
     illumination_algorithm& for_object(int object) { return *algorithms_[of_object_[object]]; }
     // Every instance's counts, summed.
     op_counts counts() const;
+    void reset_counts();  // every instance's (its tables stay built)
     size_t materials() const { return algorithms_.size(); }
     size_t material_of(int object) const { return of_object_[object]; }
     const illumination_algorithm& material(size_t i) const { return *algorithms_[i]; }

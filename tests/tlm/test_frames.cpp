@@ -224,6 +224,38 @@ TEST_CASE("the SystemC frame equals the plain loop's bit for bit", "[frame][imag
     }
 }
 
+TEST_CASE("the plain loop's renderer gives the same frame every time (the bench's steady state)", "[frame][image]") {
+    scene_data two_lights = test::full_screen_quad({64, 48, true, true, 0.3, 2});
+    test::add_occluder(two_lights);
+    pipeline_config c = test::small_config();
+    std::vector<pipeline_config> configs{c};
+    c.frame.shading.numeric.float_mode = true;
+    configs.push_back(c);
+    c.frame.shading.rotation = "exact-angular";
+    c.frame.shading.illumination = "kim";
+    configs.push_back(c);
+    c.frame.shading.numeric.float_mode = false;
+    configs.push_back(c);
+    for (size_t i = 0; i < configs.size(); ++i) {
+        INFO("config " << i);
+        const reference_result once = render_reference(two_lights, configs[i].frame);
+        reference_renderer renderer(two_lights, configs[i].frame);
+        for (int frame = 0; frame < 3; ++frame) {
+            INFO("frame " << frame);
+            const reference_result r = renderer.render();
+            CHECK(r.rgba == once.rgba);
+            CHECK(r.raster.fragments_shaded == once.raster.fragments_shaded);
+            CHECK(r.raster.depth_tests == once.raster.depth_tests);
+            CHECK(r.raster.triangles == once.raster.triangles);
+            CHECK(r.rotation_ops == once.rotation_ops);
+            CHECK(r.illumination_ops == once.illumination_ops);
+            CHECK(r.bump_samples == once.bump_samples);
+        }
+        CHECK(once.raster.fragments_shaded > 1000u);
+        CHECK(once.rotation_ops.table_accesses() > 1000u);
+    }
+}
+
 TEST_CASE("ks = 0: no half vector interpolated or rotated no specular table read", "[frame][skip]") {
     const scene_data matte = test::full_screen_quad({64, 64, true, false, 0.0});
     auto p = make("matte", matte, test::small_config());
