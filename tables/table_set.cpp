@@ -58,14 +58,7 @@ constexpr double quarter = 0.25;  // 90 degrees in turns
 // Largest magnitude of the saturating reciprocal tables: half the entry's integer range.
 double reciprocal_limit(int entry_bits) { return std::ldexp(1.0, (entry_bits + 1) / 2 - 1); }
 
-// Float mode's 1/sin and 1/cos: exact up to a bound far beyond any angle the inputs can
-// resolve, so that 0 * (1/0) is 0 and not NaN.
-constexpr double float_limit = 1e15;
-
-// The periodic tables' functions, shared by their recipes and the paired read (exact_pair).
-double sin_of_turns(double x) { return std::sin(two_pi * x); }
-double cos_of_turns(double x) { return std::cos(two_pi * x); }
-double saturated_reciprocal(double v, double lim) { return std::clamp(1.0 / v, -lim, lim); }
+using namespace table_functions;
 
 }  // namespace
 
@@ -130,20 +123,6 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
         [=](double x) { return ii * ks * std::pow(std::max(0.0, x), sh); },
         index_map::linear(nl, light_lo, 1.0), fmt::for_range(e, std::max(smax, 1.0), false),
         positive ? "x = N'.H' in [0, 1] (below 0: the entry at 0)" : "x = N'.H' in [-1, 1]");
-}
-
-std::pair<double, double> table_set::exact_pair(table_id a, table_id b, double x) const {
-    const bool sin_cos = a == table_id::sin && b == table_id::cos;
-    const bool cos_sin = a == table_id::cos && b == table_id::sin;
-    const bool reciprocals = a == table_id::rsin && b == table_id::rcos;
-    if (!sin_cos && !cos_sin && !reciprocals) return {(*this)[a].exact(x), (*this)[b].exact(x)};
-    (void)(*this)[a];  // built, as reads build them (they hold the access counters)
-    (void)(*this)[b];
-    double s = 0.0, c = 0.0;
-    sincos(two_pi * x, &s, &c);  // the argument of sin_of_turns and cos_of_turns
-    if (cos_sin) return {c, s};
-    if (reciprocals) return {saturated_reciprocal(s, float_limit), saturated_reciprocal(c, float_limit)};
-    return {s, c};
 }
 
 const lookup_table& table_set::build(table_id id) const {

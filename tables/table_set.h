@@ -4,14 +4,28 @@
 #pragma once
 
 #include "tables/lookup_table.h"
+#include "model/numeric/polar.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 
 namespace bumpsim {
+
+// The periodic tables' functions, shared by their recipes (tables/table_set.cpp) and float
+// mode's paired read (table_set::exact_pair).
+namespace table_functions {
+// Float mode's 1/sin and 1/cos: exact up to a bound far beyond any angle the inputs can
+// resolve, so that 0 * (1/0) is 0 and not NaN.
+constexpr double float_limit = 1e15;
+inline double sin_of_turns(double x) { return std::sin(two_pi * x); }
+inline double cos_of_turns(double x) { return std::cos(two_pi * x); }
+inline double saturated_reciprocal(double v, double lim) { return std::clamp(1.0 / v, -lim, lim); }
+}  // namespace table_functions
 
 // Every table any algorithm reads. The names are the keys of the access counters in reports.
 enum class table_id : int {
@@ -86,6 +100,7 @@ public:
     // Float mode's reads of two tables at one argument: {(*this)[a].exact(x), (*this)[b].exact(x)}.
     // sin and cos (either order), and 1/sin and 1/cos, come from one glibc sincos, which gives
     // the same doubles as sin and cos (checked by tests/core/test_tables.cpp).
+    // Inline: the algorithms name the tables by constants, so the tests below fold away.
     std::pair<double, double> exact_pair(table_id a, table_id b, double x) const;
     // Whether table `id` has been generated (read at least once).
     bool built(table_id id) const { return tables_[static_cast<int>(id)] != nullptr; }
@@ -99,5 +114,20 @@ private:
     std::array<std::function<std::unique_ptr<lookup_table>()>, table_count> recipes_;
     mutable std::array<std::unique_ptr<lookup_table>, table_count> tables_;
 };
+
+inline std::pair<double, double> table_set::exact_pair(table_id a, table_id b, double x) const {
+    using namespace table_functions;
+    const bool sin_cos = a == table_id::sin && b == table_id::cos;
+    const bool cos_sin = a == table_id::cos && b == table_id::sin;
+    const bool reciprocals = a == table_id::rsin && b == table_id::rcos;
+    if (!sin_cos && !cos_sin && !reciprocals) return {(*this)[a].exact(x), (*this)[b].exact(x)};
+    (void)(*this)[a];  // built, as reads build them (they hold the access counters)
+    (void)(*this)[b];
+    double s = 0.0, c = 0.0;
+    sincos(two_pi * x, &s, &c);  // the argument of sin_of_turns and cos_of_turns
+    if (cos_sin) return {c, s};
+    if (reciprocals) return {saturated_reciprocal(s, float_limit), saturated_reciprocal(c, float_limit)};
+    return {s, c};
+}
 
 }  // namespace bumpsim
