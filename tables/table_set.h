@@ -99,7 +99,7 @@ public:
     }
     // Float mode's reads of two tables at one argument: {(*this)[a].exact(x), (*this)[b].exact(x)}.
     // sin and cos (either order), and 1/sin and 1/cos, come from one glibc sincos, which gives
-    // the same doubles as sin and cos (checked by tests/core/test_tables.cpp).
+    // the same doubles as sin and cos (checked by tests/core/test_datapath.cpp).
     // Inline: the algorithms name the tables by constants, so the tests below fold away.
     std::pair<double, double> exact_pair(table_id a, table_id b, double x) const;
     // Whether table `id` has been generated (read at least once).

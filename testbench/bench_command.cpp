@@ -1,7 +1,8 @@
 // `bumpsim bench`: how fast the model is, measured on demand (never in a test: timings are not
 // deterministic). `bumpsim bench speed` (the default) prints, in one run:
 //   - the bare loop of the numeric core (model/render/reference_loop.h) per preset, float and
-//     bit-accurate, in this process, on the bench frame;
+//     bit-accurate, in this process, on the bench frame: the frame's setup, the first frame
+//     and the steady state (the fastest of --loops further frames) timed apart;
 //   - the SystemC pipeline on the same frame with 1 host thread and with one per core, and its
 //     ratio to the bare loop (each a `bumpsim run` process of its own: SystemC elaborates once
 //     per process);
