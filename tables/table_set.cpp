@@ -58,6 +58,8 @@ constexpr double quarter = 0.25;  // 90 degrees in turns
 // Largest magnitude of the saturating reciprocal tables: half the entry's integer range.
 double reciprocal_limit(int entry_bits) { return std::ldexp(1.0, (entry_bits + 1) / 2 - 1); }
 
+using namespace table_functions;
+
 }  // namespace
 
 table_set::table_set(const numeric_config& config, const phong_params& phong, light_table_range light_range)
@@ -75,14 +77,9 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
             return std::make_unique<lookup_table>(table_name(id), function, f, idx, entry, domain, exact);
         };
     };
-    // Float mode's 1/sin and 1/cos: exact up to a bound far beyond any angle the inputs can
-    // resolve, so that 0 * (1/0) is 0 and not NaN.
-    constexpr double float_limit = 1e15;
-    auto saturate = [](double v, double lim) { return std::clamp(v, -lim, lim); };
-
-    put(table_id::sin, "sin(2 pi x)", [](double x) { return std::sin(two_pi * x); },
+    put(table_id::sin, "sin(2 pi x)", sin_of_turns,
         index_map::periodic(n), fmt::for_range(e, 1.0, true), "x in turns, one period");
-    put(table_id::cos, "cos(2 pi x)", [](double x) { return std::cos(two_pi * x); },
+    put(table_id::cos, "cos(2 pi x)", cos_of_turns,
         index_map::periodic(n), fmt::for_range(e, 1.0, true), "x in turns, one period");
     put(table_id::asin, "asin(x) / (2 pi), in turns",
         [](double x) { return std::asin(std::clamp(x, -1.0, 1.0)) / two_pi; },
@@ -91,13 +88,13 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
         [](double x) { return std::atan(std::fabs(x)) / two_pi; },
         index_map::minifloat(n, 512.0), fmt::for_range(e, quarter, false), "|x| in [0, 512)");
     put(table_id::rsin, "1 / sin(2 pi x), saturated",
-        [=](double x) { return saturate(1.0 / std::sin(two_pi * x), rlim); },
+        [=](double x) { return saturated_reciprocal(sin_of_turns(x), rlim); },
         index_map::periodic(n), fmt::for_range(e, rlim, true), "x in turns, one period",
-        [=](double x) { return saturate(1.0 / std::sin(two_pi * x), float_limit); });
+        [](double x) { return saturated_reciprocal(sin_of_turns(x), float_limit); });
     put(table_id::rcos, "1 / cos(2 pi x), saturated",
-        [=](double x) { return saturate(1.0 / std::cos(two_pi * x), rlim); },
+        [=](double x) { return saturated_reciprocal(cos_of_turns(x), rlim); },
         index_map::periodic(n), fmt::for_range(e, rlim, true), "x in turns, one period",
-        [=](double x) { return saturate(1.0 / std::cos(two_pi * x), float_limit); });
+        [](double x) { return saturated_reciprocal(cos_of_turns(x), float_limit); });
     put(table_id::tprop, "1 - acos(|y|) / 90 deg (eq. 30)",
         [](double y) { return 1.0 - std::acos(std::clamp(std::fabs(y), 0.0, 1.0)) / (pi / 2); },
         index_map::linear(n, 0.0, 1.0), fmt::for_range(e, 1.0, false), "|y| in [0, 1]");
