@@ -158,9 +158,13 @@ const std::vector<interval_estimate>& frame_sampler::estimates() {
                                  known_total(known_.visible)};
     for (size_t q = 0; q < quantities_.size(); ++q) {
         const known k = quantities_[q].follows;
-        const tile_auxiliary* aux = k == known::depth_tests ? &tests : k == known::visible_fragments ? &visible : nullptr;
-        estimates_.push_back(
-            estimate_total(sample_, [&](int t) { return per_tile_[q][static_cast<size_t>(t)]; }, whole_[q], aux));
+        std::optional<tile_auxiliary> aux;
+        if (k != known::nothing) {
+            aux = k == known::depth_tests ? tests : visible;
+            aux->slope = quantities_[q].per_known;
+        }
+        estimates_.push_back(estimate_total(sample_, [&](int t) { return per_tile_[q][static_cast<size_t>(t)]; },
+                                            whole_[q], aux ? &*aux : nullptr));
     }
     return estimates_;
 }

@@ -22,6 +22,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,7 +78,9 @@ public:
     // A frame total to extrapolate: its name in the `sample` section, unit, description and
     // the current total. `paid_once`: its first growth and the rest after the last block are
     // kept whole (frame cycles: the fill and the drain). `follows`: the known figure it is
-    // regressed on (model/render/tile_sample.h estimate_total).
+    // regressed on (model/render/tile_sample.h estimate_total); `per_known`: what it costs per
+    // unit of that figure when the model knows it (frame cycles: the rasterizer's cycles per
+    // depth test), for the difference estimator; unset, the slope is fitted.
     struct quantity {
         std::string name;
         stat_unit unit;
@@ -85,6 +88,7 @@ public:
         std::function<double()> total;
         known follows = known::nothing;
         bool paid_once = false;
+        std::optional<double> per_known{};
     };
     // `plan`: the frame's draw (plan() above) for a `width`-pixel-wide frame in `raster`'s block shape.
     frame_sampler(const tile_sample_options& o, sample_plan plan, int width, const raster_options& raster,

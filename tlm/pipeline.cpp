@@ -114,9 +114,12 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
 void pipeline::start_sampling(const scene_data& scene, const pipeline_config& config) {
     const auto total = [this](const char* path) { return [this, path] { return stats_.value(path).as_double(); }; };
     using known = frame_sampler::known;
+    // Frame cycles follow the rasterizer's depth tests at its cycles per test where it is the
+    // bottleneck (the difference estimator; elsewhere the difference y - b x carries the rest).
+    const double cycles_per_test = static_cast<double>(config.raster.interval) / config.raster.lanes;
     std::vector<frame_sampler::quantity> q = {
         {"frame_cycles", stat_unit::cycles, "frame.cycles of the whole frame",
-         [this] { return static_cast<double>(raster.progress()); }, known::depth_tests, true},
+         [this] { return static_cast<double>(raster.progress()); }, known::depth_tests, true, cycles_per_test},
         {"fragments_generated", stat_unit::fragments, "fragments.generated of the whole frame",
          total("fragments.generated"), known::depth_tests},
         {"fragments_shaded", stat_unit::fragments, "fragments.shaded of the whole frame", total("fragments.shaded"),

@@ -90,7 +90,7 @@ namespace {
 // The combined regression estimate of the total from the tiles `kept` (per stratum, a subset
 // of its chosen tiles): sum_h N_h ybar_h + b (X - sum_h N_h xbar_h), b the pooled
 // within-stratum slope (weights w_h = N_h^2 (1 - n_h / N_h) / n_h over the strata with 2 tiles
-// or more); b = 0 without an auxiliary. Also gives the sum of y over the kept tiles.
+// or more), or the auxiliary's known slope; b = 0 without an auxiliary. Also gives the sum of y over the kept tiles.
 struct regression_total {
     double total = 0, observed = 0;
 };
@@ -122,7 +122,7 @@ regression_total regression_estimate(const std::vector<tile_stratum>& strata, co
             pooled_xy += weight * sxy;
         }
     }
-    const double b = auxiliary && pooled_xx > 0 ? pooled_xy / pooled_xx : 0.0;
+    const double b = !auxiliary ? 0.0 : auxiliary->slope ? *auxiliary->slope : pooled_xx > 0 ? pooled_xy / pooled_xx : 0.0;
     r.total = auxiliary ? y_st + b * (auxiliary->total - x_st) : y_st;
     return r;
 }
@@ -159,7 +159,7 @@ interval_estimate estimate_total(const tile_sample& s, const std::function<doubl
         for (double v : left_out) ss += (v - mean) * (v - mean);
         variance += (1.0 - n / size) * (n - 1) / n * ss;
     }
-    if (auxiliary && df > 1) --df;  // the slope
+    if (auxiliary && !auxiliary->slope && df > 1) --df;  // the fitted slope
     const double half = df > 0 ? t_quantile_975(df) * std::sqrt(variance) : 0.0;
     const double total = full.total, observed = full.observed;
     return {fixed + total, fixed + std::max(observed, total - half), fixed + std::max(observed, total + half)};

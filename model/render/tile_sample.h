@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace bumpsim {
@@ -69,16 +70,24 @@ struct interval_estimate {
 
 // A figure known for every tile before sampling (a sampled frame's depth pass: each tile's
 // depth tests and visible fragments), that the quantity to estimate roughly follows.
+// `slope`: what y costs per unit of x when the model knows it (frame cycles: the rasterizer's
+// cycles per depth test); set, the estimate is the difference estimator with that slope;
+// unset, the slope is fitted from the drawn tiles.
 struct tile_auxiliary {
     std::function<double(int tile)> x;
     double total = 0;  // over every tile
+    std::optional<double> slope{};
 };
 
 // The estimate of a frame total sum_i y(i) over every tile, from y of the chosen tiles only.
 // Without an auxiliary, the stratified estimate: sum over strata h of N_h ybar_h (N_h tiles,
-// n_h chosen, ybar_h their mean), unbiased. With one, the combined regression estimate: that,
-// plus b (X - sum_h N_h xbar_h), X the auxiliary's known total and b the pooled within-stratum
-// slope of y on x (weighted by w_h = N_h^2 (1 - n_h / N_h) / n_h; nearly unbiased: O(1/n)).
+// n_h chosen, ybar_h their mean), unbiased. With one, that plus b (X - sum_h N_h xbar_h), X
+// the auxiliary's known total. With a known slope b (tile_auxiliary::slope) it is the
+// difference estimator: the stratified estimate of sum (y - b x) plus b X, unbiased, with the
+// classic variance of y - b x, and exact wherever y = b x + a constant per stratum. Otherwise
+// the combined regression estimate, b the pooled within-stratum slope of y on x (weighted by
+// w_h = N_h^2 (1 - n_h / N_h) / n_h; nearly unbiased: O(1/n)); where no stratum's drawn tiles
+// differ in x, b = 0 and it is the plain stratified estimate.
 // The variance is the stratified delete-one jackknife: each chosen tile left out in turn, the
 // estimate made again (slope included) from the rest, v = sum_h (1 - n_h / N_h) (n_h - 1) / n_h
 // sum_j (Y_(hj) - mean_j Y_(hj))^2; for the plain estimate it is exactly sum_h w_h s_h^2, and
@@ -86,7 +95,7 @@ struct tile_auxiliary {
 // leaves out (a slope fitted from few strata leaves residuals near 0 and an interval near 0
 // wide). A certainty stratum (n_h = N_h) adds its sum and nothing to v or df. The interval is
 // the estimate +- t(0.975, df) sqrt(v), df = sum (n_h - 1) over the other strata, one less
-// with an auxiliary; its low end no lower than the sum over the chosen tiles (y >= 0: the
+// with a fitted slope; its low end no lower than the sum over the chosen tiles (y >= 0: the
 // other tiles add nothing negative). `fixed`, a part known whole (not extrapolated), is added
 // to all three. docs/pipeline.md, "Sampled frames", says why it is valid and what it misses.
 interval_estimate estimate_total(const tile_sample& s, const std::function<double(int tile)>& y, double fixed = 0,

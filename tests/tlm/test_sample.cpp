@@ -210,6 +210,66 @@ TEST_CASE("the jackknife interval: the classic variance when plain, exact at f =
     CHECK(covered >= 0.8 * seeds);
 }
 
+TEST_CASE("the difference estimator: a known slope, exact where y follows it, right where no drawn tiles differ in x", "[sample]") {
+    const int n_tiles = 500;
+    const auto sum_over = [&](const std::function<double(int)>& f) {
+        double total = 0;
+        for (int t = 0; t < n_tiles; ++t) total += f(t);
+        return total;
+    };
+    // The auxiliary ramps over the first 12 tiles (of the first stratum's 20) and saturates (a
+    // band the screen's width full of depth tests: fig11b's shape); y is 1 per unit of it. Where
+    // both tiles drawn there lie on the flat part, no stratum's tiles differ in x: a fitted slope
+    // is 0 and the estimate is the plain one, off by the ramp's share; the known slope stays
+    // exact, with no width.
+    const auto ramp = [](int t) { return t < 12 ? 80.0 * t : 1000.0; };
+    tile_auxiliary known{ramp, sum_over(ramp), 1.0};
+    tile_auxiliary fitted{ramp, sum_over(ramp)};
+    const double truth = sum_over(ramp);
+    double worst_fitted = 0;
+    for (int seed = 1; seed <= 500; ++seed) {
+        const tile_sample s(n_tiles, 0.1, static_cast<uint64_t>(seed));
+        const interval_estimate e = estimate_total(s, ramp, 0.0, &known);
+        REQUIRE(e.estimate == Approx(truth).epsilon(1e-12));
+        REQUIRE(e.high - e.low == Approx(0).margin(1e-9 * truth));
+        worst_fitted = std::max(worst_fitted, std::abs(estimate_total(s, ramp, 0.0, &fitted).estimate - truth) / truth);
+    }
+    INFO("worst error with a fitted slope " << worst_fitted);
+    CHECK(worst_fitted > 0.01);  // the case the known slope is for
+
+    // y = 2 x + a figure x does not explain: unbiased over many seeds, and the interval's
+    // half-width is t(0.975, df) times the classic stratified deviation of y - 2 x (no degree of
+    // freedom spent on a slope).
+    const auto y = [&](int t) { return 2.0 * ramp(t) + synthetic(t); };
+    known.slope = 2.0;
+    const double y_truth = sum_over(y);
+    const tile_sample s(n_tiles, 0.1, 3);
+    double variance = 0;
+    int df = 0;
+    for (const tile_stratum& h : s.strata()) {
+        const double n = static_cast<double>(h.chosen.size());
+        double mean = 0, ss = 0;
+        for (int t : h.chosen) mean += synthetic(t) / n;
+        for (int t : h.chosen) ss += (synthetic(t) - mean) * (synthetic(t) - mean);
+        variance += double(h.size) * h.size * (1 - n / h.size) / n * ss / (n - 1);
+        df += static_cast<int>(n) - 1;
+    }
+    const interval_estimate one = estimate_total(s, y, 0.0, &known);
+    REQUIRE(variance > 0);
+    CHECK(one.high - one.estimate == Approx(t_quantile_975(df) * std::sqrt(variance)).epsilon(1e-9));
+    const int seeds = 2000;
+    double sum = 0, sum_sq = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        const double e = estimate_total(tile_sample(n_tiles, 0.1, static_cast<uint64_t>(seed)), y, 0.0, &known).estimate;
+        sum += e;
+        sum_sq += e * e;
+    }
+    const double mean = sum / seeds, spread = std::sqrt(std::max(0.0, sum_sq / seeds - mean * mean));
+    INFO("truth " << y_truth << ", mean " << mean << ", spread " << spread);
+    REQUIRE(spread > 0);
+    CHECK(std::abs(mean - y_truth) < 4 * spread / std::sqrt(double(seeds)));
+}
+
 TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole frame", "[sample][frame]") {
     scene_data quad = test::full_screen_quad({64, 64});
     test::add_occluder(quad);
