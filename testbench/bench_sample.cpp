@@ -39,6 +39,7 @@ struct sample_bench_options {
     int seeds = 100;
     double fraction = 0.1;
     int rows = 0;  // sim.sample_rows; 0 = the batch's height
+    int warm_up = 1;  // sim.sample_warm_up
     std::string scene;  // one scene's accuracy in this process (the children); "" = all, as children
     std::string json;
 };
@@ -51,7 +52,8 @@ const std::pair<const char*, const char*> estimated[] = {
 };
 
 std::vector<std::string> base_sets(const sample_bench_options& o) {
-    return {"sim.sample=" + std::to_string(o.fraction), "sim.sample_rows=" + std::to_string(o.rows)};
+    return {"sim.sample=" + std::to_string(o.fraction), "sim.sample_rows=" + std::to_string(o.rows),
+            "sim.sample_warm_up=" + std::to_string(o.warm_up)};
 }
 
 // One scene: the whole frame and a sampled one per seed in one simulation; the figures as JSON.
@@ -135,8 +137,8 @@ int run_sample_bench(const sample_bench_options& o) {
 
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::ordered_json all;
-    std::printf("Sampled frames: %.0f %% of the tiles (bands of %d pixel rows; 0 = one row of batches), %d seeds per "
-                "scene, against the whole frame\n\n", 100 * o.fraction, o.rows, o.seeds);
+    std::printf("Sampled frames: %.0f %% of the tiles (bands of %d pixel rows; 0 = one row of batches; %d warm-up "
+                "tiles), %d seeds per scene, against the whole frame\n\n", 100 * o.fraction, o.rows, o.warm_up, o.seeds);
     std::printf("| scene | whole frame s | sampled s | speed-up | with elaboration | frame.cycles | mean error %% "
                 "| max error %% | interval holds it | mean half-width %% | bytes: max error %%, held | "
                 "table accesses: max error %%, held |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -144,7 +146,8 @@ int run_sample_bench(const sample_bench_options& o) {
         if (scene.rfind("fig", 0) != 0) continue;  // the seven figures (plane and sphere are aliases)
         const fs::path child_json = dir / (scene + ".json");
         run_child({"bench", "sample", "--scene", scene, "--seeds", std::to_string(o.seeds), "--fraction",
-                   std::to_string(o.fraction), "--rows", std::to_string(o.rows), "--json", child_json.string()},
+                   std::to_string(o.fraction), "--rows", std::to_string(o.rows), "--warm-up", std::to_string(o.warm_up),
+                   "--json", child_json.string()},
                   dir, scene);
         const nlohmann::json j = read_json(child_json);
         const auto whole = run_seconds(scene, {}, dir, scene + "_whole");
@@ -203,6 +206,7 @@ void add_bench_sample_command(CLI::App& bench, command_runner& run) {
     cmd->add_option("--seeds", o->seeds, "sampled frames per scene (seeds 1 .. N)")->check(CLI::Range(1, 10000))->capture_default_str();
     cmd->add_option("--fraction", o->fraction, "sim.sample: the fraction of tiles")->check(CLI::Range(1e-6, 1.0))->capture_default_str();
     cmd->add_option("--rows", o->rows, "sim.sample_rows: pixel rows per tile (0: the batch's height)")->check(CLI::Range(0, 4096))->capture_default_str();
+    cmd->add_option("--warm-up", o->warm_up, "sim.sample_warm_up: warm-up tiles before each drawn tile")->check(CLI::Range(0, 16))->capture_default_str();
     cmd->add_option("--scene", o->scene, "one scene's accuracy only, written to --json (what each child runs)");
     cmd->add_option("--json", o->json, "also write every figure as JSON to FILE")->type_name("FILE");
     cmd->callback([&run, o] {

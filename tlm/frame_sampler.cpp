@@ -21,6 +21,10 @@ void frame_sampler::declare_parameters(parameter_set& p, const tile_sample_optio
     p.declare_int("sim.sample_rows", d.rows, "pixels",
                   "pixel rows of a tile of a sampled frame (sim.sample < 1): a band the screen's width; a batch "
                   "belongs to the band of its top row; 0 = the batch's height (one row of batches)", 0, 4096);
+    p.declare_int("sim.sample_warm_up", d.warm_up, "tiles",
+                  "tiles simulated before each drawn tile of a sampled frame (sim.sample < 1) and booked nowhere, so "
+                  "that the drawn tile inherits about the units' backlog of the whole frame; 0 = none (faster, "
+                  "biased where the load grows from band to band)", 0, 16);
 }
 
 tile_sample_options frame_sampler::read_parameters(const parameter_set& p) {
@@ -33,6 +37,7 @@ tile_sample_options frame_sampler::read_parameters(const parameter_set& p) {
     }
     o.seed = static_cast<uint64_t>(p.get_int("sim.sample_seed"));
     o.rows = static_cast<int>(p.get_int("sim.sample_rows"));
+    o.warm_up = static_cast<int>(p.get_int("sim.sample_warm_up"));
     return o;
 }
 
@@ -80,28 +85,28 @@ tile_sample draw_tiles(const tile_sample_options& o, const tile_grid& grid, cons
     return tile_sample(grid.count(), o.fraction, o.seed, head, tail);
 }
 
-// A tile simulated as a warm-up: not drawn, but one of the warm_up_tiles before a drawn tile.
+// A tile simulated as a warm-up: not drawn, but one of the `warm_up` tiles before a drawn tile.
 // Its growths are booked nowhere (frame_sampler::add_growth).
-bool warms_up(const tile_sample& s, int tile) {
+bool warms_up(const tile_sample& s, int warm_up, int tile) {
     if (s.chosen(tile)) return false;
-    for (int t = tile + 1; t <= std::min(s.tile_count() - 1, tile + frame_sampler::warm_up_tiles); ++t)
+    for (int t = tile + 1; t <= std::min(s.tile_count() - 1, tile + warm_up); ++t)
         if (s.chosen(t)) return true;
     return false;
 }
 
 // A tile simulated: drawn, or a warm-up before a drawn one.
-bool simulated_in(const tile_sample& s, int tile) { return s.chosen(tile) || warms_up(s, tile); }
+bool simulated_in(const tile_sample& s, int warm_up, int tile) { return s.chosen(tile) || warms_up(s, warm_up, tile); }
 
 }  // namespace
 
-bool frame_sampler::simulated(int tile) const { return simulated_in(sample_, tile); }
+bool frame_sampler::simulated(int tile) const { return simulated_in(sample_, options_.warm_up, tile); }
 
 frame_sampler::sample_plan frame_sampler::plan(const tile_sample_options& o, const scene_data& scene,
                                                const raster_options& raster) {
     const tile_grid grid = grid_of(o, scene.height, raster);
     known_tiles known = depth_pass_tiles(scene, raster, grid);
     tile_sample sample = draw_tiles(o, grid, known.depth_tests);
-    return {grid, std::move(known), std::move(sample)};
+    return {grid, std::move(known), std::move(sample), o.warm_up};
 }
 
 std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const sample_plan& p, int width, int height,
@@ -110,7 +115,7 @@ std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const sample
     const int by = (height + blocks.block_height - 1) / blocks.block_height;
     auto kept = std::make_shared<std::vector<bool>>(static_cast<size_t>(bx) * by);
     for (int b = 0; b < bx * by; ++b)
-        (*kept)[static_cast<size_t>(b)] = simulated_in(p.sample, p.grid.tile_at((b / bx) * blocks.block_height));
+        (*kept)[static_cast<size_t>(b)] = simulated_in(p.sample, p.warm_up, p.grid.tile_at((b / bx) * blocks.block_height));
     return kept;
 }
 
@@ -181,7 +186,8 @@ void frame_sampler::register_stats(stat_group& g, std::function<bool()> done) {
     g.add("tiles_certain", stat_unit::tiles,
           "of them, the certainty strata: the tiles down to the first with work and from the last with work, "
           "booked whole", [this] { return sample_.certain_count(); });
-    g.add("tiles_simulated", stat_unit::tiles, "tiles simulated: those drawn and a warm-up tile before each (not booked)",
+    g.add("tiles_simulated", stat_unit::tiles,
+          "tiles simulated: those drawn and sim.sample_warm_up warm-up tiles before each (not booked)",
           [this] {
               int n = 0;
               for (int t = 0; t < sample_.tile_count(); ++t) n += simulated(t) ? 1 : 0;

@@ -30,7 +30,7 @@ namespace bumpsim {
 
 class frame_sampler {
 public:
-    // sim.sample, sim.sample_seed, sim.sample_rows.
+    // sim.sample, sim.sample_seed, sim.sample_rows, sim.sample_warm_up.
     static void declare_parameters(parameter_set& p, const tile_sample_options& defaults);
     // Throws user_error naming sim.sample when it is not in (0, 1].
     static tile_sample_options read_parameters(const parameter_set& p);
@@ -46,12 +46,12 @@ public:
     // every sampled frame; so does the end before the drain. Extrapolated from a random tile
     // instead, the start-up was a bias of +0.06 to +0.09 % (docs/pipeline.md, "Sampled frames").
     static constexpr int certain_work_tiles = 3;
-    // The tiles simulated before each drawn tile (if not drawn themselves) as an uncounted
-    // warm-up. A tile's cycles depend on the backlog the tile before it leaves in the units:
-    // where the load grows from band to band, a drawn tile that follows a lighter, distant tile
-    // pays 15-110 cycles more than in the whole frame (fig13, fig14, fig15); the tile just above it
-    // leaves about the backlog the whole frame has there. It doubles the simulated tiles.
-    static constexpr int warm_up_tiles = 1;
+    // sim.sample_warm_up (tile_sample_options::warm_up, default 1): the tiles simulated before
+    // each drawn tile (if not drawn themselves) as an uncounted warm-up. A tile's cycles depend
+    // on the backlog the tile before it leaves in the units: where the load grows from band to
+    // band, a drawn tile that follows a lighter, distant tile pays 15-110 cycles more than in the
+    // whole frame (fig13, fig14, fig15); the tile just above it leaves about the backlog the
+    // whole frame has there. One doubles the simulated tiles; 0 turns it off.
 
     // Each tile's depth tests and visible fragments in the whole frame (the depth pass).
     struct known_tiles {
@@ -63,6 +63,7 @@ public:
         tile_grid grid;
         known_tiles known;
         tile_sample sample;
+        int warm_up = 1;  // tile_sample_options::warm_up
     };
     // `raster`: the frame's raster options (the block shape; kept_blocks not set).
     static sample_plan plan(const tile_sample_options& o, const scene_data& scene, const raster_options& raster);

@@ -348,6 +348,30 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     CHECK(sampled->stats().value("sample.fraction").real == 0.25);
 }
 
+TEST_CASE("sim.sample_warm_up: the tiles simulated before each drawn tile, none at 0", "[sample]") {
+    scene_data quad = test::full_screen_quad({64, 64});
+    const pipeline_config config = test::small_config();
+    for (int warm_up : {0, 1, 2}) {
+        const tile_sample_options o{0.25, 5, 4, warm_up};  // 16 bands of 4 rows
+        const frame_sampler::sample_plan p = frame_sampler::plan(o, quad, config.frame.raster);
+        const auto kept = frame_sampler::kept_blocks(p, 64, 64, config.frame.raster);
+        const int blocks_x = 64 / config.frame.raster.block_width;
+        std::vector<bool> expected(16, false);  // drawn, or one of the warm_up tiles above a drawn one
+        for (int t = 0; t < 16; ++t)
+            for (int k = 0; k <= warm_up && t + k < 16; ++k)
+                if (p.sample.chosen(t + k)) expected[static_cast<size_t>(t)] = true;
+        int simulated = 0;
+        for (size_t b = 0; b < kept->size(); ++b) {
+            const int tile = p.grid.tile_at(static_cast<int>(b) / blocks_x * config.frame.raster.block_height);
+            REQUIRE((*kept)[b] == expected[static_cast<size_t>(tile)]);
+        }
+        for (bool e : expected) simulated += e ? 1 : 0;
+        INFO("warm_up " << warm_up);
+        if (warm_up == 0) CHECK(simulated == p.sample.chosen_count());
+        if (warm_up > 0) CHECK(simulated > p.sample.chosen_count());
+    }
+}
+
 TEST_CASE("a frame with work only in the certainty strata is estimated exactly, without width", "[sample][frame]") {
     // Two quads, each within one band of 4 rows (bands 2 and 13 of 16): the first and the last
     // tile with work, booked whole; of the empty bands between, some are drawn.
