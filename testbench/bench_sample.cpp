@@ -39,7 +39,7 @@ struct sample_bench_options {
     int seeds = 100;
     double fraction = 0.1;
     int rows = 0;  // sim.sample_rows; 0 = the batch's height
-    int warm_up = 1;  // sim.sample_warm_up
+    int warm_up = 0;  // sim.sample_warm_up
     std::string scene;  // one scene's accuracy in this process (the children); "" = all, as children
     std::string json;
 };

@@ -12,8 +12,8 @@ namespace bumpsim {
 void frame_sampler::declare_parameters(parameter_set& p, const tile_sample_options& d) {
     p.declare_real("sim.sample", d.fraction, "fraction",
                    "sampled frame: the fraction of screen tiles drawn (stratified over the tiles between the first and "
-                   "the last tile with work, which are always simulated; seeded by sim.sample_seed; a warm-up tile is "
-                   "simulated before each); frame cycles, counts and bytes are extrapolated with a 95 % interval "
+                   "the last tile with work, which are always simulated; seeded by sim.sample_seed; "
+                   "sim.sample_warm_up tiles simulated before each); frame cycles, counts and bytes are extrapolated with a 95 % interval "
                    "(report.json `sample`); only the simulated tiles are drawn; 1 = off, the whole frame",
                    0.0, 1.0);
     p.declare_int("sim.sample_seed", static_cast<int64_t>(d.seed), "",
@@ -23,8 +23,8 @@ void frame_sampler::declare_parameters(parameter_set& p, const tile_sample_optio
                   "belongs to the band of its top row; 0 = the batch's height (one row of batches)", 0, 4096);
     p.declare_int("sim.sample_warm_up", d.warm_up, "tiles",
                   "tiles simulated before each drawn tile of a sampled frame (sim.sample < 1) and booked nowhere, so "
-                  "that the drawn tile inherits about the units' backlog of the whole frame; 0 = none (faster, "
-                  "biased where the load grows from band to band)", 0, 16);
+                  "that the drawn tile inherits about the units' backlog of the whole frame; 0 = none (about half the "
+                  "tiles simulated; with the difference estimator of frame cycles no more biased)", 0, 16);
 }
 
 tile_sample_options frame_sampler::read_parameters(const parameter_set& p) {

@@ -1,5 +1,5 @@
 // A sampled frame (sim.sample < 1): the pipeline simulates only the screen tiles drawn by
-// model/render/tile_sample.h and a warm-up tile before each (the rasterizer skips every other
+// model/render/tile_sample.h and sim.sample_warm_up tiles before each (the rasterizer skips every other
 // block, raster_options::kept_blocks), and this object extrapolates frame totals from the drawn
 // ones. After each block it reads
 // the totals of the quantities below and adds what they grew by to the block's tile, so that
@@ -46,12 +46,14 @@ public:
     // every sampled frame; so does the end before the drain. Extrapolated from a random tile
     // instead, the start-up was a bias of +0.06 to +0.09 % (docs/pipeline.md, "Sampled frames").
     static constexpr int certain_work_tiles = 3;
-    // sim.sample_warm_up (tile_sample_options::warm_up, default 1): the tiles simulated before
+    // sim.sample_warm_up (tile_sample_options::warm_up, default 0): the tiles simulated before
     // each drawn tile (if not drawn themselves) as an uncounted warm-up. A tile's cycles depend
     // on the backlog the tile before it leaves in the units: where the load grows from band to
     // band, a drawn tile that follows a lighter, distant tile pays 15-110 cycles more than in the
     // whole frame (fig13, fig14, fig15); the tile just above it leaves about the backlog the
-    // whole frame has there. One doubles the simulated tiles; 0 turns it off.
+    // whole frame has there. One doubles the simulated tiles; with the difference estimator of
+    // frame cycles it did not pay (bench sample, 100 seeds: fig14's bias -0.46 % with one,
+    // -0.14 % without; fig11a/b 0.02 % either way), so the default is none.
 
     // Each tile's depth tests and visible fragments in the whole frame (the depth pass).
     struct known_tiles {
@@ -63,7 +65,7 @@ public:
         tile_grid grid;
         known_tiles known;
         tile_sample sample;
-        int warm_up = 1;  // tile_sample_options::warm_up
+        int warm_up = 0;  // tile_sample_options::warm_up
     };
     // `raster`: the frame's raster options (the block shape; kept_blocks not set).
     static sample_plan plan(const tile_sample_options& o, const scene_data& scene, const raster_options& raster);

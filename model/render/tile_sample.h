@@ -24,7 +24,7 @@ struct tile_sample_options {
     double fraction = 1.0;  // of the screen tiles; 1 = off (every tile, no estimate)
     uint64_t seed = 1;
     int rows = 0;           // pixel rows per tile (a band the screen's width); 0 = the batch's height
-    int warm_up = 1;        // tiles simulated, uncounted, before each drawn tile (tlm/frame_sampler.h)
+    int warm_up = 0;        // tiles simulated, uncounted, before each drawn tile (tlm/frame_sampler.h)
     bool enabled() const { return fraction < 1.0; }
 };
 

@@ -275,7 +275,7 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     test::add_occluder(quad);
     pipeline_config whole_config = test::small_config();
     pipeline_config sampled_config = whole_config;
-    sampled_config.sample = {0.25, 5, 4};  // of 16 bands of 4 rows
+    sampled_config.sample = {0.25, 5, 4, 1};  // of 16 bands of 4 rows, a warm-up tile before each drawn one
     auto whole = std::make_unique<pipeline>("whole", quad, whole_config);
     auto sampled = std::make_unique<pipeline>("sampled", quad, sampled_config);
     simulate();
@@ -448,7 +448,13 @@ TEST_CASE("sim.sample = 1 is the report of the whole frame, and a sampled run is
     const int certain = a["sample"]["tiles_certain"];
     CHECK(certain >= 2);
     CHECK(a["sample"]["tiles"] == certain + std::lround(0.3 * (32 - certain)));
-    CHECK(a["sample"]["tiles_simulated"] > a["sample"]["tiles"]);  // and the warm-ups
+    CHECK(a["sample"]["tiles_simulated"] == a["sample"]["tiles"]);  // no warm-up tiles by default
+    REQUIRE(c.run("--set sim.sample=0.3 --set sim.sample_seed=4 --set sim.sample_warm_up=1 --out " + c.dir / "w1").status == 0);
+    const nlohmann::json warm = c.report("w1");
+    CHECK(warm["configuration"]["sim"]["sample_warm_up"] == 1);
+    CHECK(warm["sample"]["tiles"] == a["sample"]["tiles"]);                // the same draw
+    CHECK(warm["sample"]["tiles_simulated"] > warm["sample"]["tiles"]);   // and the warm-ups
+    CHECK(warm["fragments"]["shaded"] > a["fragments"]["shaded"]);
     CHECK(a["legend"]["sample.frame_cycles.estimate"]["unit"] == "cycles");
     CHECK(a["sample"] != other["sample"]);
     CHECK(a["fragments"]["shaded"] < plain["fragments"]["shaded"]);
@@ -463,7 +469,8 @@ TEST_CASE("sim.sample = 1 is the report of the whole frame, and a sampled run is
 TEST_CASE("bad sim.sample values are refused naming the key, exit 2, no output", "[sample][cli]") {
     cli c;
     for (const char* bad : {"sim.sample=0", "sim.sample=-0.1", "sim.sample=1.5", "sim.sample=half",
-                            "sim.sample_rows=-1", "sim.sample_seed=-1"}) {
+                            "sim.sample_rows=-1", "sim.sample_seed=-1",
+                            "sim.sample_warm_up=17"}) {
         INFO(bad);
         const test::command_result r = c.run(std::string("--set ") + bad + " --out " + c.dir / "bad");
         CHECK(r.status == 2);
