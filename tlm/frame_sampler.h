@@ -1,5 +1,5 @@
 // A sampled frame (sim.sample < 1): the pipeline simulates only the screen tiles drawn by
-// model/render/tile_sample.h and a warm-up tile before each (the rasterizer skips every other
+// model/render/tile_sample.h and sim.sample_warm_up tiles before each (the rasterizer skips every other
 // block, raster_options::kept_blocks), and this object extrapolates frame totals from the drawn
 // ones. After each block it reads
 // the totals of the quantities below and adds what they grew by to the block's tile, so that
@@ -22,6 +22,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ namespace bumpsim {
 
 class frame_sampler {
 public:
-    // sim.sample, sim.sample_seed, sim.sample_rows.
+    // sim.sample, sim.sample_seed, sim.sample_rows, sim.sample_warm_up.
     static void declare_parameters(parameter_set& p, const tile_sample_options& defaults);
     // Throws user_error naming sim.sample when it is not in (0, 1].
     static tile_sample_options read_parameters(const parameter_set& p);
@@ -45,12 +46,14 @@ public:
     // every sampled frame; so does the end before the drain. Extrapolated from a random tile
     // instead, the start-up was a bias of +0.06 to +0.09 % (docs/pipeline.md, "Sampled frames").
     static constexpr int certain_work_tiles = 3;
-    // The tiles simulated before each drawn tile (if not drawn themselves) as an uncounted
-    // warm-up. A tile's cycles depend on the backlog the tile before it leaves in the units:
-    // where the load grows from band to band, a drawn tile that follows a lighter, distant tile
-    // pays 15-110 cycles more than in the whole frame (fig13, fig14, fig15); the tile just above it
-    // leaves about the backlog the whole frame has there. It doubles the simulated tiles.
-    static constexpr int warm_up_tiles = 1;
+    // sim.sample_warm_up (tile_sample_options::warm_up, default 0): the tiles simulated before
+    // each drawn tile (if not drawn themselves) as an uncounted warm-up. A tile's cycles depend
+    // on the backlog the tile before it leaves in the units: where the load grows from band to
+    // band, a drawn tile that follows a lighter, distant tile pays 15-110 cycles more than in the
+    // whole frame (fig13, fig14, fig15); the tile just above it leaves about the backlog the
+    // whole frame has there. One doubles the simulated tiles; with the difference estimator of
+    // frame cycles it did not pay (bench sample, 100 seeds: fig14's bias -0.46 % with one,
+    // -0.14 % without; fig11a/b 0.02 % either way), so the default is none.
 
     // Each tile's depth tests and visible fragments in the whole frame (the depth pass).
     struct known_tiles {
@@ -62,6 +65,7 @@ public:
         tile_grid grid;
         known_tiles known;
         tile_sample sample;
+        int warm_up = 0;  // tile_sample_options::warm_up
     };
     // `raster`: the frame's raster options (the block shape; kept_blocks not set).
     static sample_plan plan(const tile_sample_options& o, const scene_data& scene, const raster_options& raster);
@@ -77,7 +81,9 @@ public:
     // A frame total to extrapolate: its name in the `sample` section, unit, description and
     // the current total. `paid_once`: its first growth and the rest after the last block are
     // kept whole (frame cycles: the fill and the drain). `follows`: the known figure it is
-    // regressed on (model/render/tile_sample.h estimate_total).
+    // regressed on (model/render/tile_sample.h estimate_total); `per_known`: what it costs per
+    // unit of that figure when the model knows it (frame cycles: the rasterizer's cycles per
+    // depth test), for the difference estimator; unset, the slope is fitted.
     struct quantity {
         std::string name;
         stat_unit unit;
@@ -85,6 +91,7 @@ public:
         std::function<double()> total;
         known follows = known::nothing;
         bool paid_once = false;
+        std::optional<double> per_known{};
     };
     // `plan`: the frame's draw (plan() above) for a `width`-pixel-wide frame in `raster`'s block shape.
     frame_sampler(const tile_sample_options& o, sample_plan plan, int width, const raster_options& raster,

@@ -210,12 +210,72 @@ TEST_CASE("the jackknife interval: the classic variance when plain, exact at f =
     CHECK(covered >= 0.8 * seeds);
 }
 
+TEST_CASE("the difference estimator: a known slope, exact where y follows it, right where no drawn tiles differ in x", "[sample]") {
+    const int n_tiles = 500;
+    const auto sum_over = [&](const std::function<double(int)>& f) {
+        double total = 0;
+        for (int t = 0; t < n_tiles; ++t) total += f(t);
+        return total;
+    };
+    // The auxiliary ramps over the first 12 tiles (of the first stratum's 20) and saturates (a
+    // band the screen's width full of depth tests: fig11b's shape); y is 1 per unit of it. Where
+    // both tiles drawn there lie on the flat part, no stratum's tiles differ in x: a fitted slope
+    // is 0 and the estimate is the plain one, off by the ramp's share; the known slope stays
+    // exact, with no width.
+    const auto ramp = [](int t) { return t < 12 ? 80.0 * t : 1000.0; };
+    tile_auxiliary known{ramp, sum_over(ramp), 1.0};
+    tile_auxiliary fitted{ramp, sum_over(ramp)};
+    const double truth = sum_over(ramp);
+    double worst_fitted = 0;
+    for (int seed = 1; seed <= 500; ++seed) {
+        const tile_sample s(n_tiles, 0.1, static_cast<uint64_t>(seed));
+        const interval_estimate e = estimate_total(s, ramp, 0.0, &known);
+        REQUIRE(e.estimate == Approx(truth).epsilon(1e-12));
+        REQUIRE(e.high - e.low == Approx(0).margin(1e-9 * truth));
+        worst_fitted = std::max(worst_fitted, std::abs(estimate_total(s, ramp, 0.0, &fitted).estimate - truth) / truth);
+    }
+    INFO("worst error with a fitted slope " << worst_fitted);
+    CHECK(worst_fitted > 0.01);  // the case the known slope is for
+
+    // y = 2 x + a figure x does not explain: unbiased over many seeds, and the interval's
+    // half-width is t(0.975, df) times the classic stratified deviation of y - 2 x (no degree of
+    // freedom spent on a slope).
+    const auto y = [&](int t) { return 2.0 * ramp(t) + synthetic(t); };
+    known.slope = 2.0;
+    const double y_truth = sum_over(y);
+    const tile_sample s(n_tiles, 0.1, 3);
+    double variance = 0;
+    int df = 0;
+    for (const tile_stratum& h : s.strata()) {
+        const double n = static_cast<double>(h.chosen.size());
+        double mean = 0, ss = 0;
+        for (int t : h.chosen) mean += synthetic(t) / n;
+        for (int t : h.chosen) ss += (synthetic(t) - mean) * (synthetic(t) - mean);
+        variance += double(h.size) * h.size * (1 - n / h.size) / n * ss / (n - 1);
+        df += static_cast<int>(n) - 1;
+    }
+    const interval_estimate one = estimate_total(s, y, 0.0, &known);
+    REQUIRE(variance > 0);
+    CHECK(one.high - one.estimate == Approx(t_quantile_975(df) * std::sqrt(variance)).epsilon(1e-9));
+    const int seeds = 2000;
+    double sum = 0, sum_sq = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        const double e = estimate_total(tile_sample(n_tiles, 0.1, static_cast<uint64_t>(seed)), y, 0.0, &known).estimate;
+        sum += e;
+        sum_sq += e * e;
+    }
+    const double mean = sum / seeds, spread = std::sqrt(std::max(0.0, sum_sq / seeds - mean * mean));
+    INFO("truth " << y_truth << ", mean " << mean << ", spread " << spread);
+    REQUIRE(spread > 0);
+    CHECK(std::abs(mean - y_truth) < 4 * spread / std::sqrt(double(seeds)));
+}
+
 TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole frame", "[sample][frame]") {
     scene_data quad = test::full_screen_quad({64, 64});
     test::add_occluder(quad);
     pipeline_config whole_config = test::small_config();
     pipeline_config sampled_config = whole_config;
-    sampled_config.sample = {0.25, 5, 4};  // of 16 bands of 4 rows
+    sampled_config.sample = {0.25, 5, 4, 1};  // of 16 bands of 4 rows, a warm-up tile before each drawn one
     auto whole = std::make_unique<pipeline>("whole", quad, whole_config);
     auto sampled = std::make_unique<pipeline>("sampled", quad, sampled_config);
     simulate();
@@ -286,6 +346,30 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     CHECK(stat(*sampled, "sample.tiles_total") == 16);
     CHECK(stat(*sampled, "sample.fragments_shaded.estimate") == 64 * 64);
     CHECK(sampled->stats().value("sample.fraction").real == 0.25);
+}
+
+TEST_CASE("sim.sample_warm_up: the tiles simulated before each drawn tile, none at 0", "[sample]") {
+    scene_data quad = test::full_screen_quad({64, 64});
+    const pipeline_config config = test::small_config();
+    for (int warm_up : {0, 1, 2}) {
+        const tile_sample_options o{0.25, 5, 4, warm_up};  // 16 bands of 4 rows
+        const frame_sampler::sample_plan p = frame_sampler::plan(o, quad, config.frame.raster);
+        const auto kept = frame_sampler::kept_blocks(p, 64, 64, config.frame.raster);
+        const int blocks_x = 64 / config.frame.raster.block_width;
+        std::vector<bool> expected(16, false);  // drawn, or one of the warm_up tiles above a drawn one
+        for (int t = 0; t < 16; ++t)
+            for (int k = 0; k <= warm_up && t + k < 16; ++k)
+                if (p.sample.chosen(t + k)) expected[static_cast<size_t>(t)] = true;
+        int simulated = 0;
+        for (size_t b = 0; b < kept->size(); ++b) {
+            const int tile = p.grid.tile_at(static_cast<int>(b) / blocks_x * config.frame.raster.block_height);
+            REQUIRE((*kept)[b] == expected[static_cast<size_t>(tile)]);
+        }
+        for (bool e : expected) simulated += e ? 1 : 0;
+        INFO("warm_up " << warm_up);
+        if (warm_up == 0) CHECK(simulated == p.sample.chosen_count());
+        if (warm_up > 0) CHECK(simulated > p.sample.chosen_count());
+    }
 }
 
 TEST_CASE("a frame with work only in the certainty strata is estimated exactly, without width", "[sample][frame]") {
@@ -364,7 +448,13 @@ TEST_CASE("sim.sample = 1 is the report of the whole frame, and a sampled run is
     const int certain = a["sample"]["tiles_certain"];
     CHECK(certain >= 2);
     CHECK(a["sample"]["tiles"] == certain + std::lround(0.3 * (32 - certain)));
-    CHECK(a["sample"]["tiles_simulated"] > a["sample"]["tiles"]);  // and the warm-ups
+    CHECK(a["sample"]["tiles_simulated"] == a["sample"]["tiles"]);  // no warm-up tiles by default
+    REQUIRE(c.run("--set sim.sample=0.3 --set sim.sample_seed=4 --set sim.sample_warm_up=1 --out " + c.dir / "w1").status == 0);
+    const nlohmann::json warm = c.report("w1");
+    CHECK(warm["configuration"]["sim"]["sample_warm_up"] == 1);
+    CHECK(warm["sample"]["tiles"] == a["sample"]["tiles"]);                // the same draw
+    CHECK(warm["sample"]["tiles_simulated"] > warm["sample"]["tiles"]);   // and the warm-ups
+    CHECK(warm["fragments"]["shaded"] > a["fragments"]["shaded"]);
     CHECK(a["legend"]["sample.frame_cycles.estimate"]["unit"] == "cycles");
     CHECK(a["sample"] != other["sample"]);
     CHECK(a["fragments"]["shaded"] < plain["fragments"]["shaded"]);
@@ -379,7 +469,8 @@ TEST_CASE("sim.sample = 1 is the report of the whole frame, and a sampled run is
 TEST_CASE("bad sim.sample values are refused naming the key, exit 2, no output", "[sample][cli]") {
     cli c;
     for (const char* bad : {"sim.sample=0", "sim.sample=-0.1", "sim.sample=1.5", "sim.sample=half",
-                            "sim.sample_rows=-1", "sim.sample_seed=-1"}) {
+                            "sim.sample_rows=-1", "sim.sample_seed=-1",
+                            "sim.sample_warm_up=17"}) {
         INFO(bad);
         const test::command_result r = c.run(std::string("--set ") + bad + " --out " + c.dir / "bad");
         CHECK(r.status == 2);
