@@ -19,6 +19,7 @@
 #include <numeric>
 #include <set>
 #include <string>
+#include <utility>
 
 using namespace bumpsim;
 
@@ -28,6 +29,22 @@ namespace {
 double synthetic(int t) { return 100.0 + 80.0 * std::sin(t * 0.05) + (t * 7919 % 13) + (t > 300 && t < 340 ? 400 : 0); }
 
 uint64_t stat(const pipeline& p, const std::string& path) { return p.stats().value(path).count; }
+
+// The textbook variance of a stratified total of synthetic(), sum_h N_h^2 (1 - n_h / N_h) s_h^2 / n_h,
+// and its degrees of freedom, sum_h (n_h - 1).
+std::pair<double, int> classic_stratified_variance(const tile_sample& s) {
+    double variance = 0;
+    int df = 0;
+    for (const tile_stratum& h : s.strata()) {
+        const double n = static_cast<double>(h.chosen.size());
+        double mean = 0, ss = 0;
+        for (int t : h.chosen) mean += synthetic(t) / n;
+        for (int t : h.chosen) ss += (synthetic(t) - mean) * (synthetic(t) - mean);
+        variance += double(h.size) * h.size * (1 - n / h.size) / n * ss / (n - 1);
+        df += static_cast<int>(n) - 1;
+    }
+    return {variance, df};
+}
 
 }  // namespace
 
@@ -153,16 +170,7 @@ TEST_CASE("the jackknife interval: the classic variance when plain, exact at f =
     };
     // Without an auxiliary the jackknife is the linearised variance sum_h w_h s_h^2 exactly.
     const tile_sample s(n_tiles, 0.1, 3);
-    double variance = 0;
-    int df = 0;
-    for (const tile_stratum& h : s.strata()) {
-        const double n = static_cast<double>(h.chosen.size());
-        double mean = 0, ss = 0;
-        for (int t : h.chosen) mean += synthetic(t) / n;
-        for (int t : h.chosen) ss += (synthetic(t) - mean) * (synthetic(t) - mean);
-        variance += double(h.size) * h.size * (1 - n / h.size) / n * ss / (n - 1);
-        df += static_cast<int>(n) - 1;
-    }
+    const auto [variance, df] = classic_stratified_variance(s);
     const interval_estimate plain = estimate_total(s, synthetic);
     REQUIRE(variance > 0);
     CHECK(plain.high - plain.estimate == Approx(t_quantile_975(df) * std::sqrt(variance)).epsilon(1e-9));
@@ -244,16 +252,7 @@ TEST_CASE("the difference estimator: a known slope, exact where y follows it, ri
     known.slope = 2.0;
     const double y_truth = sum_over(y);
     const tile_sample s(n_tiles, 0.1, 3);
-    double variance = 0;
-    int df = 0;
-    for (const tile_stratum& h : s.strata()) {
-        const double n = static_cast<double>(h.chosen.size());
-        double mean = 0, ss = 0;
-        for (int t : h.chosen) mean += synthetic(t) / n;
-        for (int t : h.chosen) ss += (synthetic(t) - mean) * (synthetic(t) - mean);
-        variance += double(h.size) * h.size * (1 - n / h.size) / n * ss / (n - 1);
-        df += static_cast<int>(n) - 1;
-    }
+    const auto [variance, df] = classic_stratified_variance(s);
     const interval_estimate one = estimate_total(s, y, 0.0, &known);
     REQUIRE(variance > 0);
     CHECK(one.high - one.estimate == Approx(t_quantile_975(df) * std::sqrt(variance)).epsilon(1e-9));
