@@ -30,12 +30,12 @@ public:
     // phi in [0, 2 pi), theta in [0, pi]. Adds path_counts() to counts().
     polar rotate(const polar& a, const polar& n, const polar* tangent = nullptr) {
         const polar r = compute(a, n, tangent, nullptr);
-        tally_.add(0);
+        tally_.add(only_path);
         return r;
     }
     // Counts `calls` rotations that were computed elsewhere on this one's behalf (by the threads
     // that shade ahead, model/render/block_shading.h): the counts of as many rotate() calls.
-    void count_calls(uint64_t calls) { tally_.add(0, calls); }
+    void count_calls(uint64_t calls) { tally_.add(only_path, calls); }
     // The same result, counting each operation as it is performed into `each` (counts() is
     // left alone): what the path table is checked against (tests/core/test_counts.cpp).
     polar rotate_counting_each_op(const polar& a, const polar& n, const polar* tangent, op_counts& each) {
@@ -68,6 +68,7 @@ protected:
     op_counts path_counts_;  // set by each implementation's constructor
 
 private:
+    enum : size_t { only_path };  // a rotation has one path (path_counts_)
     void fold_calls() const { tally_.fold({&path_counts_}, counts_, tables_); }
     mutable path_tally<1> tally_;  // calls not yet in counts_ and the tables' counters
     mutable op_counts counts_;

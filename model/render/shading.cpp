@@ -31,16 +31,8 @@ void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
 }
 
 void count_illumination(illumination_bank& bank, const fragment* first, const fragment* last) {
-    while (first != last) {
-        illumination_algorithm& a = bank.for_object(first->object);
-        const bool specular = first->specular;
-        uint64_t fragments = 0, lights = 0;
-        for (; first != last && first->specular == specular && &bank.for_object(first->object) == &a; ++first) {
-            ++fragments;
-            lights += first->light_count;
-        }
-        a.count_calls(specular, lights, lights - fragments);  // shade per light, accumulate per light after the first
-    }
+    for (; first != last; ++first)  // shade per light, accumulate per light after the first
+        bank.for_object(first->object).count_calls(first->specular, first->light_count, first->light_count - 1u);
 }
 
 uint64_t rotations_of(const fragment& f) {

@@ -58,9 +58,9 @@ private:
 };
 
 // The operations illuminate_fragment counts for the fragments [first, last), without computing:
-// for fragments shaded ahead by other threads (model/render/block_shading.h). One count per run
-// of fragments with the same algorithm and specular flag (a batch is mostly one run), from the
-// path tables. Rotations: rotation_algorithm::count_calls of rotations_of.
+// for fragments shaded ahead by other threads (model/render/block_shading.h): each algorithm's
+// path tallies (model/datapath.h, path_tally). Rotations: rotation_algorithm::count_calls of
+// rotations_of.
 void count_illumination(illumination_bank& bank, const fragment* first, const fragment* last);
 
 // The bump vector of a fragment in N's spherical frame: the texel as sampled (tangent frame),
