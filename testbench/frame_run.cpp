@@ -93,7 +93,8 @@ run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const s
                               const nlohmann::json& configuration, const std::string& png_name,
                               const std::string& json_name) {
     run_outputs o{dir + "/" + png_name, dir + "/" + json_name};
-    write_image_file(o.png, rgb_image(p));
+    // The framebuffer's RGBA words as RGB (rgb_image's pixels, without the copy).
+    write_image_file(o.png, image8_view(p.width(), p.height(), 3, 4, p.image().data()));
     atomic_output_file report(o.json);
     report.stream() << report_json(p.stats(), scene_label, configuration).dump(2) << "\n";
     report.commit();

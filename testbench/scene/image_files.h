@@ -5,6 +5,7 @@
 
 #include "model/surface/image.h"
 #include "model/surface/material.h"
+#include "testbench/scene/png_writer.h"
 
 #include <string>
 
@@ -26,5 +27,7 @@ image8 read_image8_file(const std::string& path);
 // jpg, exr, ...). Written to a temporary file beside it and renamed, so that `path` is either
 // complete or untouched. Throws user_error when it cannot.
 void write_image_file(const std::string& path, const image8& image);
+// The same for pixels in memory (a framebuffer's RGB without a copy when `path` is a PNG).
+void write_image_file(const std::string& path, const image8_view& image);
 
 }  // namespace bumpsim

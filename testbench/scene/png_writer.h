@@ -8,11 +8,24 @@
 
 #include "model/surface/image.h"
 
+#include <cstdint>
 #include <string>
 
 namespace bumpsim {
 
+// 8-bit pixels in memory, row after row: the first `channels` of each pixel's `pixel_bytes`
+// bytes are the image (an RGBA framebuffer written as RGB: channels 3, pixel_bytes 4).
+struct image8_view {
+    int width = 0, height = 0, channels = 0, pixel_bytes = 0;
+    const uint8_t* data = nullptr;
+
+    image8_view(int w, int h, int c, int bytes_per_pixel, const uint8_t* pixels)
+        : width(w), height(h), channels(c), pixel_bytes(bytes_per_pixel), data(pixels) {}
+    image8_view(const image8& image)  // NOLINT: an image is a view of itself
+        : image8_view(image.width, image.height, image.channels, image.channels, image.values.data()) {}
+};
+
 // "" on success, the reason otherwise (without the file's name).
-std::string write_png(const std::string& path, const image8& image);
+std::string write_png(const std::string& path, const image8_view& image);
 
 }  // namespace bumpsim

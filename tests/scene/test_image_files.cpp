@@ -13,6 +13,8 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 using namespace bumpsim;
 using bumpsim::test::scratch_dir;
@@ -122,4 +124,78 @@ TEST_CASE("a normal map needs three channels; a grey one is a user error") {
     m.bump_map.path = dir.file("grey.png");
     m.bump_map.description = "grey.png";
     CHECK_THROWS_WITH(load_bump_map(m), Catch::Contains("grey.png") && Catch::Contains("needs RGB"));
+}
+
+namespace {
+
+std::string file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Rows that make each of libpng's five filters the best somewhere: noise (None), horizontal and
+// vertical ramps (Sub, Up), a smooth 2-D ramp (Average, Paeth), flat runs and ties.
+image8 filter_test_image(int w, int h, int channels, uint32_t seed) {
+    image8 img(w, h, channels);
+    uint32_t z = seed;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < channels; ++c) {
+                z = z * 1664525u + 1013904223u;
+                const int band = (y / 3 + c) % 6;
+                uint8_t v = 0;
+                switch (band) {
+                    case 0: v = uint8_t(z >> 24); break;               // noise
+                    case 1: v = uint8_t(5 * x + c); break;             // along the row
+                    case 2: v = uint8_t(7 * y + c); break;             // down the columns
+                    case 3: v = uint8_t(3 * x + 2 * y + (z >> 30)); break;  // both, a little noise
+                    case 4: v = uint8_t(x * y / 3); break;
+                    default: v = uint8_t(200 + c); break;              // flat
+                }
+                img.at(x, y, c) = v;
+            }
+    return img;
+}
+
+}  // namespace
+
+TEST_CASE("PNG bytes equal OpenImageIO's for the same pixels, whatever filter each row takes") {
+    // write_png chooses each row's filter itself (testbench/scene/png_writer.cpp) and must
+    // choose as libpng does inside OpenImageIO's writer: the files are compared byte for byte.
+    scratch_dir dir;
+    struct shape {
+        int w, h;
+    };
+    const shape shapes[] = {{1, 1}, {1, 9}, {9, 1}, {2, 2}, {17, 13}, {64, 48}, {257, 31}};
+    int case_number = 0;
+    for (const shape& s : shapes)
+        for (int channels = 1; channels <= 4; ++channels) {
+            const image8 img = filter_test_image(s.w, s.h, channels, 12345u + case_number);
+            INFO(s.w << " x " << s.h << ", " << channels << " channel(s)");
+            const std::string ours = dir.file("ours" + std::to_string(case_number) + ".png");
+            const std::string theirs = dir.file("oiio" + std::to_string(case_number) + ".png");
+            ++case_number;
+            write_image_file(ours, img);
+            OIIO::ImageSpec spec(img.width, img.height, img.channels, OIIO::TypeDesc::UINT8);
+            spec.attribute("oiio:UnassociatedAlpha", 1);  // alpha as stored, as write_png keeps it
+            OIIO::ImageBuf buf(spec, const_cast<uint8_t*>(img.values.data()));
+            REQUIRE(buf.write(theirs));
+            CHECK(file_bytes(ours) == file_bytes(theirs));
+            CHECK(read_image8_file(ours).values == img.values);
+        }
+}
+
+TEST_CASE("a PNG from a view of wider pixels: the RGB of RGBA words, the same file as the packed image") {
+    scratch_dir dir;
+    const image8 rgba = filter_test_image(40, 30, 4, 777u);
+    image8 rgb(40, 30, 3);
+    for (size_t p = 0; p < size_t(40 * 30); ++p)
+        for (int c = 0; c < 3; ++c) rgb.values[p * 3 + c] = rgba.values[p * 4 + c];
+    write_image_file(dir.file("view.png"), image8_view(40, 30, 3, 4, rgba.values.data()));
+    write_image_file(dir.file("packed.png"), rgb);
+    CHECK(file_bytes(dir.file("view.png")) == file_bytes(dir.file("packed.png")));
+    CHECK(read_image8_file(dir.file("view.png")).values == rgb.values);
+    write_image_file(dir.file("view.tif"), image8_view(40, 30, 3, 4, rgba.values.data()));  // another format
+    CHECK(read_image8_file(dir.file("view.tif")).values == rgb.values);
+    CHECK_THROWS_AS(write_image_file(dir.file("bad.png"), image8_view(40, 30, 4, 3, rgba.values.data())), user_error);
 }
