@@ -4,6 +4,8 @@
 #include "model/errors.h"
 #include "testbench/sweep/sweep_process.h"
 
+#include <malloc.h>
+
 #include <iostream>
 
 namespace {
@@ -55,6 +57,14 @@ void load_image_module() { bumpsim::image_codec_module(); }
 }  // namespace
 
 int main(int argc, char** argv) {
+    // glibc's malloc keeps freed blocks below 32 MiB in the process for the next allocation
+    // instead of unmapping them: a run frees its scene's intermediate maps (megabytes) just
+    // before it allocates its memories and buffers, and on this kind of virtual machine each
+    // page touched for the first time costs about 10 us (a 512^2 run: about 450 of its 2,700
+    // page faults; README, "Skipped work"). Larger blocks (a 4096^2 frame's memories) are still
+    // mapped and unmapped on their own.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
     bumpsim::set_in_process_main(bumpsim_main, load_image_module);
     return bumpsim_main(argc, argv);
 }

@@ -18,17 +18,20 @@ double smoothstep(double e0, double e1, double x) {
 
 double mix(double a, double b, double t) { return a + (b - a) * t; }
 
-int64_t wrap_index(int64_t i, int64_t n) { return ((i % n) + n) % n; }
+// i modulo n in [0, n) for n > 0 (one division).
+int64_t wrap_index(int64_t i, int64_t n) {
+    const int64_t r = i % n;
+    return r < 0 ? r + n : r;
+}
 
 // Value noise on a lattice of `px` x `py` cells, periodic in both (x, y in lattice units).
 double value_noise(double x, double y, int64_t px, int64_t py, uint64_t seed) {
     const double fx = std::floor(x), fy = std::floor(y);
-    const int64_t ix = int64_t(fx), iy = int64_t(fy);
+    const int64_t x0 = wrap_index(int64_t(fx), px), y0 = wrap_index(int64_t(fy), py);
+    const int64_t x1 = x0 + 1 == px ? 0 : x0 + 1, y1 = y0 + 1 == py ? 0 : y0 + 1;  // the next lattice lines, wrapped
     const double tx = smoothstep(0.0, 1.0, x - fx), ty = smoothstep(0.0, 1.0, y - fy);
-    auto h = [&](int64_t dx, int64_t dy) {
-        return lattice_hash(wrap_index(ix + dx, px), wrap_index(iy + dy, py), seed);
-    };
-    return mix(mix(h(0, 0), h(1, 0), tx), mix(h(0, 1), h(1, 1), tx), ty);
+    return mix(mix(lattice_hash(x0, y0, seed), lattice_hash(x1, y0, seed), tx),
+               mix(lattice_hash(x0, y1, seed), lattice_hash(x1, y1, seed), tx), ty);
 }
 
 // Fractal sum of `octaves` value-noise octaves, periodic over [0, 1)^2, about [0, 1].
@@ -80,9 +83,13 @@ float_image grid_height_map(int size, int cells, double line_fraction) {
         const double d = distance_to_line(c, pitch);
         return d < half_width ? 0.5 * (1.0 + std::cos(pi * d / half_width)) : 0.0;
     };
+    // The ridge across x = c and the one across y = c are the same function of c: computed once
+    // per column and row, not per texel.
+    std::vector<double> ridges(static_cast<size_t>(size));
+    for (int c = 0; c < size; ++c) ridges[size_t(c)] = ridge(c);
     float_image h(size, size, 1);
     for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) h.at(x, y) = float(std::max(ridge(x), ridge(y)));
+        for (int x = 0; x < size; ++x) h.at(x, y) = float(std::max(ridges[size_t(x)], ridges[size_t(y)]));
     return h;
 }
 
