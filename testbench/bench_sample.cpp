@@ -42,6 +42,7 @@ struct sample_bench_options {
     int warm_up = 0;  // sim.sample_warm_up
     std::string scene;  // one scene's accuracy in this process (the children); "" = all, as children
     std::string json;
+    bool tiles = false;  // also each tile's figures (the whole frame's and each seed's drawn tiles)
 };
 
 // The sampled quantities and the whole frame's statistic each estimates.
@@ -56,16 +57,39 @@ std::vector<std::string> base_sets(const sample_bench_options& o) {
             "sim.sample_warm_up=" + std::to_string(o.warm_up)};
 }
 
+// Each drawn tile's figures in a sampled run (`all`: every tile, the run drawing them all):
+// the tile, its depth tests and, per quantity, its contribution; and each quantity's part booked whole.
+nlohmann::json tile_figures(frame_sampler& s, bool all) {
+    nlohmann::json t;
+    for (int tile = 0; tile < s.sample().tile_count(); ++tile) {
+        if (!all && !s.sample().chosen(tile)) continue;
+        t["tile"].push_back(tile);
+        t["depth_tests"].push_back(s.known_figures().depth_tests[static_cast<size_t>(tile)]);
+        t["visible"].push_back(s.known_figures().visible[static_cast<size_t>(tile)]);
+        for (size_t q = 0; q < s.estimates().size(); ++q) t["q" + std::to_string(q)].push_back(s.tile_value(q, tile));
+    }
+    for (size_t q = 0; q < s.estimates().size(); ++q) t["whole"].push_back(s.booked_whole(q));
+    std::vector<int> certain;
+    for (const tile_stratum& h : s.sample().strata())
+        if (static_cast<int>(h.chosen.size()) == h.size) certain.insert(certain.end(), h.chosen.begin(), h.chosen.end());
+    t["certain"] = certain;
+    return t;
+}
+
 // One scene: the whole frame and a sampled one per seed in one simulation; the figures as JSON.
 nlohmann::json scene_accuracy(const sample_bench_options& o) {
     std::vector<std::unique_ptr<scene_data>> scenes;
     std::vector<std::unique_ptr<pipeline>> runs;
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
-    for (int seed = 0; seed <= o.seeds; ++seed) {  // seed 0: the whole frame
+    const int runs_total = o.seeds + (o.tiles ? 2 : 1);
+    for (int seed = 0; seed < runs_total; ++seed) {  // seed 0: the whole frame; o.seeds + 1: every tile drawn
         parameters params;
         declare_pipeline_parameters(params);
         params.set("host.threads=1");
-        if (seed > 0) {
+        if (seed == o.seeds + 1) {
+            params.set("sim.sample=0.999999");
+            params.set("sim.sample_rows=" + std::to_string(o.rows));
+        } else if (seed > 0) {
             for (const std::string& s : base_sets(o)) params.set(s);
             params.set("sim.sample_seed=" + std::to_string(seed));
         }
@@ -85,7 +109,14 @@ nlohmann::json scene_accuracy(const sample_bench_options& o) {
             s[name] = {p.stats().value(g + "estimate").as_double(), p.stats().value(g + "low").as_double(),
                        p.stats().value(g + "high").as_double()};
         }
+        if (o.tiles) s["tiles"] = tile_figures(*p.sampler(), false);
         j["seeds"].push_back(s);
+    }
+    if (o.tiles) {
+        pipeline& all = *runs.back();
+        if (all.stats().value("frame.cycles").as_double() != j["truth"]["frame_cycles"].get<double>())
+            throw model_bug("bench sample: the run with every tile drawn is not the whole frame");
+        j["tiles"] = tile_figures(*all.sampler(), true);
     }
     return j;
 }
@@ -208,6 +239,7 @@ void add_bench_sample_command(CLI::App& bench, command_runner& run) {
     cmd->add_option("--rows", o->rows, "sim.sample_rows: pixel rows per tile (0: the batch's height)")->check(CLI::Range(0, 4096))->capture_default_str();
     cmd->add_option("--warm-up", o->warm_up, "sim.sample_warm_up: warm-up tiles before each drawn tile")->check(CLI::Range(0, 16))->capture_default_str();
     cmd->add_option("--scene", o->scene, "one scene's accuracy only, written to --json (what each child runs)");
+    cmd->add_flag("--tiles", o->tiles, "with --scene: also each tile's figures, the whole frame's and each seed's drawn tiles");
     cmd->add_option("--json", o->json, "also write every figure as JSON to FILE")->type_name("FILE");
     cmd->callback([&run, o] {
         if (!o->scene.empty() && o->json.empty()) throw user_error("bench sample: --scene needs --json FILE");

@@ -1,6 +1,7 @@
 #include "tlm/frame_sampler.h"
 
 #include "model/errors.h"
+#include "tlm/rasterizer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -53,8 +54,8 @@ tile_grid grid_of(const tile_sample_options& o, int height, const raster_options
 using known_tiles = frame_sampler::known_tiles;
 
 known_tiles depth_pass_tiles(const scene_data& scene, const raster_options& raster, const tile_grid& grid) {
-    known_tiles k{std::vector<double>(static_cast<size_t>(grid.count()), 0.0),
-                  std::vector<double>(static_cast<size_t>(grid.count()), 0.0)};
+    const std::vector<double> zero(static_cast<size_t>(grid.count()), 0.0);
+    known_tiles k{zero, zero, zero};
     raster_options whole = raster;
     whole.kept_blocks.reset();
     const raster_core core(scene, whole);
@@ -69,6 +70,7 @@ known_tiles depth_pass_tiles(const scene_data& scene, const raster_options& rast
         const block_result r = core.depth_pass(b, depth.data(), winner, counts);
         k.depth_tests[tile] += r.depth_tests;
         k.visible[tile] += static_cast<double>(std::count_if(winner.begin(), winner.end(), [](int32_t w) { return w >= 0; }));
+        k.depth_bytes[tile] += static_cast<double>(rasterizer::depth_transfer_bytes(blk)) * (r.depth_updates ? 2 : 1);
     }
     return k;
 }
@@ -161,6 +163,9 @@ const std::vector<interval_estimate>& frame_sampler::estimates() {
                                known_total(known_.depth_tests)};
     const tile_auxiliary visible{[this](int t) { return known_.visible[static_cast<size_t>(t)]; },
                                  known_total(known_.visible)};
+    bool leaves_out_work = false;
+    for (int t = 0; t < sample_.tile_count(); ++t)
+        leaves_out_work = leaves_out_work || (!sample_.chosen(t) && known_.depth_tests[static_cast<size_t>(t)] > 0);
     for (size_t q = 0; q < quantities_.size(); ++q) {
         const known k = quantities_[q].follows;
         std::optional<tile_auxiliary> aux;
@@ -168,8 +173,14 @@ const std::vector<interval_estimate>& frame_sampler::estimates() {
             aux = k == known::depth_tests ? tests : visible;
             aux->slope = quantities_[q].per_known;
         }
-        estimates_.push_back(estimate_total(sample_, [&](int t) { return per_tile_[q][static_cast<size_t>(t)]; },
-                                            whole_[q], aux ? &*aux : nullptr));
+        const bool less_known = quantities_[q].less_depth_bytes;
+        // No tile with work left out: the sampled stream is the whole frame's, no backlog differs.
+        const double bound = quantities_[q].non_sampling && leaves_out_work ? quantities_[q].non_sampling() : 0.0;
+        const auto y = [&](int t) {
+            return per_tile_[q][static_cast<size_t>(t)] - (less_known ? known_.depth_bytes[static_cast<size_t>(t)] : 0.0);
+        };
+        estimates_.push_back(estimate_total(sample_, y, whole_[q] + (less_known ? known_total(known_.depth_bytes) : 0.0),
+                                            aux ? &*aux : nullptr, bound));
     }
     return estimates_;
 }

@@ -56,8 +56,10 @@ public:
     // -0.14 % without; fig11a/b 0.02 % either way), so the default is none.
 
     // Each tile's depth tests and visible fragments in the whole frame (the depth pass).
+    // depth_bytes: the bytes the rasterizer moves to and from the depth memory for the tile: each
+    // block with a triangle read whole, each block with a depth update written back whole.
     struct known_tiles {
-        std::vector<double> depth_tests, visible;
+        std::vector<double> depth_tests, visible, depth_bytes;
     };
     // A sampled frame's draw, made once before elaboration: its tiles, what the depth pass knows
     // of each, and the tiles drawn (with the certainty strata).
@@ -92,6 +94,14 @@ public:
         known follows = known::nothing;
         bool paid_once = false;
         std::optional<double> per_known{};
+        // A bound on its error that is not sampling error, read once the frame is done and added
+        // to both ends of the interval (frame cycles: the backlog the units' input FIFOs can hold,
+        // pipeline::start_sampling); null: none.
+        std::function<double()> non_sampling{};
+        // A part known for every tile from the depth pass (total bytes: the depth memory's
+        // bytes, known_tiles::depth_bytes): taken off each tile's figure before the estimate and
+        // added back whole, so that only the rest is extrapolated.
+        bool less_depth_bytes = false;
     };
     // `plan`: the frame's draw (plan() above) for a `width`-pixel-wide frame in `raster`'s block shape.
     frame_sampler(const tile_sample_options& o, sample_plan plan, int width, const raster_options& raster,
@@ -107,6 +117,10 @@ public:
     const tile_sample& sample() const { return sample_; }
     // Whether a tile is simulated: drawn, or a warm-up before a drawn tile (kept_blocks).
     bool simulated(int tile) const;
+    // What the depth pass knows of every tile of the whole frame.
+    const known_tiles& known_figures() const { return known_; }
+    // A quantity's part booked whole (paid once; read once the frame is done).
+    double booked_whole(size_t quantity) { return estimates(), whole_[quantity]; }
     // A quantity's contribution of `tile` (0 for a tile not simulated).
     double tile_value(size_t quantity, int tile) const { return per_tile_[quantity][static_cast<size_t>(tile)]; }
 

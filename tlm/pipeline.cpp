@@ -119,9 +119,28 @@ void pipeline::start_sampling(const scene_data& scene, const pipeline_config& co
     // Frame cycles follow the rasterizer's depth tests at its cycles per test where it is the
     // bottleneck (the difference estimator; elsewhere the difference y - b x carries the rest).
     const double cycles_per_test = static_cast<double>(config.raster.interval) / config.raster.lanes;
+    // What is not sampling error in them: a tile's cycles include the change of the backlog the
+    // units hold behind the rasterizer, which the sampled stream builds from other tiles than the
+    // whole frame. Bounded by what the input FIFOs hold before the rasterizer is held: each FIFO's
+    // depth at its unit's measured cycles per fragment (busy and waiting for memory); none with
+    // an unbounded FIFO (docs/pipeline.md, "Sampled frames").
+    const auto backlog_bound = [this] {
+        double cycles = 0;
+        for (const char* u : {"bvf", "vru", "iu"}) {
+            const std::string g = std::string("units.") + u + ".";
+            const double depth = stats_.value(g + "input_fifo.depth").as_double();
+            const double fragments = stats_.value(g + "fragments").as_double();
+            if (depth == 0) return 0.0;  // unbounded: no bound to add
+            if (fragments > 0)
+                cycles += depth * (stats_.value(g + "busy_cycles").as_double() +
+                                   stats_.value(g + "stalls.waiting_for_memory").as_double()) / fragments;
+        }
+        return cycles;
+    };
     std::vector<frame_sampler::quantity> q = {
         {"frame_cycles", stat_unit::cycles, "frame.cycles of the whole frame",
-         [this] { return static_cast<double>(raster.progress()); }, known::depth_tests, true, cycles_per_test},
+         [this] { return static_cast<double>(raster.progress()); }, known::depth_tests, true, cycles_per_test,
+         backlog_bound},
         {"fragments_generated", stat_unit::fragments, "fragments.generated of the whole frame",
          total("fragments.generated"), known::depth_tests},
         {"fragments_shaded", stat_unit::fragments, "fragments.shaded of the whole frame", total("fragments.shaded"),
@@ -129,7 +148,7 @@ void pipeline::start_sampling(const scene_data& scene, const pipeline_config& co
         {"table_accesses", stat_unit::reads, "ops.table_accesses of the whole frame", total("ops.table_accesses"),
          known::visible_fragments},
         {"total_bytes", stat_unit::bytes, "bandwidth.total_bytes of the whole frame", total("bandwidth.total_bytes"),
-         known::visible_fragments},
+         known::visible_fragments, false, std::nullopt, nullptr, true},
         {"bvf_bytes_read", stat_unit::bytes, "memory.bvf.bytes_read of the whole frame", total("memory.bvf.bytes_read"),
          known::visible_fragments},
     };

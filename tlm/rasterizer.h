@@ -54,6 +54,11 @@ public:
     static void read_parameters(const parameter_set& p, const std::string& name, raster_options& options,
                                 unit_timing& timing);
 
+    // The bytes of a block's depth read, and of its write-back (every depth word of the block).
+    static uint64_t depth_transfer_bytes(const raster_block& b) {
+        return uint64_t(b.width) * uint64_t(b.height) * depth_word_bytes;
+    }
+
     bool finished() const { return finished_; }
     // The cycle the last batch, pixel and depth write of the frame completed.
     cycle_count frame_end() const { return frame_end_; }

@@ -130,7 +130,8 @@ regression_total regression_estimate(const std::vector<tile_stratum>& strata, co
 }  // namespace
 
 interval_estimate estimate_total(const tile_sample& s, const std::function<double(int tile)>& y, double fixed,
-                                 const tile_auxiliary* auxiliary) {
+                                 const tile_auxiliary* auxiliary, double non_sampling) {
+    if (!(non_sampling >= 0)) throw model_bug("estimate_total: a negative non-sampling bound");
     const auto x = [&](int t) { return auxiliary ? auxiliary->x(t) : 0.0; };
     const std::vector<tile_stratum>& strata = s.strata();
     std::vector<std::vector<int>> kept;
@@ -162,7 +163,8 @@ interval_estimate estimate_total(const tile_sample& s, const std::function<doubl
     if (auxiliary && !auxiliary->slope && df > 1) --df;  // the fitted slope
     const double half = df > 0 ? t_quantile_975(df) * std::sqrt(variance) : 0.0;
     const double total = full.total, observed = full.observed;
-    return {fixed + total, fixed + std::max(observed, total - half), fixed + std::max(observed, total + half)};
+    return {fixed + total, fixed + std::max(observed, total - half) - non_sampling,
+            fixed + std::max(observed, total + half) + non_sampling};
 }
 
 }  // namespace bumpsim

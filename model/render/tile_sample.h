@@ -98,9 +98,12 @@ struct tile_auxiliary {
 // the estimate +- t(0.975, df) sqrt(v), df = sum (n_h - 1) over the other strata, one less
 // with a fitted slope; its low end no lower than the sum over the chosen tiles (y >= 0: the
 // other tiles add nothing negative). `fixed`, a part known whole (not extrapolated), is added
-// to all three. docs/pipeline.md, "Sampled frames", says why it is valid and what it misses.
+// to all three. `non_sampling`: a bound on an error that is not sampling error (a sampled frame's
+// cycles: the pipeline's backlog, tlm/frame_sampler.h), added to both ends (the low end's floor
+// included): the interval holds the truth with at least 95 % whenever the bound holds.
+// docs/pipeline.md, "Sampled frames", says why it is valid and what it misses.
 interval_estimate estimate_total(const tile_sample& s, const std::function<double(int tile)>& y, double fixed = 0,
-                                 const tile_auxiliary* auxiliary = nullptr);
+                                 const tile_auxiliary* auxiliary = nullptr, double non_sampling = 0);
 
 // The 0.975 quantile of Student's t with `df` degrees of freedom (df >= 1; exact to 3
 // decimals for df <= 5, the Cornish-Fisher expansion beyond, within 1e-3).
