@@ -1,6 +1,7 @@
 // Sampled frames (sim.sample): the tiles drawn and the stratified estimate on their own
 // (model/render/tile_sample.h), a sampled pipeline against the whole frame in one simulation,
 // and `bumpsim run` with the keys as a user sets them (child processes).
+#include "model/errors.h"
 #include "model/render/tile_sample.h"
 #include "test_scenes.h"
 #include "tests/support/child_process.h"
@@ -345,6 +346,94 @@ TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole fr
     CHECK(stat(*sampled, "sample.tiles_total") == 16);
     CHECK(stat(*sampled, "sample.fragments_shaded.estimate") == 64 * 64);
     CHECK(sampled->stats().value("sample.fraction").real == 0.25);
+}
+
+TEST_CASE("a non-sampling bound widens both ends of the interval by itself and moves nothing else", "[sample]") {
+    const tile_sample s(500, 0.1, 4);
+    const tile_auxiliary known{[](int t) { return 10.0 + t % 7; }, 0.0, 1.0};
+    tile_auxiliary with_total = known;
+    for (int t = 0; t < 500; ++t) with_total.total += known.x(t);
+    const interval_estimate plain = estimate_total(s, synthetic, 3.0, &with_total);
+    const interval_estimate wide = estimate_total(s, synthetic, 3.0, &with_total, 25.0);
+    CHECK(wide.estimate == plain.estimate);
+    CHECK(wide.low == Approx(plain.low - 25.0).epsilon(1e-12));
+    CHECK(wide.high == Approx(plain.high + 25.0).epsilon(1e-12));
+    CHECK_THROWS_AS(estimate_total(s, synthetic, 0.0, nullptr, -1.0), model_bug);
+}
+
+namespace {
+
+// The sampled frame's frame-cycle interval without its backlog bound: the estimate made again
+// from the sampler's per-tile figures (model/render/tile_sample.h estimate_total).
+interval_estimate cycles_without_bound(frame_sampler& s, double cycles_per_test) {
+    const frame_sampler::known_tiles& k = s.known_figures();
+    tile_auxiliary tests{[&](int t) { return k.depth_tests[static_cast<size_t>(t)]; },
+                         std::accumulate(k.depth_tests.begin(), k.depth_tests.end(), 0.0), cycles_per_test};
+    return estimate_total(s.sample(), [&](int t) { return s.tile_value(0, t); }, s.booked_whole(0), &tests);
+}
+
+// The backlog the three input FIFOs hold: each depth at its unit's cycles per fragment (busy and
+// waiting for memory), from the run's own statistics.
+double fifo_backlog(const pipeline& p) {
+    double cycles = 0;
+    for (const std::string u : {"bvf", "vru", "iu"}) {
+        const auto v = [&](const std::string& k) { return p.stats().value("units." + u + "." + k).as_double(); };
+        cycles += v("input_fifo.depth") * (v("busy_cycles") + v("stalls.waiting_for_memory")) / v("fragments");
+    }
+    return cycles;
+}
+
+}  // namespace
+
+TEST_CASE("frame cycles' interval carries the input FIFOs' backlog, none when they are unbounded", "[sample][frame]") {
+    scene_data quad = test::full_screen_quad({64, 64});
+    test::add_occluder(quad);
+    pipeline_config bounded = test::small_config();
+    bounded.sample = {0.25, 5, 4};  // 16 bands of 4 rows: tiles with work left out
+    pipeline_config unbounded = bounded;
+    unbounded.raster_bvf.depth = unbounded.bvf_vru.depth = unbounded.vru_iu.depth = 0;
+    auto whole = std::make_unique<pipeline>("whole", quad, test::small_config());
+    auto a = std::make_unique<pipeline>("bounded", quad, bounded);
+    auto b = std::make_unique<pipeline>("unbounded", quad, unbounded);
+    simulate();
+    REQUIRE(a->finished());
+    REQUIRE(b->finished());
+    const double per_test = double(bounded.raster.interval) / bounded.raster.lanes;
+    const double backlog = fifo_backlog(*a);
+    INFO("backlog bound " << backlog);
+    REQUIRE(backlog >= 3 * 32 * 0.5);  // 32 fragments in each FIFO, each unit at least half a cycle per fragment
+    const interval_estimate with = a->sampler()->estimates()[0], without = cycles_without_bound(*a->sampler(), per_test);
+    CHECK(with.estimate == without.estimate);
+    CHECK(with.low == Approx(without.low - backlog).epsilon(1e-12));
+    CHECK(with.high == Approx(without.high + backlog).epsilon(1e-12));
+    const double truth = static_cast<double>(whole->frame_cycles());
+    CHECK(with.low <= truth);
+    CHECK(truth <= with.high);
+    // unbounded FIFOs: no bound can be derived, none is added
+    const interval_estimate u = b->sampler()->estimates()[0], u_without = cycles_without_bound(*b->sampler(), per_test);
+    CHECK(u.low == u_without.low);
+    CHECK(u.high == u_without.high);
+}
+
+TEST_CASE("the depth memory's bytes of every tile are known from the depth pass", "[sample][frame]") {
+    // A block with a triangle is read whole and, with a depth update, written back whole; the
+    // depth pass gives every band's bytes as the rasterizer moves them, here with the occluder
+    // in front of half the quad (tests that fail on the far quad).
+    scene_data quad = test::full_screen_quad({64, 64});
+    test::add_occluder(quad);
+    pipeline_config config = test::small_config();
+    auto whole = std::make_unique<pipeline>("whole", quad, config);
+    simulate();
+    REQUIRE(whole->finished());
+    const tile_sample_options o{0.25, 5, 4};
+    const frame_sampler::sample_plan plan = frame_sampler::plan(o, quad, config.frame.raster);
+    const std::vector<double>& bytes = plan.known.depth_bytes;
+    const double known = std::accumulate(bytes.begin(), bytes.end(), 0.0);
+    const double moved = static_cast<double>(stat(*whole, "memory.depth.bytes_read") + stat(*whole, "memory.depth.bytes_written"));
+    CHECK(known == moved);
+    CHECK(known > 0);
+    // per band: 16 blocks of 2 x 2 pixels per row of blocks, 2 rows of blocks, each read and written (4 bytes a word)
+    CHECK(bytes[5] == 2 * 32 * 2 * 2 * 4 * 2);
 }
 
 TEST_CASE("sim.sample_warm_up: the tiles simulated before each drawn tile, none at 0", "[sample]") {
