@@ -7,7 +7,9 @@
 //   - speed: `bumpsim run` of the whole frame and of the sampled frame of seed 1, each its
 //     own process (default host.threads): the simulation's host time (host.seconds) and with
 //     the elaboration (host.elaboration_seconds, which the sampled frame's depth pass adds to).
-// Prints a table per figure; `--json FILE` writes every seed's figures.
+// Prints a table per figure; `--json FILE` writes every seed's figures. With --scene, `--tiles`
+// also writes every tile's figures: the whole frame's (from a run with every tile drawn, checked
+// to be the whole frame) and each seed's drawn tiles', to take the error apart band by band.
 #include "testbench/commands.h"
 #include "model/errors.h"
 #include "testbench/config/atomic_file.h"

@@ -8,7 +8,10 @@
 // cycles by which the work handed out so far completes (rasterizer::progress()) grow, block by
 // block, from 0 to frame.cycles. Their first growth (the pipeline's fill, at the first block
 // with work) and what is left after the last block (its drain) are paid once per frame whatever is sampled: they are
-// kept whole, not extrapolated. docs/pipeline.md, "Sampled frames", states the estimator.
+// kept whole, not extrapolated. The frame-cycle interval also carries a bound on what is not
+// sampling error (the backlog the units' input FIFOs hold, quantity::non_sampling), and the
+// depth memory's bytes of every tile are known from the depth pass (known_tiles::depth_bytes).
+// docs/pipeline.md, "Sampled frames", states the estimator.
 //
 // The report's other figures are the simulated tiles' own; the `sample` section holds the
 // drawing (fraction, seed, tile rows, tiles) and, per quantity, the estimate of the whole frame
