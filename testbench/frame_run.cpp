@@ -61,6 +61,23 @@ void add_host_stats(pipeline& p, double elaboration, double seconds) {
              [seconds, shaded] { return seconds > 0 ? shaded / seconds : 0.0; });
     host.add("threads", stat_unit::threads, "host threads that shaded ahead of the timing simulation (host.threads; 1 = none)",
              [threads = p.host_threads()] { return static_cast<uint64_t>(threads); });
+    // Where the threads that shade ahead were blocked (all zero with one thread): the same keys
+    // for any thread count, so that reports less `host` compare equal.
+    const thread_waits w = p.raster.source_waits();
+    stat_group& waits = host.group("waits");
+    waits.add("sim_thread", stat_unit::waits, "ranges the SystemC thread found not shaded yet and waited for; not deterministic",
+              [n = w.consumer_waits] { return n; });
+    waits.add("sim_thread_seconds", stat_unit::seconds, "host time the SystemC thread was blocked on them; not deterministic",
+              [s = w.consumer_seconds] { return s; });
+    waits.add("workers", stat_unit::waits, "times a worker found no free range slot and waited, all workers; not deterministic",
+              [n = w.worker_waits] { return n; });
+    waits.add("workers_seconds", stat_unit::seconds, "host time the workers were blocked on a slot, summed; not deterministic",
+              [s = w.worker_seconds] { return s; });
+    waits.add("worker_seconds_max", stat_unit::seconds, "the same, of the most-blocked worker; not deterministic",
+              [s = w.worker_seconds_max] { return s; });
+    waits.add("tail_seconds", stat_unit::seconds,
+              "host time the SystemC thread took the frame's last ranges alone, after the last worker exited; not deterministic",
+              [s = w.tail_seconds] { return s; });
 }
 
 std::unique_ptr<pipeline> simulate_frame(const std::function<std::unique_ptr<pipeline>()>& build,

@@ -64,6 +64,8 @@ public:
     // The frame's raster counts (final after the simulation).
     const raster_counts& counts() const { return source_->counts(); }
     bool source_shades_ahead() const { return source_->shades_ahead(); }
+    // Where the source's host threads waited (final after the simulation; zero without threads).
+    thread_waits source_waits() const { return source_->waits(); }
     const pipeline_stage& stage() const { return stage_; }
     size_t payloads_allocated() const { return pool_.allocated(); }
     component_kind role() const override { return component_kind::unit; }

@@ -76,7 +76,15 @@ shading_ahead::~shading_ahead() {
         stopping_ = true;
     }
     free_.notify_all();
-    for (std::thread& w : workers_) w.join();
+    for (std::thread& w : workers_)
+        if (w.joinable()) w.join();
+}
+
+void shading_ahead::join_workers() {
+    if (workers_.empty() || !workers_.front().joinable()) return;  // joined already
+    for (std::thread& w : workers_) w.join();  // each exits once no range is left to start
+    const auto end = std::chrono::steady_clock::now();
+    waits_.tail_seconds = std::chrono::duration<double>(end - last_worker_exit_).count();
 }
 
 void shading_ahead::shade_range(block_shader& shader, std::vector<int32_t>& winner, int64_t number,
@@ -101,17 +109,33 @@ void shading_ahead::shade_range(block_shader& shader, std::vector<int32_t>& winn
 }
 
 void shading_ahead::work(block_shader& shader) {
+    using clock = std::chrono::steady_clock;
     std::vector<int32_t> winner;
+    uint64_t waits = 0;
+    clock::duration blocked{};
+    const auto can_start = [this] {
+        return stopping_ || next_to_start_ >= range_count_ ||
+               next_to_start_ < consumed_ + static_cast<int64_t>(slots_.size());
+    };
     for (;;) {
         int64_t number;
         range* slot;
         {
             std::unique_lock<std::mutex> lock(mutex_);
-            free_.wait(lock, [this] {
-                return stopping_ || next_to_start_ >= range_count_ ||
-                       next_to_start_ < consumed_ + static_cast<int64_t>(slots_.size());
-            });
-            if (stopping_ || next_to_start_ >= range_count_) return;
+            if (!can_start()) {  // timed only when it blocks: the clock is read twice per wait
+                const clock::time_point t0 = clock::now();
+                free_.wait(lock, can_start);
+                blocked += clock::now() - t0;
+                ++waits;
+            }
+            if (stopping_ || next_to_start_ >= range_count_) {
+                const double seconds = std::chrono::duration<double>(blocked).count();
+                waits_.worker_waits += waits;
+                waits_.worker_seconds += seconds;
+                waits_.worker_seconds_max = std::max(waits_.worker_seconds_max, seconds);
+                last_worker_exit_ = std::max(last_worker_exit_, clock::now());
+                return;
+            }
             number = next_to_start_++;
             slot = &slots_[static_cast<size_t>(number % static_cast<int64_t>(slots_.size()))];
             slot->number = number;
@@ -134,7 +158,13 @@ void shading_ahead::work(block_shader& shader) {
 shading_ahead::range& shading_ahead::wait_for(int64_t number) {
     range& slot = slots_[static_cast<size_t>(number % static_cast<int64_t>(slots_.size()))];
     std::unique_lock<std::mutex> lock(mutex_);
-    ready_.wait(lock, [&] { return slot.number == number && slot.ready; });
+    const auto is_ready = [&] { return slot.number == number && slot.ready; };
+    if (!is_ready()) {  // timed only when it blocks
+        const auto t0 = std::chrono::steady_clock::now();
+        ready_.wait(lock, is_ready);
+        waits_.consumer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ++waits_.consumer_waits;
+    }
     if (slot.error) std::rethrow_exception(slot.error);
     return slot;
 }
@@ -154,7 +184,10 @@ bool shading_ahead::next_block(int& index, raster_block& region) {
             }
             free_.notify_all();
         }
-        if (current_range_ + 1 >= range_count_) return false;
+        if (current_range_ + 1 >= range_count_) {
+            join_workers();
+            return false;
+        }
         wait_for(++current_range_);
         current_block_ = 0;
     }

@@ -9,6 +9,7 @@
 #include "model/render/shading.h"
 #include "model/render/texture.h"
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -77,6 +78,7 @@ public:
     block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) override;
     const raster_counts& counts() const override { return counts_; }
     bool shades_ahead() const override { return true; }
+    thread_waits waits() const override { return waits_; }
 
     int threads() const { return static_cast<int>(workers_.size()); }
 
@@ -101,6 +103,7 @@ private:
     void work(block_shader& shader);
     void shade_range(block_shader& shader, std::vector<int32_t>& winner, int64_t number, range& r) const;
     range& wait_for(int64_t number);
+    void join_workers();  // once the frame's last range is taken: the workers have exited or are exiting
 
     raster_core core_;
     frame_textures maps_;
@@ -115,6 +118,10 @@ private:
     int64_t consumed_ = 0;       // ranges the consumer has finished with
     bool stopping_ = false;
     std::vector<std::thread> workers_;
+    // host figures: the consumer's part written by the consumer, each worker's added under the
+    // lock when it exits; final after join_workers
+    thread_waits waits_;
+    std::chrono::steady_clock::time_point last_worker_exit_{};
 
     // consumer position
     int64_t current_range_ = -1;

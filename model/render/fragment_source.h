@@ -8,10 +8,23 @@
 
 #include "model/render/raster.h"
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
 namespace bumpsim {
+
+// Host time the threads that shade ahead spent blocked, not running (model/render/block_shading.h):
+// how fast, never what, so it goes to report.json's `host` section only. All zero for a source
+// without threads.
+struct thread_waits {
+    uint64_t consumer_waits = 0;     // ranges the consumer (the SystemC thread) found not ready
+    double consumer_seconds = 0;     // its time blocked on them, the first range's included
+    uint64_t worker_waits = 0;       // times a worker found no free slot, all workers
+    double worker_seconds = 0;       // their time blocked on a slot, summed over the workers
+    double worker_seconds_max = 0;   // the same, of the most-blocked worker
+    double tail_seconds = 0;         // the consumer alone at the end: from the last worker's exit to the frame's end
+};
 
 class fragment_source {
 public:
@@ -30,6 +43,8 @@ public:
     // Whether the fragments come with N', the base color, L', H' and the pixel already computed
     // (model/render/block_shading.h): the later units then only time and count them.
     virtual bool shades_ahead() const { return false; }
+    // Where its threads waited (final once next_block has returned false).
+    virtual thread_waits waits() const { return {}; }
 };
 
 // The raster core as a fragment source: blocks without triangles are skipped.
