@@ -104,6 +104,8 @@ struct pipeline_figure {
     double sim_seconds;  // the simulation alone (host.seconds)
     double wall_seconds, peak_mib;  // the whole process: start-up, scene, elaboration, simulation, outputs
     int resolved_threads;
+    double cpu_seconds;      // the whole process's CPU time (all threads)
+    nlohmann::json waits;    // the report's host.waits: where the threads were blocked
 };
 
 pipeline_figure time_pipeline(const speed_options& o, int size, int threads, const fs::path& dir) {
@@ -117,7 +119,8 @@ pipeline_figure time_pipeline(const speed_options& o, int size, int threads, con
     pipeline_figure f{size, threads, report["fragments"]["shaded"].get<uint64_t>(),
                       report["host"]["seconds"].get<double>() +
                           report["host"]["elaboration_seconds"].get<double>(),
-                      report["host"]["seconds"].get<double>(), c.wall_seconds, c.peak_mib, report["host"]["threads"].get<int>()};
+                      report["host"]["seconds"].get<double>(), c.wall_seconds, c.peak_mib, report["host"]["threads"].get<int>(),
+                      c.cpu_seconds, report["host"].value("waits", nlohmann::json::object())};
     fs::remove_all(out);
     return f;
 }
@@ -209,10 +212,23 @@ int run_speed_bench(const speed_options& o) {
                                  {"peak_mib", f.peak_mib}});
         return r;
     };
-    const double one = print_pipeline(time_pipeline(o, o.size, 1, dir.path));
-    const double all = print_pipeline(time_pipeline(o, o.size, 0, dir.path));
+    const pipeline_figure single = time_pipeline(o, o.size, 1, dir.path), threaded = time_pipeline(o, o.size, 0, dir.path);
+    const double one = print_pipeline(single);
+    const double all = print_pipeline(threaded);
     std::printf("  ratios: 1 thread / bare loop %.3f; %u threads / 1 thread %.3f\n", one / paper_bit_rate,
                 cores, all / one);
+    // Where the threads waited (host.waits, model/render/block_shading.h) and how busy the cores
+    // were: figures a loaded machine disturbs less than the seconds above.
+    const nlohmann::json& w = threaded.waits;
+    const auto figure = [&w](const char* key) { return w.value(key, 0.0); };
+    std::printf("  %d threads: the SystemC thread shaded %.0f of %.0f ranges itself, waited %.0f times (%.3f s); the "
+                "workers waited for a slot %.0f times (%.3f s); CPU / wall of the process %.2f (1 thread: %.2f)\n",
+                threaded.resolved_threads, figure("sim_thread_ranges"), figure("sim_thread_ranges") + figure("worker_ranges"),
+                figure("sim_thread"), figure("sim_thread_seconds"), figure("workers"), figure("workers_seconds"),
+                threaded.cpu_seconds / threaded.wall_seconds, single.cpu_seconds / single.wall_seconds);
+    j["threads_waits"] = w;
+    j["cpu_over_wall"] = {{"one_thread", single.cpu_seconds / single.wall_seconds},
+                          {"all_cores", threaded.cpu_seconds / threaded.wall_seconds}};
     j["ratios"] = {{"pipeline_1_thread_over_bare_loop", one / paper_bit_rate},
                    {"pipeline_all_cores_over_1_thread", all / one}};
 

@@ -65,16 +65,26 @@ void add_host_stats(pipeline& p, double elaboration, double seconds) {
     // for any thread count, so that reports less `host` compare equal.
     const thread_waits w = p.raster.source_waits();
     stat_group& waits = host.group("waits");
-    waits.add("sim_thread", stat_unit::waits, "ranges the SystemC thread found not shaded yet and waited for; not deterministic",
+    waits.add("sim_thread", stat_unit::waits,
+              "times the SystemC thread found its next range not ready, with none left to shade itself, and waited; not deterministic",
               [n = w.consumer_waits] { return n; });
     waits.add("sim_thread_seconds", stat_unit::seconds, "host time the SystemC thread was blocked on them; not deterministic",
               [s = w.consumer_seconds] { return s; });
+    waits.add("sim_thread_ranges", stat_unit::ranges, "ranges of blocks the SystemC thread shaded itself instead of waiting; not deterministic",
+              [n = w.consumer_ranges] { return n; });
+    waits.add("worker_ranges", stat_unit::ranges, "ranges of blocks the workers shaded; not deterministic",
+              [n = w.worker_ranges] { return n; });
     waits.add("workers", stat_unit::waits, "times a worker found no free range slot and waited, all workers; not deterministic",
               [n = w.worker_waits] { return n; });
     waits.add("workers_seconds", stat_unit::seconds, "host time the workers were blocked on a slot, summed; not deterministic",
               [s = w.worker_seconds] { return s; });
     waits.add("worker_seconds_max", stat_unit::seconds, "the same, of the most-blocked worker; not deterministic",
               [s = w.worker_seconds_max] { return s; });
+    waits.add("sim_thread_cpu_seconds", stat_unit::seconds,
+              "CPU time of the SystemC thread from its first block to its last, its own shading included; not deterministic",
+              [s = w.consumer_cpu_seconds] { return s; });
+    waits.add("workers_cpu_seconds", stat_unit::seconds, "CPU time of the workers, summed; not deterministic",
+              [s = w.worker_cpu_seconds] { return s; });
     waits.add("tail_seconds", stat_unit::seconds,
               "host time the SystemC thread took the frame's last ranges alone, after the last worker exited; not deterministic",
               [s = w.tail_seconds] { return s; });

@@ -38,6 +38,7 @@ const char* unit_text(stat_unit u) {
         case stat_unit::gbytes_per_second: return "GB/s";
         case stat_unit::threads: return "threads";
         case stat_unit::waits: return "waits";
+        case stat_unit::ranges: return "ranges";
         case stat_unit::mul32_areas: return "mul32 areas";
         case stat_unit::mul32_delays: return "mul32 delays";
         case stat_unit::nanojoules: return "nJ";

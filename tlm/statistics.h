@@ -20,7 +20,7 @@ enum class stat_unit : uint8_t {
     pixels, triangles, fragments, fetching_fragments, vectors, samples, texels, depth_tests,
     rotations, operations, adds, reads, lookups, batches, transactions, requests, syncs, bytes,
     fraction, fragments_per_cycle, mfragments_per_second, fragments_per_second, bytes_per_fragment,
-    bytes_per_cycle, gbytes_per_second, threads, waits,
+    bytes_per_cycle, gbytes_per_second, threads, waits, ranges,
     mul32_areas, mul32_delays, nanojoules, picojoules_per_fragment,  // the cost section (docs/cost_model.md)
     tiles, seed,  // the sample section of a sampled frame (tlm/frame_sampler.h)
 };

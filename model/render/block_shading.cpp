@@ -2,17 +2,25 @@
 
 #include "model/errors.h"
 
+#include <time.h>
+
 #include <algorithm>
 
 namespace bumpsim {
 
 namespace {
 
+double thread_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // Blocks per range: enough work per hand-over that the threads rarely meet at the lock (the
 // default block is 2 x 2 pixels), few enough that the first range is ready soon.
 constexpr int64_t blocks_per_range = 512;
-// Ranges in flight per worker: how far ahead the workers may run.
-constexpr int ranges_per_worker = 4;
+// Ranges in flight per thread (the consumer's included): how far ahead the threads may run.
+constexpr int ranges_per_thread = 8;
 
 }  // namespace
 
@@ -65,9 +73,9 @@ shading_ahead::shading_ahead(const scene_data& scene, const frame_options& optio
     shaders_.reserve(threads);
     for (int t = 0; t < threads; ++t) shaders_.emplace_back(scene, options);
     range_count_ = (core_.block_count() + blocks_per_range - 1) / blocks_per_range;
-    slots_.resize(static_cast<size_t>(threads) * ranges_per_worker);
-    workers_.reserve(threads);
-    for (block_shader& shader : shaders_) workers_.emplace_back([this, &shader] { work(shader); });
+    slots_.resize(static_cast<size_t>(threads) * ranges_per_thread);
+    workers_.reserve(threads - 1);
+    for (int t = 0; t + 1 < threads; ++t) workers_.emplace_back([this, &shader = shaders_[t]] { work(shader); });
 }
 
 shading_ahead::~shading_ahead() {
@@ -81,7 +89,9 @@ shading_ahead::~shading_ahead() {
 }
 
 void shading_ahead::join_workers() {
-    if (workers_.empty() || !workers_.front().joinable()) return;  // joined already
+    if (consumer_cpu_start_ >= 0) waits_.consumer_cpu_seconds = thread_cpu_seconds() - consumer_cpu_start_;
+    consumer_cpu_start_ = -2;
+    if (workers_.empty() || !workers_.front().joinable()) return;  // none, or joined already
     for (std::thread& w : workers_) w.join();  // each exits once no range is left to start
     const auto end = std::chrono::steady_clock::now();
     waits_.tail_seconds = std::chrono::duration<double>(end - last_worker_exit_).count();
@@ -108,23 +118,43 @@ void shading_ahead::shade_range(block_shader& shader, std::vector<int32_t>& winn
     }
 }
 
+bool shading_ahead::can_start() const {
+    return next_to_start_ < range_count_ && next_to_start_ < consumed_ + static_cast<int64_t>(slots_.size());
+}
+
+shading_ahead::range& shading_ahead::start_range(int64_t& number) {
+    number = next_to_start_++;
+    range& slot = slots_[static_cast<size_t>(number % static_cast<int64_t>(slots_.size()))];
+    slot.number = number;
+    slot.ready = false;
+    slot.error = nullptr;
+    return slot;
+}
+
+void shading_ahead::shade_claimed(block_shader& shader, std::vector<int32_t>& winner, int64_t number, range& r) {
+    try {
+        shade_range(shader, winner, number, r);
+    } catch (...) {
+        r.error = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    r.ready = true;
+}
+
 void shading_ahead::work(block_shader& shader) {
     using clock = std::chrono::steady_clock;
     std::vector<int32_t> winner;
-    uint64_t waits = 0;
+    uint64_t waits = 0, ranges = 0;
     clock::duration blocked{};
-    const auto can_start = [this] {
-        return stopping_ || next_to_start_ >= range_count_ ||
-               next_to_start_ < consumed_ + static_cast<int64_t>(slots_.size());
-    };
+    const auto go_on = [this] { return stopping_ || next_to_start_ >= range_count_ || can_start(); };
     for (;;) {
         int64_t number;
         range* slot;
         {
             std::unique_lock<std::mutex> lock(mutex_);
-            if (!can_start()) {  // timed only when it blocks: the clock is read twice per wait
+            if (!go_on()) {  // timed only when it blocks: the clock is read twice per wait
                 const clock::time_point t0 = clock::now();
-                free_.wait(lock, can_start);
+                free_.wait(lock, go_on);
                 blocked += clock::now() - t0;
                 ++waits;
             }
@@ -133,25 +163,16 @@ void shading_ahead::work(block_shader& shader) {
                 waits_.worker_waits += waits;
                 waits_.worker_seconds += seconds;
                 waits_.worker_seconds_max = std::max(waits_.worker_seconds_max, seconds);
+                waits_.worker_ranges += ranges;
+                waits_.worker_cpu_seconds += thread_cpu_seconds();
                 last_worker_exit_ = std::max(last_worker_exit_, clock::now());
                 return;
             }
-            number = next_to_start_++;
-            slot = &slots_[static_cast<size_t>(number % static_cast<int64_t>(slots_.size()))];
-            slot->number = number;
-            slot->ready = false;
-            slot->error = nullptr;
+            slot = &start_range(number);
         }
-        try {
-            shade_range(shader, winner, number, *slot);
-        } catch (...) {
-            slot->error = std::current_exception();
-        }
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            slot->ready = true;
-        }
-        ready_.notify_all();
+        shade_claimed(shader, winner, number, *slot);
+        ++ranges;
+        ready_.notify_one();  // the consumer is the one thread that waits for a range
     }
 }
 
@@ -159,8 +180,19 @@ shading_ahead::range& shading_ahead::wait_for(int64_t number) {
     range& slot = slots_[static_cast<size_t>(number % static_cast<int64_t>(slots_.size()))];
     std::unique_lock<std::mutex> lock(mutex_);
     const auto is_ready = [&] { return slot.number == number && slot.ready; };
-    if (!is_ready()) {  // timed only when it blocks
-        const auto t0 = std::chrono::steady_clock::now();
+    while (!is_ready()) {
+        if (can_start()) {  // shade the next range not yet started rather than wait
+            int64_t mine;
+            range& r = start_range(mine);
+            lock.unlock();
+            shade_claimed(shaders_.back(), consumer_winner_, mine, r);
+            ++waits_.consumer_ranges;
+            lock.lock();
+            continue;
+        }
+        // The range is being shaded by a worker, and every other range in the window is
+        // started: nothing to do but wait (can_start stays false until the consumer moves on).
+        const auto t0 = std::chrono::steady_clock::now();  // timed only when it blocks
         ready_.wait(lock, is_ready);
         waits_.consumer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         ++waits_.consumer_waits;
@@ -170,6 +202,7 @@ shading_ahead::range& shading_ahead::wait_for(int64_t number) {
 }
 
 bool shading_ahead::next_block(int& index, raster_block& region) {
+    if (consumer_cpu_start_ == -1) consumer_cpu_start_ = thread_cpu_seconds();  // the frame's first block
     for (;;) {
         if (current_range_ >= 0) {
             range& r = slots_[static_cast<size_t>(current_range_ % static_cast<int64_t>(slots_.size()))];

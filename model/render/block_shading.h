@@ -59,12 +59,14 @@ private:
     uint64_t bump_samples_ = 0, color_samples_ = 0;
 };
 
-// The rasterizer's fragments, already shaded: `threads` worker threads rasterize and shade
-// ranges of blocks ahead of the consumer (the SystemC rasterizer), which takes them in block
-// order. What each block yields does not depend on which thread made it or when, so images,
-// counts and traces are the same for any thread count. Workers stay at most a few ranges
-// ahead, so memory does not grow with the frame. Assumes one frame from a cleared depth buffer
-// (checked: each block's depth words must be depth_clear when the consumer takes the block).
+// The rasterizer's fragments, already shaded: `threads` threads rasterize and shade ranges of
+// blocks, `threads` - 1 workers ahead of the consumer (the SystemC rasterizer) and the consumer
+// itself: it takes the ranges in block order, and when the next one is not ready it shades the
+// next range not yet started instead of waiting (so on N cores N threads are busy, none
+// oversubscribed). What each block yields does not depend on which thread made it or when, so
+// images, counts and traces are the same for any thread count. The threads stay at most a few
+// ranges ahead, so memory does not grow with the frame. Assumes one frame from a cleared depth
+// buffer (checked: each block's depth words must be depth_clear when the consumer takes the block).
 class shading_ahead final : public fragment_source {
 public:
     // `maps`: the scene's maps encoded for options.texture (none: encoded here).
@@ -80,7 +82,8 @@ public:
     bool shades_ahead() const override { return true; }
     thread_waits waits() const override { return waits_; }
 
-    int threads() const { return static_cast<int>(workers_.size()); }
+    int threads() const { return static_cast<int>(shaders_.size()); }  // the workers and the consumer
+    int64_t range_count() const { return range_count_; }
 
 private:
     struct block_out {
@@ -102,19 +105,26 @@ private:
 
     void work(block_shader& shader);
     void shade_range(block_shader& shader, std::vector<int32_t>& winner, int64_t number, range& r) const;
+    // With mutex_ held: whether a range may start now (one is left, and its slot is free).
+    bool can_start() const;
+    // With mutex_ held: the next range claimed for the caller, its slot reset.
+    range& start_range(int64_t& number);
+    // Shades the claimed range (an error is kept in the slot), then marks it ready.
+    void shade_claimed(block_shader& shader, std::vector<int32_t>& winner, int64_t number, range& r);
     range& wait_for(int64_t number);
     void join_workers();  // once the frame's last range is taken: the workers have exited or are exiting
 
     raster_core core_;
     frame_textures maps_;
-    std::vector<block_shader> shaders_;  // one per worker
+    std::vector<block_shader> shaders_;  // one per worker, the last the consumer's
+    std::vector<int32_t> consumer_winner_;  // the consumer's scratch for the raster core
     int64_t range_count_ = 0;
     raster_counts counts_;  // the setup's, then each block's as the consumer takes it
 
     std::mutex mutex_;
     std::condition_variable ready_, free_;
     std::vector<range> slots_;  // range n lives in slots_[n % slots_.size()]
-    int64_t next_to_start_ = 0;  // the next range a worker takes
+    int64_t next_to_start_ = 0;  // the next range a thread takes
     int64_t consumed_ = 0;       // ranges the consumer has finished with
     bool stopping_ = false;
     std::vector<std::thread> workers_;
@@ -122,6 +132,7 @@ private:
     // lock when it exits; final after join_workers
     thread_waits waits_;
     std::chrono::steady_clock::time_point last_worker_exit_{};
+    double consumer_cpu_start_ = -1;  // its thread's CPU seconds at its first block; -1: not yet, -2: done
 
     // consumer position
     int64_t current_range_ = -1;

@@ -18,12 +18,17 @@ namespace bumpsim {
 // how fast, never what, so it goes to report.json's `host` section only. All zero for a source
 // without threads.
 struct thread_waits {
-    uint64_t consumer_waits = 0;     // ranges the consumer (the SystemC thread) found not ready
-    double consumer_seconds = 0;     // its time blocked on them, the first range's included
+    uint64_t consumer_waits = 0;     // times the consumer (the SystemC thread) found its next range not ready and waited
+    double consumer_seconds = 0;     // its time blocked on them
     uint64_t worker_waits = 0;       // times a worker found no free slot, all workers
     double worker_seconds = 0;       // their time blocked on a slot, summed over the workers
     double worker_seconds_max = 0;   // the same, of the most-blocked worker
     double tail_seconds = 0;         // the consumer alone at the end: from the last worker's exit to the frame's end
+    uint64_t consumer_ranges = 0;    // ranges the consumer shaded itself instead of waiting
+    uint64_t worker_ranges = 0;      // ranges the workers shaded (with consumer_ranges: every range once)
+    // CPU time (CLOCK_THREAD_CPUTIME_ID), which a loaded machine inflates less than wall time: the
+    // consumer's from its first block to its last, the workers' whole lives summed
+    double consumer_cpu_seconds = 0, worker_cpu_seconds = 0;
 };
 
 class fragment_source {

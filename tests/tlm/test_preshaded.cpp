@@ -84,3 +84,72 @@ TEST_CASE("a preshaded frame times as the normal run: frame cycles, stalls, traf
     CHECK(normal[0]->stats().value("units.raster.stalls.blocked").real +
               normal[0]->stats().value("units.bvf.stalls.waiting_for_memory").real > 0);
 }
+
+// The threads' hand-over (model/render/block_shading.h): whichever thread shades a range, the
+// consumer gets every block in order with the fragments one thread alone makes, each range is
+// shaded exactly once (by a worker or by the consumer instead of waiting), and the wait figures
+// of report.json's host section are sane.
+TEST_CASE("shading ahead: every range once, by a worker or the consumer, the same blocks for any thread count",
+          "[frame][threads]") {
+    test::quad_options o;
+    o.width = 200;  // 100 x 60 blocks of 2 x 2: 6,000 blocks, 12 ranges, the last one partial
+    o.height = 120;
+    o.lights = 2;
+    o.color_texture = true;
+    scene_data quad = test::full_screen_quad(o);
+    test::add_occluder(quad);
+    const pipeline_config c = test::small_config();
+    struct taken {
+        int index;
+        block_result result;
+        std::vector<uint32_t> depth;
+        std::vector<fragment> fragments;
+    };
+    const auto take_all = [&](shading_ahead& source) {
+        std::vector<taken> blocks;
+        int index = 0;
+        raster_block region;
+        while (source.next_block(index, region)) {
+            taken t{index, {}, std::vector<uint32_t>(static_cast<size_t>(region.width) * region.height, depth_clear), {}};
+            t.result = source.process_block(index, t.depth.data(), t.fragments);
+            blocks.push_back(std::move(t));
+        }
+        return blocks;
+    };
+    shading_ahead alone(quad, c.frame, 1);
+    const std::vector<taken> reference = take_all(alone);
+    REQUIRE(alone.range_count() == 12);
+    CHECK(alone.waits().consumer_ranges == 12);  // no worker: the consumer shades every range
+    CHECK(alone.waits().worker_ranges == 0);
+    CHECK(alone.waits().consumer_waits == 0);
+    REQUIRE(reference.size() > 100);
+    for (int threads : {2, 3, 7}) {
+        INFO(threads << " threads");
+        shading_ahead ahead(quad, c.frame, threads);
+        const std::vector<taken> blocks = take_all(ahead);
+        const thread_waits w = ahead.waits();
+        CHECK(w.consumer_ranges + w.worker_ranges == 12);
+        CHECK(w.consumer_waits <= 12);
+        CHECK(w.consumer_seconds >= 0);
+        CHECK(w.worker_seconds_max <= w.worker_seconds);
+        CHECK(w.tail_seconds >= 0);
+        CHECK(ahead.counts().fragments_shaded == alone.counts().fragments_shaded);
+        CHECK(ahead.counts().depth_tests == alone.counts().depth_tests);
+        REQUIRE(blocks.size() == reference.size());
+        size_t differing = 0;  // fragments not equal to the one thread's
+        for (size_t b = 0; b < blocks.size(); ++b) {
+            INFO("block " << blocks[b].index);
+            REQUIRE(blocks[b].index == reference[b].index);
+            CHECK(blocks[b].result.shaded == reference[b].result.shaded);
+            CHECK(blocks[b].depth == reference[b].depth);
+            REQUIRE(blocks[b].fragments.size() == reference[b].fragments.size());
+            for (size_t f = 0; f < blocks[b].fragments.size(); ++f) {
+                const fragment &x = blocks[b].fragments[f], &y = reference[b].fragments[f];
+                differing += !(x.x == y.x && x.y == y.y && x.pixel == y.pixel && x.intensity == y.intensity &&
+                               x.n_perturbed.theta == y.n_perturbed.theta && x.l_ref[1].phi == y.l_ref[1].phi &&
+                               x.h_ref[0].theta == y.h_ref[0].theta && x.base_color == y.base_color);
+            }
+        }
+        CHECK(differing == 0);
+    }
+}
