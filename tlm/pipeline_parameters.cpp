@@ -69,8 +69,9 @@ void pipeline::declare_parameters(parameter_set& p) {
                   "temporal-decoupling quantum of the rasterizer (tlm_quantumkeeper): affects host speed only, not results",
                   1, 1000000000);
     p.declare_int("host.threads", 0, "threads",
-                  "host threads that rasterize and shade ahead of the timing simulation; 1 = none, the "
-                  "units compute as batches pass; 0 = one per core. Changes only the host time: not in "
+                  "host threads that rasterize and shade for the timing simulation (N - 1 workers ahead of "
+                  "it and the SystemC thread itself when it would wait); 1 = none, the units compute as batches "
+                  "pass; 0 = one per core. Changes only the host time: not in "
                   "report.json's configuration, reported as host.threads", 0, 256);
     p.declare_choice("sim.timing", "lt", {"lt", "cycle"},
                      "timing model of the report's timing figures: the loosely-timed model, or the cycle-stepped "
