@@ -92,7 +92,7 @@ TEST_CASE("a preshaded frame times as the normal run: frame cycles, stalls, traf
 TEST_CASE("shading ahead: every range once, by a worker or the consumer, the same blocks for any thread count",
           "[frame][threads]") {
     test::quad_options o;
-    o.width = 200;  // 100 x 60 blocks of 2 x 2: 6,000 blocks, 12 ranges, the last one partial
+    o.width = 200;  // 100 x 60 blocks of 2 x 2: 6,000 blocks, 47 ranges of 128, the last one partial
     o.height = 120;
     o.lights = 2;
     o.color_texture = true;
@@ -118,8 +118,9 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
     };
     shading_ahead alone(quad, c.frame, 1);
     const std::vector<taken> reference = take_all(alone);
-    REQUIRE(alone.range_count() == 12);
-    CHECK(alone.waits().consumer_ranges == 12);  // no worker: the consumer shades every range
+    const uint64_t ranges = static_cast<uint64_t>(alone.range_count());
+    REQUIRE(ranges > 8);
+    CHECK(alone.waits().consumer_ranges == ranges);  // no worker: the consumer shades every range
     CHECK(alone.waits().worker_ranges == 0);
     CHECK(alone.waits().consumer_waits == 0);
     REQUIRE(reference.size() > 100);
@@ -128,8 +129,8 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
         shading_ahead ahead(quad, c.frame, threads);
         const std::vector<taken> blocks = take_all(ahead);
         const thread_waits w = ahead.waits();
-        CHECK(w.consumer_ranges + w.worker_ranges == 12);
-        CHECK(w.consumer_waits <= 12);
+        CHECK(w.consumer_ranges + w.worker_ranges == ranges);
+        CHECK(w.consumer_waits <= ranges);
         CHECK(w.consumer_seconds >= 0);
         CHECK(w.worker_seconds_max <= w.worker_seconds);
         CHECK(w.tail_seconds >= 0);
