@@ -51,13 +51,6 @@ void record_table_accesses(const table_set& tables, const op_counts& c) {
         if (c.table_reads[i]) tables[static_cast<table_id>(i)].record_accesses(c.table_reads[i]);
 }
 
-datapath_formats datapath_formats::for_width(int bits) {
-    datapath_formats f;
-    f.angle = {bits, bits - 3, true};
-    f.value = {bits, bits - 4, true};
-    f.ratio = {bits, bits / 2, true};
-    return f;
-}
 
 
 }  // namespace bumpsim

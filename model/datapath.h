@@ -77,7 +77,9 @@ struct datapath_formats {
     fixed_format angle;  // turns, signed, 3 integer bits (+-4 turns before wrapping)
     fixed_format value;  // sums and products of trig values, dot products: +-8
     fixed_format ratio;  // tangents and y_k: half the bits integer
-    static datapath_formats for_width(int bits);
+    static constexpr datapath_formats for_width(int bits) {
+        return {{bits, bits - 3, true}, {bits, bits - 4, true}, {bits, bits / 2, true}};
+    }
 };
 
 // Float mode: double arithmetic, exact functions.
@@ -94,15 +96,17 @@ struct float_arith {
         return a / b;  // a hardware divider saturates on 0; so does float mode
     }
     static value sqrt(value a, const fixed_format&) { return a > 0.0 ? std::sqrt(a) : 0.0; }
-    static value read(const lookup_table& t, value x) { return t.exact(x); }
+    static constexpr bool constant_formats = false;
+    static value read(const lookup_table& t, table_id, value x) { return t.exact(x); }
     static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
         return t.exact_pair(a, b, x);
     }
 };
 
-// Bit-accurate mode: integer words, ROM words.
+// Bit-accurate mode: integer words, ROM words; the formats read at run time (any configuration).
 struct fixed_arith {
     using value = fixed_word;
+    static constexpr bool constant_formats = false;
     static value input(double x, const fixed_format& f) { return to_word(x, f); }
     static value constant(double c, const fixed_format& f) { return to_word(c, f); }
     static value exactly(double x) { return exact_word(x); }
@@ -111,9 +115,40 @@ struct fixed_arith {
     [[gnu::always_inline]] static value mul(value a, value b, const fixed_format& f) { return word_mul(a, b, f); }
     static value div(value a, value b, const fixed_format& f) { return word_div(a, b, f); }
     static value sqrt(value a, const fixed_format& f) { return word_sqrt(a, f); }
-    [[gnu::always_inline]] static value read(const lookup_table& t, value x) { return t.read_word(x); }
+    [[gnu::always_inline]] static value read(const lookup_table& t, table_id, value x) { return t.read_word(x); }
     static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
-        return {read(t[a], x), read(t[b], x)};
+        return {read(t[a], a, x), read(t[b], b, x)};
+    }
+};
+
+// Bit-accurate mode with the formats of the paper's datapath as constants: 32-bit adders and
+// multipliers, 16-bit ROM entries (what every preset runs; fits() says when a configuration is
+// that). The same operations on the same words as fixed_arith, so the same results bit for bit
+// (tests/core/test_datapath.cpp, "constant formats"; tests/core/test_counts.cpp compares every
+// algorithm's results with the per-operation counting path, which runs fixed_arith); but with
+// every word's binary point a compile-time constant, the compiler resolves each operation's
+// alignment and rounding shifts, saturation bounds and the range tests of word_add and word_mul
+// that depend on formats only, once, at compile time.
+struct fixed_arith_paper_formats : fixed_arith {
+    static constexpr bool constant_formats = true;
+    static constexpr datapath_formats formats = datapath_formats::for_width(32);
+    static bool fits(const numeric_config& c) { return c.datapath_bits == 32 && c.entry_bits == 16; }
+    // The entry's binary point from entry_frac_at_16_bits (checked when the table is built),
+    // or from the table where its format follows the material (the light tables).
+    [[gnu::always_inline]] static value read(const lookup_table& t, table_id id, value x) {
+        const int frac = entry_frac_at_16_bits(id);
+        switch (index_kind_of(id)) {  // a constant where the algorithm names its table
+            case index_map::kind::periodic:
+                return {t.code_at_kind<index_map::kind::periodic>(x), frac < 0 ? t.entry_format().frac : frac};
+            case index_map::kind::linear:
+                return {t.code_at_kind<index_map::kind::linear>(x), frac < 0 ? t.entry_format().frac : frac};
+            case index_map::kind::minifloat:
+                return {t.code_at_kind<index_map::kind::minifloat>(x), frac < 0 ? t.entry_format().frac : frac};
+        }
+        return t.read_word(x);
+    }
+    [[gnu::always_inline]] static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
+        return {read(t[a], a, x), read(t[b], b, x)};
     }
 };
 
@@ -142,7 +177,10 @@ public:
     explicit basic_datapath(const table_set& tables, Count count = {})
         : tables_(tables), count_(count), formats_(datapath_formats::for_width(tables.config().datapath_bits)) {}
 
-    const datapath_formats& formats() const { return formats_; }
+    const datapath_formats& formats() const {
+        if constexpr (Arith::constant_formats) return Arith::formats;
+        return formats_;
+    }
     const table_set& tables() const { return tables_; }
 
     // A value entering the unit (an input register): quantised, not counted.
@@ -161,12 +199,12 @@ public:
     value sqrt(value a, const fixed_format& f) { count_.sqrt(); return Arith::sqrt(a, f); }
     [[gnu::always_inline]] value read(table_id id, value x) {
         count_.read(id);
-        return Arith::read(tables_[id], x);
+        return Arith::read(tables_[id], id, x);
     }
     // Two tables read at one address, e.g. sin and cos of one angle (the words of a sin & cos
     // ROM): {read(a, x), read(b, x)}, counted as two reads. Float mode computes sin and cos
     // together (table_set::exact_pair).
-    std::pair<value, value> read_pair(table_id a, table_id b, value x) {
+    [[gnu::always_inline]] std::pair<value, value> read_pair(table_id a, table_id b, value x) {
         count_.read(a);
         count_.read(b);
         return Arith::read_pair(tables_, a, b, x);
@@ -179,7 +217,8 @@ private:
 };
 
 // Runs `algorithm(dp)` (a generic lambda) on the datapath of the tables' mode; with `each`
-// non-null, counting each operation into it. The one mode test of a call.
+// non-null, counting each operation into it (always with the formats read at run time). The
+// one mode test of a call (with the test of the formats).
 template <class F>
 auto with_datapath(const table_set& tables, op_counts* each, F&& algorithm) {
     if (tables.config().float_mode) {
@@ -187,6 +226,8 @@ auto with_datapath(const table_set& tables, op_counts* each, F&& algorithm) {
         return algorithm(basic_datapath<float_arith>(tables));
     }
     if (each) return algorithm(basic_datapath<fixed_arith, count_each_op>(tables, {each}));
+    if (fixed_arith_paper_formats::fits(tables.config()))
+        return algorithm(basic_datapath<fixed_arith_paper_formats>(tables));
     return algorithm(basic_datapath<fixed_arith>(tables));
 }
 

@@ -19,8 +19,9 @@ struct polar_turns {
     V phi, theta;
 };
 
+// Inline, so that the words' binary points stay constants where the formats are.
 template <class Dp>
-polar_turns<typename Dp::value> read_angles(const Dp& dp, const polar& p) {
+[[gnu::always_inline]] inline polar_turns<typename Dp::value> read_angles(const Dp& dp, const polar& p) {
     const fixed_format& f = dp.formats().angle;
     return {dp.input(radians_to_turns(wrap_phi(p.phi)), f),
             dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f)};

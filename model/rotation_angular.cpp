@@ -18,8 +18,9 @@ struct angular_inputs {
     V phi_a, theta_a, phi_n, theta_n;
 };
 
+// Inline, so that the words' binary points stay constants where the formats are.
 template <class Dp>
-angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const polar& a, const polar& n) {
+[[gnu::always_inline]] inline angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const polar& a, const polar& n) {
     const fixed_format& f = dp.formats().angle;
     return {dp.input(radians_to_turns(wrap_phi(a.phi)), f),
             dp.input(radians_to_turns(std::clamp(a.theta, 0.0, pi)), f),

@@ -40,6 +40,9 @@ struct index_map {
     // hi - lo must be a power of two), a leading-one detector and a shift (minifloat). Equal
     // to address_of(value_of(w)) for every word (tests/core/test_tables.cpp).
     uint32_t address_of(fixed_word w) const;
+    // address_of(w) for a map of kind K (the caller knows the kind: one branch less per read).
+    template <kind K>
+    uint32_t address_of_kind(fixed_word w) const;
     double grid_value(uint32_t address) const;  // the input value an entry stands for
     std::string describe() const;
 };
@@ -53,33 +56,42 @@ inline __int128 round_shift_nearest(__int128 x, int s) {
 }
 
 // Inline: every table read of the bit-accurate datapath forms an address.
-[[gnu::always_inline]] inline uint32_t index_map::address_of(fixed_word w) const {
+template <index_map::kind K>
+[[gnu::always_inline]] inline uint32_t index_map::address_of_kind(fixed_word w) const {
     const uint32_t n = size();
+    if constexpr (K == kind::periodic) {  // the bits below one turn, rounded at the address's LSB
+        const int s = w.frac - bits;
+        // (raw + 2^(s-1)) >> s, as ((raw >> (s-1)) + 1) >> 1: the same floor, and no overflow
+        if (s > 0 && s < 64) return static_cast<uint32_t>(((w.raw >> (s - 1)) + 1) >> 1) & (n - 1);
+        return static_cast<uint32_t>(static_cast<uint64_t>(round_shift_nearest(w.raw, s))) & (n - 1);
+    } else if constexpr (K == kind::linear) {
+        const __int128 offset = w.raw - times_pow2(static_cast<int64_t>(lo), w.frac);
+        const __int128 k = round_shift_nearest(offset * (n - 1), w.frac + range_log2);
+        return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
+    } else {
+        const int mant_bits = bits - exp_bits;
+        const uint64_t m = static_cast<uint64_t>(w.raw < 0 ? -w.raw : w.raw);
+        if (m == 0) return 0;
+        const int lead = 63 - __builtin_clzll(m);  // leading-one detector
+        const int exponent = lead - w.frac;         // |x| in [2^exponent, 2^(exponent+1))
+        if (exponent >= emin + (1 << exp_bits) - 1) return n - 1;  // saturate
+        __int128 address;
+        if (exponent < emin) {  // subnormal: |x| / 2^emin in mant_bits bits
+            address = round_shift_nearest(m, w.frac + emin - mant_bits);
+        } else {
+            const int k = exponent - emin + 1;
+            const __int128 mant = round_shift_nearest(m - (uint64_t{1} << lead), lead - mant_bits);
+            address = (static_cast<__int128>(k) << mant_bits) + mant;  // carry ok
+        }
+        return static_cast<uint32_t>(address > n - 1 ? n - 1 : address);
+    }
+}
+
+[[gnu::always_inline]] inline uint32_t index_map::address_of(fixed_word w) const {
     switch (type) {
-        case kind::periodic:  // the bits below one turn, rounded at the address's LSB
-            return static_cast<uint32_t>(static_cast<uint64_t>(round_shift_nearest(w.raw, w.frac - bits))) & (n - 1);
-        case kind::linear: {
-            const __int128 offset = w.raw - times_pow2(static_cast<int64_t>(lo), w.frac);
-            const __int128 k = round_shift_nearest(offset * (n - 1), w.frac + range_log2);
-            return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
-        }
-        case kind::minifloat: {
-            const int mant_bits = bits - exp_bits;
-            const uint64_t m = static_cast<uint64_t>(w.raw < 0 ? -w.raw : w.raw);
-            if (m == 0) return 0;
-            const int lead = 63 - __builtin_clzll(m);  // leading-one detector
-            const int exponent = lead - w.frac;         // |x| in [2^exponent, 2^(exponent+1))
-            if (exponent >= emin + (1 << exp_bits) - 1) return n - 1;  // saturate
-            __int128 address;
-            if (exponent < emin) {  // subnormal: |x| / 2^emin in mant_bits bits
-                address = round_shift_nearest(m, w.frac + emin - mant_bits);
-            } else {
-                const int k = exponent - emin + 1;
-                const __int128 mant = round_shift_nearest(m - (uint64_t{1} << lead), lead - mant_bits);
-                address = (static_cast<__int128>(k) << mant_bits) + mant;  // carry ok
-            }
-            return static_cast<uint32_t>(address > n - 1 ? n - 1 : address);
-        }
+        case kind::periodic: return address_of_kind<kind::periodic>(w);
+        case kind::linear: return address_of_kind<kind::linear>(w);
+        case kind::minifloat: return address_of_kind<kind::minifloat>(w);
     }
     return 0;
 }
@@ -96,7 +108,12 @@ public:
 
     // The ROM entry at the address of a datapath word, as a word of the entry format. Not
     // counted: the algorithms record their reads per call (record_accesses).
-    [[gnu::always_inline]] fixed_word read_word(fixed_word x) const { return {codes_[index_.address_of(x)], entry_.frac}; }
+    [[gnu::always_inline]] fixed_word read_word(fixed_word x) const { return {code_at(x), entry_.frac}; }
+    // The ROM code alone (its binary point: entry_format().frac).
+    [[gnu::always_inline]] int64_t code_at(fixed_word x) const { return codes_[index_.address_of(x)]; }
+    // code_at(x) for a table whose index map is of kind K.
+    template <index_map::kind K>
+    [[gnu::always_inline]] int64_t code_at_kind(fixed_word x) const { return codes_[index_.address_of_kind<K>(x)]; }
     void record_accesses(uint64_t n) const { accesses_ += n; }
 
     // Read in table mode: the entry at the address of x. Counts one access.

@@ -128,6 +128,12 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
 const lookup_table& table_set::build(table_id id) const {
     std::unique_ptr<lookup_table>& t = tables_[static_cast<int>(id)];
     t = recipes_[static_cast<int>(id)]();
+    if (t->index().type != index_kind_of(id))
+        throw model_bug("table " + t->name() + ": its index map is not of the kind index_kind_of says");
+    const int constant_frac = entry_frac_at_16_bits(id);
+    if (t->entry_format().bits == 16 && constant_frac >= 0 && t->entry_format().frac != constant_frac)
+        throw model_bug("table " + t->name() + ": its 16-bit entries are " + t->entry_format().describe() +
+                        ", entry_frac_at_16_bits says " + std::to_string(constant_frac) + " fraction bits");
     return *t;
 }
 

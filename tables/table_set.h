@@ -47,6 +47,34 @@ enum class table_id : int {
 constexpr int table_count = static_cast<int>(table_id::count_);
 const char* table_name(table_id id);
 
+// The binary point of each table's entries at 16-bit entries (fixed_format::for_range of the
+// table's range, tables/table_set.cpp) as a constant, for the datapath of constant formats
+// (model/datapath.h, fixed_arith_paper_formats); -1 for the light tables, whose range follows the
+// material. table_set checks each table against it when it builds one.
+constexpr int entry_frac_at_16_bits(table_id id) {
+    switch (id) {
+        case table_id::sin: case table_id::cos: return 14;  // s16.14, +-1
+        case table_id::asin: return 16;                      // s16.16, +-1/4 turn
+        case table_id::atan: return 17;                      // u16.17, [0, 1/4] turn
+        case table_id::rsin: case table_id::rcos: return 7;  // s16.7, +-128
+        case table_id::tprop: case table_id::recip: return 15;  // u16.15, [0, 1]
+        case table_id::atan_octant: return 18;               // u16.18, [0, 1/8] turn
+        case table_id::sec_octant: return 15;                // u16.15, [1, sqrt 2]
+        default: return -1;
+    }
+}
+
+// The kind of each table's index map (tables/table_set.cpp), as a constant for the same datapath;
+// checked when a table is built.
+constexpr index_map::kind index_kind_of(table_id id) {
+    switch (id) {
+        case table_id::sin: case table_id::cos: case table_id::rsin: case table_id::rcos:
+            return index_map::kind::periodic;
+        case table_id::atan: return index_map::kind::minifloat;
+        default: return index_map::kind::linear;
+    }
+}
+
 // Phong parameters (eq. 2): I = Ia ka + Ii (kd max(0, N'.L') + ks max(0, N'.H')^n).
 // Eq. 2 as printed omits kd and the Ii on the specular term; the paper's k's sum to 1.
 struct phong_params {

@@ -23,8 +23,8 @@ struct fixed_format {
     double lsb() const;            // value of one LSB
     double max_value() const;      // largest representable value
     double min_value() const;      // smallest representable value (0 when unsigned)
-    int64_t max_raw() const { return (int64_t{1} << (is_signed ? bits - 1 : bits)) - 1; }
-    int64_t min_raw() const { return is_signed ? -(int64_t{1} << (bits - 1)) : 0; }
+    constexpr int64_t max_raw() const { return (int64_t{1} << (is_signed ? bits - 1 : bits)) - 1; }
+    constexpr int64_t min_raw() const { return is_signed ? -(int64_t{1} << (bits - 1)) : 0; }
     std::string describe() const;  // e.g. "s16.14" = signed, 16 bits, 14 fraction bits
 
     // The narrowest-integer format of `bits` bits that holds values of magnitude < max_abs

@@ -76,6 +76,62 @@ TEST_CASE("datapath: bit-accurate operations are quantised, float ones exact, co
     CHECK_FALSE(sum == n);
 }
 
+TEST_CASE("constant formats: the paper's datapath gives the words of the run-time one", "[datapath]") {
+    // fixed_arith_paper_formats takes the formats as constants; every operation and read must
+    // give the word fixed_arith gives, on every format the algorithms combine (whole
+    // algorithms: tests/core/test_counts.cpp compares results with the counting path, which
+    // runs fixed_arith).
+    for (int index_bits : {6, 10, 14}) {
+        numeric_config c;
+        c.index_bits = index_bits;
+        CAPTURE(index_bits);
+        REQUIRE(fixed_arith_paper_formats::fits(c));
+        const table_set tables(c);
+        basic_datapath<fixed_arith> runtime(tables);
+        basic_datapath<fixed_arith_paper_formats> constant(tables);
+        const datapath_formats& f = runtime.formats();
+        CHECK(constant.formats().angle == f.angle);
+        CHECK(constant.formats().value == f.value);
+        CHECK(constant.formats().ratio == f.ratio);
+        const fixed_format formats[] = {f.angle, f.value, f.ratio};
+        testing::sample_generator g(23 + index_bits);
+        int wrong = 0, checked = 0;
+        auto same = [&](fixed_word a, fixed_word b) {
+            ++checked;
+            if (a.raw != b.raw || a.frac != b.frac) ++wrong;
+        };
+        for (int i = 0; i < 20000; ++i) {
+            const fixed_format& fa = formats[i % 3];
+            const fixed_format& fb = formats[(i / 3) % 3];
+            const fixed_format& fr = formats[(i / 9) % 3];
+            const double range = i % 7 == 0 ? 40000.0 : 4.5;  // saturating operands too
+            const fixed_word a = runtime.input(g.uniform(-range, range), fa);
+            const fixed_word b = runtime.input(g.uniform(-range, range), fb);
+            same(constant.add(a, b, fr), runtime.add(a, b, fr));
+            same(constant.sub(a, b, fr), runtime.sub(a, b, fr));
+            same(constant.mul(a, b, fr), runtime.mul(a, b, fr));
+            same(constant.input(value_of(a), fr), runtime.input(value_of(a), fr));
+            for (int t = 0; t < table_count; ++t) {
+                const auto id = static_cast<table_id>(t);
+                same(constant.read(id, a), runtime.read(id, a));
+                same(constant.read(id, b), runtime.read(id, b));
+            }
+            const auto [s1, c1] = constant.read_pair(table_id::sin, table_id::cos, a);
+            const auto [s2, c2] = runtime.read_pair(table_id::sin, table_id::cos, a);
+            same(s1, s2);
+            same(c1, c2);
+        }
+        CHECK(checked > 20000 * 28);
+        CHECK(wrong == 0);
+    }
+    numeric_config narrow;
+    narrow.datapath_bits = 24;
+    CHECK_FALSE(fixed_arith_paper_formats::fits(narrow));
+    numeric_config wide_entries;
+    wide_entries.entry_bits = 20;
+    CHECK_FALSE(fixed_arith_paper_formats::fits(wide_entries));
+}
+
 TEST_CASE("paired reads: two reads at one address, the same values and counts", "[datapath]") {
     // Bit-accurate: the two ROM words at the word's address.
     numeric_config c;
