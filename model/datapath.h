@@ -136,16 +136,13 @@ struct fixed_arith_paper_formats : fixed_arith {
     // The entry's binary point from entry_frac_at_16_bits (checked when the table is built),
     // or from the table where its format follows the material (the light tables).
     [[gnu::always_inline]] static value read(const lookup_table& t, table_id id, value x) {
-        const int frac = entry_frac_at_16_bits(id);
+        const int frac = entry_frac_at_16_bits(id) >= 0 ? entry_frac_at_16_bits(id) : t.entry_format().frac;
         switch (index_kind_of(id)) {  // a constant where the algorithm names its table
-            case index_map::kind::periodic:
-                return {t.code_at_kind<index_map::kind::periodic>(x), frac < 0 ? t.entry_format().frac : frac};
-            case index_map::kind::linear:
-                return {t.code_at_kind<index_map::kind::linear>(x), frac < 0 ? t.entry_format().frac : frac};
-            case index_map::kind::minifloat:
-                return {t.code_at_kind<index_map::kind::minifloat>(x), frac < 0 ? t.entry_format().frac : frac};
+            case index_map::kind::periodic: return {t.code_at_kind<index_map::kind::periodic>(x), frac};
+            case index_map::kind::linear: return {t.code_at_kind<index_map::kind::linear>(x), frac};
+            case index_map::kind::minifloat: return {t.code_at_kind<index_map::kind::minifloat>(x), frac};
         }
-        return t.read_word(x);
+        return t.read_word(x);  // not reached: every kind is a case
     }
     [[gnu::always_inline]] static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
         return {read(t[a], a, x), read(t[b], b, x)};
