@@ -6,7 +6,6 @@
 #include "testbench/scene/image_files.h"
 #include "testbench/fragment_capture.h"
 #include "testbench/report.h"
-#include "testbench/scene/image_files.h"
 #include "testbench/trace_outputs.h"
 
 #include <chrono>
@@ -41,13 +40,10 @@ std::string describe_pipeline(const pipeline_config& c) {
     return t.str();
 }
 
-image8 rgb_image(const pipeline& p) {
-    image8 img(p.width(), p.height(), 3);
-    const std::vector<uint8_t>& fb = p.image();
-    for (size_t i = 0, n = static_cast<size_t>(p.width()) * p.height(); i < n; ++i)
-        for (int c = 0; c < 3; ++c) img.values[i * 3 + c] = fb[i * 4 + c];
-    return img;
-}
+// The framebuffer's RGBA words as RGB pixels, in place.
+static image8_view rgb_view(const pipeline& p) { return {p.width(), p.height(), 3, 4, p.image().data()}; }
+
+image8 rgb_image(const pipeline& p) { return packed(rgb_view(p)); }
 
 void add_host_stats(pipeline& p, double elaboration, double seconds) {
     const uint64_t shaded = p.stats().value("fragments.shaded").count;
@@ -120,8 +116,7 @@ run_outputs write_run_outputs(const std::string& dir, const pipeline& p, const s
                               const nlohmann::json& configuration, const std::string& png_name,
                               const std::string& json_name) {
     run_outputs o{dir + "/" + png_name, dir + "/" + json_name};
-    // The framebuffer's RGBA words as RGB (rgb_image's pixels, without the copy).
-    write_image_file(o.png, image8_view(p.width(), p.height(), 3, 4, p.image().data()));
+    write_image_file(o.png, rgb_view(p));  // rgb_image's pixels, without the copy
     atomic_output_file report(o.json);
     report.stream() << report_json(p.stats(), scene_label, configuration).dump(2) << "\n";
     report.commit();

@@ -99,14 +99,8 @@ void write_image_file(const std::string& path, const image8_view& image) {
         throw user_error(path + ": nothing to write (empty or malformed image)");
     const bool png = has_png_extension(path);
     const image_codec* codec = png ? nullptr : &image_codec_module();  // loaded before the temporary is made
-    auto packed = [&image] {  // what the other formats' writer takes
-        image8 out(image.width, image.height, image.channels);
-        for (size_t p = 0, n = size_t(image.width) * image.height; p < n; ++p)
-            for (int c = 0; c < image.channels; ++c) out.values[p * image.channels + c] = image.data[p * image.pixel_bytes + c];
-        return out;
-    };
     const std::string temp = temp_name_beside(path);
-    const std::string why = png ? write_png(temp, image) : codec->write(temp, packed());
+    const std::string why = png ? write_png(temp, image) : codec->write(temp, packed(image));
     if (!why.empty()) {
         std::remove(temp.c_str());
         throw user_error(path + ": cannot write image: " + why);

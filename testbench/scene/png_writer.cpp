@@ -100,15 +100,32 @@ void copy_channels(const uint8_t* from, int pixel_bytes, int n, uint8_t* to) {
 
 }  // namespace
 
+void image8_view::pack_row(int y, uint8_t* out) const {
+    const uint8_t* source = data + static_cast<size_t>(y) * width * pixel_bytes;
+    switch (channels) {  // the channel count a constant of the loop
+        case 1: copy_channels<1>(source, pixel_bytes, width, out); break;
+        case 2: copy_channels<2>(source, pixel_bytes, width, out); break;
+        case 3: copy_channels<3>(source, pixel_bytes, width, out); break;
+        default: copy_channels<4>(source, pixel_bytes, width, out); break;
+    }
+}
+
+image8 packed(const image8_view& view) {
+    image8 out(view.width, view.height, view.channels);
+    const size_t row_bytes = static_cast<size_t>(view.width) * view.channels;
+    for (int y = 0; y < view.height; ++y) view.pack_row(y, out.values.data() + y * row_bytes);
+    return out;
+}
+
 std::string write_png(const std::string& path, const image8_view& image) {
     if (image.channels < 1 || image.channels > 4) return "a PNG has 1 to 4 channels";
     // The rows as PNG pixels (the view's first `channels` bytes of each pixel), two of them: a
     // row and the one above. Sums of a row's costs fit in 32 bits below 2^24 bytes a row.
     const size_t row_bytes = static_cast<size_t>(image.width) * image.channels;
     const size_t source_row_bytes = static_cast<size_t>(image.width) * image.pixel_bytes;
-    const bool packed = image.pixel_bytes == image.channels;
+    const bool already_packed = image.pixel_bytes == image.channels;
     const bool choose_here = image.width > 1 && row_bytes < (size_t(1) << 24);
-    std::vector<uint8_t> rows(packed ? 0 : 2 * row_bytes);
+    std::vector<uint8_t> rows(already_packed ? 0 : 2 * row_bytes);
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
     if (!file) return "cannot open for writing";
     png_failure failure;
@@ -140,14 +157,9 @@ std::string write_png(const std::string& path, const image8_view& image) {
     for (int y = 0; y < image.height; ++y) {
         const uint8_t* source = image.data + y * source_row_bytes;
         const uint8_t* row = source;
-        if (!packed) {
+        if (!already_packed) {
             uint8_t* out = rows.data() + (y % 2) * row_bytes;
-            switch (image.channels) {  // the channel count a constant of the loop
-                case 1: copy_channels<1>(source, image.pixel_bytes, image.width, out); break;
-                case 2: copy_channels<2>(source, image.pixel_bytes, image.width, out); break;
-                case 3: copy_channels<3>(source, image.pixel_bytes, image.width, out); break;
-                default: copy_channels<4>(source, image.pixel_bytes, image.width, out); break;
-            }
+            image.pack_row(y, out);
             row = out;
         }
         if (y > 0 && choose_here)

@@ -23,7 +23,13 @@ struct image8_view {
         : width(w), height(h), channels(c), pixel_bytes(bytes_per_pixel), data(pixels) {}
     image8_view(const image8& image)  // NOLINT: an image is a view of itself
         : image8_view(image.width, image.height, image.channels, image.channels, image.values.data()) {}
+
+    // Row y's pixels packed, the first `channels` bytes of each, into `out` (width x channels bytes).
+    void pack_row(int y, uint8_t* out) const;
 };
+
+// The view's pixels as an image of their own.
+image8 packed(const image8_view& view);
 
 // "" on success, the reason otherwise (without the file's name).
 std::string write_png(const std::string& path, const image8_view& image);
