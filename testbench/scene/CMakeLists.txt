@@ -28,12 +28,16 @@ add_library(bumpsim_scene STATIC
   world_map.cpp          # Fig. 15's Earth image or its stand-in
   image_compare.cpp      # PSNR, errors, false-colour difference, montage
   image_codec.cpp        # loads libbumpsim_oiio.so on first use (dlopen)
-  png_writer.cpp         # PNG out through libpng: frame.png without OpenImageIO
 )
 target_include_directories(bumpsim_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_scene
-  PUBLIC bumpsim_surface bumpsim_render bumpsim_config nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tomlplusplus::tomlplusplus PNG::PNG ${CMAKE_DL_LIBS})
+  PUBLIC bumpsim_surface bumpsim_render bumpsim_config bumpsim_png nlohmann_json::nlohmann_json
+  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
+# PNG out through libpng: frame.png without OpenImageIO. A library of its own, so that the
+# sweep tests' fake worker writes its frame.png with the same code.
+add_library(bumpsim_png STATIC png_writer.cpp)
+target_include_directories(bumpsim_png PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bumpsim_png PUBLIC bumpsim_surface PRIVATE PNG::PNG)
 # OpenImageIO only in this module, loaded on first image use: a process that touches no image
 # file never loads OIIO's ~266 shared libraries (testbench/scene/image_codec.h). Built beside bumpsim.
 add_library(bumpsim_oiio MODULE image_codec_oiio.cpp)

@@ -2,7 +2,7 @@
 # fake worker (fake_worker.cpp) that takes `bumpsim run`'s command line and writes a tiny
 # frame and report in milliseconds; so no test here depends on the pipeline.
 add_executable(sweep_fake_worker fake_worker.cpp)
-target_link_libraries(sweep_fake_worker PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sweep_fake_worker PRIVATE bumpsim_png nlohmann_json::nlohmann_json)
 
 # Spec expansion and shards: no processes, no images. --as-needed keeps OpenImageIO's ~260
 # shared libraries (0.5 s of loading per test process) out of this one.

@@ -6,8 +6,10 @@
 //   --set fake.fail=exit|signal|noreport|hang   exit 3 / SIGSEGV / exit 0 without report.json /
 //                          write DIR/pid.txt and sleep 60 s (a hung worker)
 // Any other --set key is accepted and listed in the report's configuration.
-// The PNG is written by hand (stored deflate blocks), not through OpenImageIO: a binary linked
-// with OpenImageIO loads ~260 shared libraries at start, which would dominate the tests' time.
+// The PNG goes through bumpsim's own libpng writer (testbench/scene/png_writer.h), not through
+// OpenImageIO, whose ~260 shared libraries would dominate the tests' time.
+#include "testbench/scene/png_writer.h"
+
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 #include <thread>
@@ -23,58 +25,6 @@
 #include <map>
 #include <string>
 #include <vector>
-
-namespace {
-
-uint32_t crc32(const std::string& bytes) {
-    uint32_t crc = 0xffffffffu;
-    for (const char c : bytes) {
-        crc ^= static_cast<unsigned char>(c);
-        for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
-    }
-    return ~crc;
-}
-
-std::string big_endian(uint32_t v) {
-    return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
-            static_cast<char>(v)};
-}
-
-std::string chunk(const std::string& type, const std::string& data) {
-    return big_endian(static_cast<uint32_t>(data.size())) + type + data +
-           big_endian(crc32(type + data));
-}
-
-// An 8-bit RGBA PNG of one gray level, alpha 255; small enough for one stored deflate block.
-bool write_png(const std::string& path, int size, unsigned char level) {
-    std::string raw;
-    for (int y = 0; y < size; ++y) {
-        raw += '\0';  // filter: none
-        for (int x = 0; x < size; ++x)
-            raw += std::string{char(level), char(level), char(level), char(255)};
-    }
-    uint32_t a = 1, b = 0;
-    for (const char c : raw) {
-        a = (a + static_cast<unsigned char>(c)) % 65521;
-        b = (b + a) % 65521;
-    }
-    const auto n = static_cast<uint16_t>(raw.size());
-    std::string zlib = {char(0x78),
-                        char(0x01),
-                        char(1),
-                        char(n & 0xff),
-                        char(n >> 8),
-                        char(~n & 0xff),
-                        char((~n >> 8) & 0xff)};
-    zlib += raw + big_endian((b << 16) | a);
-    const std::string header = big_endian(size) + big_endian(size) +
-                               std::string{char(8), char(6), char(0), char(0), char(0)};
-    std::ofstream out(path, std::ios::binary);
-    out << "\x89PNG\r\n\x1a\n" << chunk("IHDR", header) << chunk("IDAT", zlib) << chunk("IEND", "");
-    return static_cast<bool>(out);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
@@ -131,8 +81,12 @@ int main(int argc, char** argv) {
     if (fail == "noreport") return 0;
 
     const int size = 4;
-    if (!write_png(out + "/frame.png", size, static_cast<unsigned char>(level))) {
-        std::cerr << "fake_worker: cannot write frame.png\n";
+    bumpsim::image8 frame(size, size, 4, static_cast<uint8_t>(level));
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) frame.at(x, y, 3) = 255;
+    const std::string why = bumpsim::write_png(out + "/frame.png", frame);
+    if (!why.empty()) {
+        std::cerr << "fake_worker: cannot write frame.png: " << why << "\n";
         return 1;
     }
 
