@@ -48,15 +48,4 @@ polar_encoding::code polar_encoding::encode(const polar& p) const {
     return c;
 }
 
-polar polar_encoding::decode(const code& c) const {
-    return {c.phi * phi_step(), c.theta * theta_step()};
-}
-
-double polar_encoding::phi_step() const { return two_pi / pow2(phi_bits); }
-double polar_encoding::theta_step() const { return pi / (pow2(theta_bits) - 1.0); }
-
-polar tangent_to_spherical_frame(const polar& bump, double twist, double w) {
-    return {wrap_phi(w < 0.0 ? twist - bump.phi : twist + bump.phi), bump.theta};
-}
-
 }  // namespace bumpsim

@@ -2,6 +2,8 @@
 // projection on the xy plane, measured from +x toward +y; theta is the angle from +z.
 #pragma once
 
+#include "model/numeric/fixed_point.h"
+
 #include <glm/vec3.hpp>
 
 #include <cstdint>
@@ -42,7 +44,9 @@ double angle_between(const polar& a, const polar& b);
 // expressed in N's spherical frame: phi' = twist + phi when w = +1, twist - phi when w = -1;
 // theta kept. With twist = 0 and w = +1 it is the vector itself (the paper's rotation without
 // correction). In hardware: one adder (subtractor) on the phi code.
-polar tangent_to_spherical_frame(const polar& bump, double twist, double w);
+inline polar tangent_to_spherical_frame(const polar& bump, double twist, double w) {
+    return {wrap_phi(w < 0.0 ? twist - bump.phi : twist + bump.phi), bump.theta};
+}
 
 // Storage encoding of a polar vector in a memory word: phi in `phi_bits` bits wrapping modulo
 // 2 pi (code k means k * 2 pi / 2^phi_bits), theta in `theta_bits` bits over [0, pi] with both
@@ -56,9 +60,9 @@ struct polar_encoding {
         uint32_t theta = 0;
     };
     code encode(const polar& p) const;
-    polar decode(const code& c) const;
-    double phi_step() const;    // radians per phi LSB
-    double theta_step() const;  // radians per theta LSB
+    polar decode(const code& c) const { return {c.phi * phi_step(), c.theta * theta_step()}; }
+    double phi_step() const { return two_pi / pow2(phi_bits); }            // radians per phi LSB
+    double theta_step() const { return pi / (pow2(theta_bits) - 1.0); }  // radians per theta LSB
 };
 
 }  // namespace bumpsim

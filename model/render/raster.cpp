@@ -97,6 +97,8 @@ struct vector_attribute {
 struct raster_core::triangle_setup {
     int64_t a[3], b[3], c[3];  // edge i (opposite vertex i): E_i = a X + b Y + c, sub-pixels
     bool owns[3];              // top-left rule: samples exactly on edge i belong to it
+    int64_t least_e[3];        // a sample is inside edge i when E_i >= least_e[i] (owns: 0, else 1)
+    int64_t step_x[3];         // E_i's change from one pixel to the next in x: a[i] 2^subpixel_bits
     double inv_area2 = 0.0;    // 1 / (twice the signed area), sub-pixel units
     double inv_w[3], depth[3];
     glm::dvec2 uv[3];
@@ -158,6 +160,8 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
         s.b[i] = dx;
         s.c[i] = dy * X[j] - dx * Y[j];
         s.owns[i] = dy < 0 || (dy == 0 && dx > 0);
+        s.least_e[i] = s.owns[i] ? 0 : 1;
+        s.step_x[i] = s.a[i] * (int64_t{1} << o.subpixel_bits);
     }
     s.inv_area2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
 
@@ -264,8 +268,9 @@ int clip_to_near(const corners& in, std::array<scene_vertex, 4>& made, std::arra
     return triangles;
 }
 
+// d in [0, 1] (the callers test it): the scaled value is then >= 0.5, so truncation is its floor.
 uint32_t quantize_depth(double d) {
-    return static_cast<uint32_t>(std::floor(d * 4294967295.0 + 0.5));
+    return static_cast<uint32_t>(static_cast<int64_t>(d * 4294967295.0 + 0.5));
 }
 
 }  // namespace
@@ -347,23 +352,24 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
 
 namespace {
 
-// Whether pixel (x, y)'s centre is inside triangle s (top-left rule), its edge functions in `e`.
-bool inside(const setup& s, int subpixel_bits, int x, int y, int64_t (&e)[3]) {
+// The edge functions of triangle s at the centre of pixel (x, y).
+void edges_at(const setup& s, int subpixel_bits, int x, int y, int64_t (&e)[3]) {
     const int64_t half = int64_t{1} << (subpixel_bits - 1);
     const int64_t X = (int64_t{x} << subpixel_bits) + half, Y = (int64_t{y} << subpixel_bits) + half;
-    bool in = true;
-    for (int i = 0; i < 3; ++i) {
-        e[i] = s.a[i] * X + s.b[i] * Y + s.c[i];
-        in = in && (e[i] > 0 || (e[i] == 0 && s.owns[i]));
-    }
-    return in;
+    for (int i = 0; i < 3; ++i) e[i] = s.a[i] * X + s.b[i] * Y + s.c[i];
 }
+
+// Whether a sample with edge functions e is inside triangle s (top-left rule).
+bool covers(const setup& s, const int64_t (&e)[3]) {
+    return (e[0] >= s.least_e[0]) & (e[1] >= s.least_e[1]) & (e[2] >= s.least_e[2]);
+}
+
 
 // The hierarchical depth test. floor(n / d) and ceil(n / d) for d > 0.
 int64_t floor_div(int64_t n, int64_t d) { return n / d - ((n % d != 0) && (n < 0) ? 1 : 0); }
 int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }
 
-// The samples of triangle s in the pixel rectangle [xa, xb] x [ya, yb], the same as inside()
+// The samples of triangle s in the pixel rectangle [xa, xb] x [ya, yb], the same as covers()
 // would find, counted row by row from the edge functions (no per-sample work): on row y edge i
 // is A x + K with A = a_i 2^bits, and a sample is in when A x + K >= (owns_i ? 0 : 1).
 uint64_t covered_samples(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb) {
@@ -400,7 +406,7 @@ double least_depth(const setup& s, int subpixel_bits, int xa, int xb, int ya, in
     for (const int x : {xa, xb})
         for (const int y : {ya, yb}) {
             int64_t e[3];
-            inside(s, subpixel_bits, x, y, e);
+            edges_at(s, subpixel_bits, x, y, e);
             double w[3];
             s.screen_weights(e, w);
             const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
@@ -426,7 +432,8 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
     const raster_block blk = block(index);
     const int sp = options_.subpixel_bits;
     const size_t words = static_cast<size_t>(blk.width) * blk.height;
-    winner.assign(words, -1);
+    winner.resize(words);  // no reallocation once the scratch has held a whole block
+    std::fill(winner.begin(), winner.end(), -1);
     block_result r;
     // The hierarchical depth test: the block's greatest depth word, kept up to date as the
     // triangles are tested (hardware keeps it beside the depth buffer).
@@ -442,10 +449,13 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
             continue;
         }
         const uint32_t updates_before = r.depth_updates;
-        for (int y = ya; y <= yb; ++y)
+        for (int y = ya; y <= yb; ++y) {
+            int64_t e_row[3];  // the edge functions at (xa, y), stepped in x (exact integers)
+            edges_at(s, sp, xa, y, e_row);
             for (int x = xa; x <= xb; ++x) {
-                int64_t e[3];
-                if (!inside(s, sp, x, y, e)) continue;
+                const int64_t e[3] = {e_row[0], e_row[1], e_row[2]};
+                for (int j = 0; j < 3; ++j) e_row[j] += s.step_x[j];
+                if (!covers(s, e)) continue;
                 double w[3];
                 s.screen_weights(e, w);
                 const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
@@ -459,6 +469,7 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
                     ++r.depth_updates;
                 }
             }
+        }
         if (hierarchical && r.depth_updates != updates_before) greatest = greatest_word(depth, words);
     }
     return r;
@@ -479,7 +490,7 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             if (winner[i] < 0) continue;
             const setup& s = setups_[winner[i]];
             int64_t e[3];
-            inside(s, sp, x, y, e);
+            edges_at(s, sp, x, y, e);
             double w[3];
             s.screen_weights(e, w);
             double p[3];
@@ -487,7 +498,7 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             const double norm = 1.0 / (p[0] + p[1] + p[2]);
             for (double& pj : p) pj *= norm;
 
-            fragment f;
+            fragment& f = out.emplace_back();  // built in place: no copy of the record
             f.x = static_cast<uint16_t>(x);
             f.y = static_cast<uint16_t>(y);
             f.depth = depth[i];
@@ -511,7 +522,6 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             counts.l_interpolations += s.light_count;
             if (s.specular) counts.h_interpolations += s.light_count;
             f.handedness = s.handedness;
-            out.push_back(f);
             ++r.shaded;
         }
     counts.depth_tests += r.depth_tests;

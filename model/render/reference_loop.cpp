@@ -1,12 +1,16 @@
 #include "model/render/reference_loop.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace bumpsim {
 
 std::vector<uint8_t> cleared_framebuffer(const scene_data& scene) {
     std::vector<uint8_t> fb(static_cast<size_t>(scene.width) * scene.height * 4);
-    for (size_t i = 0; i < fb.size(); i += 4) std::copy(scene.background.begin(), scene.background.end(), &fb[i]);
+    // The first pixel, then the pixels done so far copied after themselves (a few block copies).
+    std::memcpy(fb.data(), scene.background.data(), 4);
+    for (size_t done = 4; done < fb.size(); done *= 2)
+        std::memcpy(fb.data() + done, fb.data(), std::min(done, fb.size() - done));
     return fb;
 }
 
@@ -25,24 +29,18 @@ reference_result reference_renderer::render() {
     r.height = scene.height;
     r.rgba = cleared_framebuffer(scene);
     r.raster = setup_counts_;
-    depth_.assign(static_cast<size_t>(scene.width) * scene.height, depth_clear);
-
+    // Each block is processed once per frame and the blocks do not overlap, so a block's depth
+    // words start cleared and are not needed after it: no frame-sized depth buffer.
     for (int b = 0; b < raster_.block_count(); ++b) {
         if (!raster_.block_has_triangles(b)) continue;
         const raster_block blk = raster_.block(b);
         block_depth_.resize(static_cast<size_t>(blk.width) * blk.height);
-        for (int y = 0; y < blk.height; ++y)
-            std::copy_n(&depth_[static_cast<size_t>(blk.y0 + y) * scene.width + blk.x0], blk.width,
-                        &block_depth_[static_cast<size_t>(y) * blk.width]);
+        std::fill(block_depth_.begin(), block_depth_.end(), depth_clear);
         batch_.clear();
         raster_.process_block(b, block_depth_.data(), batch_, winner_, r.raster);
-        for (int y = 0; y < blk.height; ++y)
-            std::copy_n(&block_depth_[static_cast<size_t>(y) * blk.width], blk.width,
-                        &depth_[static_cast<size_t>(blk.y0 + y) * scene.width + blk.x0]);
-
         shader_.shade(maps_, batch_);
         for (const fragment& f : batch_)
-            std::copy(f.pixel.begin(), f.pixel.end(), &r.rgba[(static_cast<size_t>(f.y) * scene.width + f.x) * 4]);
+            std::memcpy(&r.rgba[(static_cast<size_t>(f.y) * scene.width + f.x) * 4], f.pixel.data(), 4);
     }
     r.rotation_ops = shader_.rotation().counts();
     r.illumination_ops = shader_.illumination().counts();

@@ -38,7 +38,7 @@ private:
     frame_textures maps_;
     block_shader shader_;
     // scratch, kept between frames
-    std::vector<uint32_t> depth_, block_depth_;
+    std::vector<uint32_t> block_depth_;
     std::vector<int32_t> winner_;
     std::vector<fragment> batch_;
 };

@@ -67,10 +67,6 @@ void illumination_bank::reset_counts() {
     for (const auto& a : algorithms_) a->reset_counts();
 }
 
-polar bump_vector_in_reference_frame(const polar& texel, const fragment& f, bool twist_correction) {
-    return twist_correction ? tangent_to_spherical_frame(texel, f.twist, f.handedness) : texel;
-}
-
 rgba8 modulate(const rgba8& color, double intensity) {
     rgba8 out = color;
     for (int c = 0; c < 3; ++c)

@@ -65,7 +65,9 @@ void count_illumination(illumination_bank& bank, const fragment* first, const fr
 
 // The bump vector of a fragment in N's spherical frame: the texel as sampled (tangent frame),
 // turned by the fragment's twist when `twist_correction` (E7), taken as it is otherwise.
-polar bump_vector_in_reference_frame(const polar& texel, const fragment& f, bool twist_correction);
+inline polar bump_vector_in_reference_frame(const polar& texel, const fragment& f, bool twist_correction) {
+    return twist_correction ? tangent_to_spherical_frame(texel, f.twist, f.handedness) : texel;
+}
 
 // round(clamp(I * c / 255) * 255) per color channel; alpha kept.
 rgba8 modulate(const rgba8& color, double intensity);

@@ -190,16 +190,26 @@ encoded_texture encode_color_map(const color_map& map, const texture_options& o)
     return t;
 }
 
+namespace {
+
+// The texel nearest sampling reads at (u, v), repeat addressing.
+void nearest_texel(int width, int height, double u, double v, int& x, int& y) {
+    const double fu = u - std::floor(u), fv = v - std::floor(v);
+    x = std::min(width - 1, static_cast<int>(fu * width));
+    y = std::min(height - 1, static_cast<int>(fv * height));
+}
+
+}  // namespace
+
 sample_taps taps_for(int width, int height, double u, double v, sampling_mode mode) {
     sample_taps s;
-    const double fu = u - std::floor(u), fv = v - std::floor(v);  // repeat
     if (mode == sampling_mode::nearest) {
         s.count = 1;
-        s.x[0] = std::min(width - 1, static_cast<int>(fu * width));
-        s.y[0] = std::min(height - 1, static_cast<int>(fv * height));
+        nearest_texel(width, height, u, v, s.x[0], s.y[0]);
         s.weight[0] = 65536;
         return s;
     }
+    const double fu = u - std::floor(u), fv = v - std::floor(v);  // repeat
     const double px = fu * width - 0.5, py = fv * height - 0.5;
     const double x0 = std::floor(px), y0 = std::floor(py);
     const uint32_t wx = static_cast<uint32_t>(std::floor((px - x0) * 256.0 + 0.5));
@@ -248,8 +258,16 @@ rgba8 filter_color(const uint8_t* const* texels, const sample_taps& taps) {
 
 namespace {
 
+// Nearest sampling takes its one texel without forming taps (the same texel taps_for names).
 template <class Filter>
 auto sample_direct(const encoded_texture& t, double u, double v, sampling_mode mode, Filter f) {
+    if (mode == sampling_mode::nearest) {
+        int x, y;
+        nearest_texel(t.width, t.height, u, v, x, y);
+        const uint8_t* texel = &t.bytes[t.offset(x, y)];
+        static constexpr sample_taps one{1, {}, {}, {65536}};
+        return f(&texel, one);
+    }
     const sample_taps taps = taps_for(t.width, t.height, u, v, mode);
     const uint8_t* texels[4];
     for (int i = 0; i < taps.count; ++i) texels[i] = &t.bytes[t.offset(taps.x[i], taps.y[i])];
