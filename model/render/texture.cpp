@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace bumpsim {
@@ -258,17 +259,17 @@ rgba8 filter_color(const uint8_t* const* texels, const sample_taps& taps) {
 
 namespace {
 
-// Nearest sampling takes its one texel without forming taps (the same texel taps_for names).
+// The bytes of the one texel nearest sampling reads (the texel taps_for names).
+const uint8_t* nearest_texel_bytes(const encoded_texture& t, double u, double v) {
+    int x, y;
+    nearest_texel(t.width, t.height, u, v, x, y);
+    return &t.bytes[t.offset(x, y)];
+}
+
+// Bilinear: the four taps, filtered.
 template <class Filter>
-auto sample_direct(const encoded_texture& t, double u, double v, sampling_mode mode, Filter f) {
-    if (mode == sampling_mode::nearest) {
-        int x, y;
-        nearest_texel(t.width, t.height, u, v, x, y);
-        const uint8_t* texel = &t.bytes[t.offset(x, y)];
-        static constexpr sample_taps one{1, {}, {}, {65536}};
-        return f(&texel, one);
-    }
-    const sample_taps taps = taps_for(t.width, t.height, u, v, mode);
+auto sample_bilinear(const encoded_texture& t, double u, double v, Filter f) {
+    const sample_taps taps = taps_for(t.width, t.height, u, v, sampling_mode::bilinear);
     const uint8_t* texels[4];
     for (int i = 0; i < taps.count; ++i) texels[i] = &t.bytes[t.offset(taps.x[i], taps.y[i])];
     return f(texels, taps);
@@ -276,14 +277,22 @@ auto sample_direct(const encoded_texture& t, double u, double v, sampling_mode m
 
 }  // namespace
 
+// Nearest sampling takes its one texel without forming taps: what filter_normal and
+// filter_color give for one tap of weight 65536 (the texel's vector; its bytes).
 polar sample_normal(const encoded_texture& t, double u, double v, sampling_mode mode) {
-    return sample_direct(t, u, v, mode, [&](const uint8_t* const* p, const sample_taps& s) {
+    if (mode == sampling_mode::nearest) return decode_normal(t, nearest_texel_bytes(t, u, v));
+    return sample_bilinear(t, u, v, [&](const uint8_t* const* p, const sample_taps& s) {
         return filter_normal(t, p, s);
     });
 }
 
 rgba8 sample_color(const encoded_texture& t, double u, double v, sampling_mode mode) {
-    return sample_direct(t, u, v, mode, filter_color);
+    if (mode == sampling_mode::nearest) {
+        rgba8 c;
+        std::memcpy(c.data(), nearest_texel_bytes(t, u, v), c.size());
+        return c;
+    }
+    return sample_bilinear(t, u, v, filter_color);
 }
 
 }  // namespace bumpsim

@@ -9,6 +9,8 @@
 #include "tlm/vector_rotation_unit.h"
 
 #include <systemc>
+
+#include <cmath>
 #undef CHECK
 #include <catch2/catch.hpp>
 
@@ -297,4 +299,36 @@ TEST_CASE("texel layouts: every texel has its own address inside the map", "[mod
     }
     CHECK(texel_addressing(texel_layout::morton, 4, 4, 1).index(1, 1) == 3);
     CHECK(texel_addressing(texel_layout::tiled, 8, 8, 4).index(4, 0) == 16);
+}
+
+TEST_CASE("texture sampling: nearest reads the one texel taps_for names, as the filters would", "[module][layout]") {
+    // A 6 x 5 map (not a power of two) with a different vector and color in every texel.
+    normal_map normals{"n", 6, 5, {}};
+    color_map colors{"c", 6, 5, {}};
+    for (int i = 0; i < 30; ++i) {
+        normals.texels.push_back({0.2 * i, 0.1 * (i % 29)});
+        colors.texels.push_back({static_cast<uint8_t>(8 * i), static_cast<uint8_t>(255 - 8 * i), static_cast<uint8_t>(i), 200});
+    }
+    for (texel_format format : {texel_format::polar, texel_format::cartesian})
+        for (texel_layout layout : {texel_layout::linear, texel_layout::tiled, texel_layout::morton}) {
+            texture_options o;
+            o.normal_format = format;
+            o.layout = layout;
+            const encoded_texture n = encode_normal_map(normals, o), c = encode_color_map(colors, o);
+            for (const double u : {-1.7, -0.01, 0.0, 0.16, 0.5, 0.99, 3.4})
+                for (const double v : {-0.3, 0.0, 0.21, 0.999, 7.25}) {
+                    const sample_taps taps = taps_for(6, 5, u, v, sampling_mode::nearest);
+                    REQUIRE(taps.count == 1);
+                    const uint8_t* nt = &n.bytes[n.offset(taps.x[0], taps.y[0])];
+                    const uint8_t* ct = &c.bytes[c.offset(taps.x[0], taps.y[0])];
+                    const polar expect = filter_normal(n, &nt, taps);
+                    const polar got = sample_normal(n, u, v, sampling_mode::nearest);
+                    CHECK(got.phi == expect.phi);
+                    CHECK(got.theta == expect.theta);
+                    CHECK(sample_color(c, u, v, sampling_mode::nearest) == filter_color(&ct, taps));
+                    // the texel itself: the one under (u, v) in the repeated map
+                    const int x = static_cast<int>((u - std::floor(u)) * 6), y = static_cast<int>((v - std::floor(v)) * 5);
+                    CHECK(sample_color(c, u, v, sampling_mode::nearest) == colors.texels[static_cast<size_t>(y) * 6 + x]);
+                }
+        }
 }
