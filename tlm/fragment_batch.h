@@ -31,6 +31,8 @@ struct fragment_batch {
     // The fragments arrive shaded (threads ran the functional work ahead, model/render/
     // block_shading.h): the units only time and count them.
     bool shaded_ahead = false;
+    // Their fields are only those the units' timing reads (fragment_timing, model/render/fragment.h).
+    bool timing_only = false;
 };
 
 // The fragment-batch protocol: the generic payload and phases, but a type of its own.

@@ -74,9 +74,14 @@ cycle_count illumination_unit::process(fragment_batch& batch, stage_slot& slot) 
         count_illumination(illumination_, fs.data(), fs.data() + fs.size());
     else
         for (fragment& f : fs) illuminate_fragment(illumination_.for_object(f.object), f);
+    if (map_mem && batch.timing_only) throw model_bug("illumination unit: light-map reads of fragments without their vectors");
     if (map_mem)
         for (size_t i = 0; i < fs.size(); ++i) ready = std::max(ready, read_light_maps(fs[i], stage_.issue(slot, i)));
-    if (tap) tap->shaded(batch);  // fragment tap (traces/fragment_tap.h)
+    if (tap) {  // fragment tap (traces/fragment_tap.h)
+        if (batch.timing_only) throw model_bug("illumination unit: a fragment tap on fragments without their vectors "
+                                               "(raster_options::every_field not set)");
+        tap->shaded(batch);
+    }
     return ready;
 }
 

@@ -68,6 +68,7 @@ void rasterizer::run() {
         batch.block = b;
         batch.region = blk;
         batch.shaded_ahead = source_->shades_ahead();
+        batch.timing_only = source_->timing_only();
         const block_result r = source_->process_block(b, block_depth_.data(), batch.fragments);
         stage_slot slot;  // never stalls: no allocation
         stage_.occupy(slot, t, r.depth_tests);

@@ -70,6 +70,7 @@ shading_ahead::shading_ahead(const scene_data& scene, const frame_options& optio
                              std::optional<frame_textures> maps)
     : core_(scene, options.raster),
       maps_(maps ? std::move(*maps) : encode_textures(scene, options.texture)),
+      timing_only_(!options.raster.every_field && !reads_light_maps(options.shading.illumination)),
       counts_(core_.counts()) {
     if (threads < 1) throw model_bug("shading_ahead: fewer than one thread");
     shaders_.reserve(threads);
@@ -99,23 +100,27 @@ void shading_ahead::join_workers() {
     waits_.tail_seconds = std::chrono::duration<double>(end - last_worker_exit_).count();
 }
 
-void shading_ahead::shade_range(block_shader& shader, std::vector<int32_t>& winner, int64_t number,
-                                range& r) const {
+void shading_ahead::shade_range(block_shader& shader, thread_scratch& scratch, int64_t number, range& r) const {
     r.blocks.clear();
     r.depth.clear();
+    r.timing.clear();
     r.counts = {};
     const int begin = static_cast<int>(number * blocks_per_range);
     const int end = static_cast<int>(std::min<int64_t>(begin + blocks_per_range, core_.block_count()));
     for (int b = begin; b < end; ++b) {
         if (!core_.block_has_triangles(b)) continue;
         const raster_block blk = core_.block(b);
-        block_out out{b, {}, static_cast<uint32_t>(r.depth.size())};
+        block_out out{b, {}, static_cast<uint32_t>(r.depth.size()), static_cast<uint32_t>(r.timing.size()), 0};
         r.depth.resize(r.depth.size() + static_cast<size_t>(blk.width) * blk.height, depth_clear);
-        if (r.fragments.size() <= r.blocks.size()) r.fragments.emplace_back();
-        std::vector<fragment>& fragments = r.fragments[r.blocks.size()];
+        // timing_only(): the block's fragments in the thread's scratch, which its cache keeps
+        if (!timing_only_ && r.fragments.size() <= r.blocks.size()) r.fragments.emplace_back();
+        std::vector<fragment>& fragments = timing_only_ ? scratch.fragments : r.fragments[r.blocks.size()];
         fragments.clear();  // keeps its buffer: no allocation in steady state
-        out.result = core_.process_block(b, r.depth.data() + out.first_depth, fragments, winner, r.counts);
+        out.result = core_.process_block(b, r.depth.data() + out.first_depth, fragments, scratch.winner, r.counts);
         shader.shade(maps_, fragments);
+        out.fragments = static_cast<uint32_t>(fragments.size());
+        if (timing_only_)
+            for (const fragment& f : fragments) r.timing.push_back(timing_of(f));
         r.blocks.push_back(out);
     }
 }
@@ -133,9 +138,9 @@ shading_ahead::range& shading_ahead::start_range(int64_t& number) {
     return slot;
 }
 
-void shading_ahead::shade_claimed(block_shader& shader, std::vector<int32_t>& winner, int64_t number, range& r) {
+void shading_ahead::shade_claimed(block_shader& shader, thread_scratch& scratch, int64_t number, range& r) {
     try {
-        shade_range(shader, winner, number, r);
+        shade_range(shader, scratch, number, r);
     } catch (...) {
         r.error = std::current_exception();
     }
@@ -145,7 +150,7 @@ void shading_ahead::shade_claimed(block_shader& shader, std::vector<int32_t>& wi
 
 void shading_ahead::work(block_shader& shader) {
     using clock = std::chrono::steady_clock;
-    std::vector<int32_t> winner;
+    thread_scratch scratch;
     uint64_t waits = 0, ranges = 0;
     clock::duration blocked{};
     const auto go_on = [this] { return stopping_ || next_to_start_ >= range_count_ || can_start(); };
@@ -172,7 +177,7 @@ void shading_ahead::work(block_shader& shader) {
             }
             slot = &start_range(number);
         }
-        shade_claimed(shader, winner, number, *slot);
+        shade_claimed(shader, scratch, number, *slot);
         ++ranges;
         ready_.notify_one();  // the consumer is the one thread that waits for a range
     }
@@ -187,7 +192,7 @@ shading_ahead::range& shading_ahead::wait_for(int64_t number) {
             int64_t mine;
             range& r = start_range(mine);
             lock.unlock();
-            shade_claimed(shaders_.back(), consumer_winner_, mine, r);
+            shade_claimed(shaders_.back(), consumer_scratch_, mine, r);
             ++waits_.consumer_ranges;
             lock.lock();
             continue;
@@ -238,11 +243,16 @@ block_result shading_ahead::process_block(int index, uint32_t* depth, std::vecto
     if (std::any_of(depth, depth + words, [](uint32_t d) { return d != depth_clear; }))
         throw model_bug("shading_ahead: the depth buffer was not clear (one frame per pipeline)");
     std::copy_n(r.depth.begin() + b.first_depth, words, depth);
-    std::vector<fragment>& fragments = r.fragments[current_block_];
-    if (out.empty())
-        std::swap(out, fragments);  // taken once: out's buffer goes back to the slot for a later range
-    else
-        out.insert(out.end(), fragments.begin(), fragments.end());
+    if (timing_only_) {
+        const auto first = r.timing.begin() + b.first_timing;
+        for (auto t = first; t != first + b.fragments; ++t) set_timing(out.emplace_back(), *t);
+    } else {
+        std::vector<fragment>& fragments = r.fragments[current_block_];
+        if (out.empty())
+            std::swap(out, fragments);  // taken once: out's buffer goes back to the slot for a later range
+        else
+            out.insert(out.end(), fragments.begin(), fragments.end());
+    }
     counts_.depth_tests += b.result.depth_tests;
     counts_.depth_updates += b.result.depth_updates;
     counts_.fragments_shaded += b.result.shaded;

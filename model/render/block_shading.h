@@ -67,6 +67,10 @@ private:
 // images, counts and traces are the same for any thread count. The threads stay at most a few
 // ranges ahead, so memory does not grow with the frame. Assumes one frame from a cleared depth
 // buffer (checked: each block's depth words must be depth_clear when the consumer takes the block).
+// What crosses from a worker to the consumer is a block's fragment_timing records (32 bytes a
+// fragment, model/render/fragment.h), the consumer making fragments of them that hold those
+// fields only, unless something reads the rest: a fragment file or record (raster_options::
+// every_field) or the light-map reads of the IU's timing (reads_light_maps); then whole fragments.
 class shading_ahead final : public fragment_source {
 public:
     // `maps`: the scene's maps encoded for options.texture (none: encoded here).
@@ -80,6 +84,7 @@ public:
     block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) override;
     const raster_counts& counts() const override { return counts_; }
     bool shades_ahead() const override { return true; }
+    bool timing_only() const override { return timing_only_; }
     thread_waits waits() const override { return waits_; }
 
     int threads() const { return static_cast<int>(shaders_.size()); }  // the workers and the consumer
@@ -90,13 +95,16 @@ private:
         int index;
         block_result result;
         uint32_t first_depth;  // into range::depth
+        uint32_t first_timing, fragments;  // timing_only(): its fragments in range::timing
     };
     struct range {  // the blocks [begin, end) of the frame, shaded by one worker
         int64_t number = -1;  // which range the slot holds; -1: none yet
         bool ready = false;
         std::vector<block_out> blocks;  // those with triangles, in order
-        // blocks[k]'s fragments; handed to the consumer by a swap of vectors (no copy), so the
-        // buffers circulate between the slots and the consumer's batches
+        // timing_only(): the blocks' fragments' timing records, one block after the other
+        std::vector<fragment_timing> timing;
+        // else blocks[k]'s fragments; handed to the consumer by a swap of vectors (no copy), so
+        // the buffers circulate between the slots and the consumer's batches
         std::vector<std::vector<fragment>> fragments;
         std::vector<uint32_t> depth;
         raster_counts counts;
@@ -104,20 +112,26 @@ private:
     };
 
     void work(block_shader& shader);
-    void shade_range(block_shader& shader, std::vector<int32_t>& winner, int64_t number, range& r) const;
+    // Scratch of the thread that shades: the raster core's winners, a block's fragments (timing_only()).
+    struct thread_scratch {
+        std::vector<int32_t> winner;
+        std::vector<fragment> fragments;
+    };
+    void shade_range(block_shader& shader, thread_scratch& scratch, int64_t number, range& r) const;
     // With mutex_ held: whether a range may start now (one is left, and its slot is free).
     bool can_start() const;
     // With mutex_ held: the next range claimed for the caller, its slot reset.
     range& start_range(int64_t& number);
     // Shades the claimed range (an error is kept in the slot), then marks it ready.
-    void shade_claimed(block_shader& shader, std::vector<int32_t>& winner, int64_t number, range& r);
+    void shade_claimed(block_shader& shader, thread_scratch& scratch, int64_t number, range& r);
     range& wait_for(int64_t number);
     void join_workers();  // once the frame's last range is taken: the workers have exited or are exiting
 
     raster_core core_;
     frame_textures maps_;
     std::vector<block_shader> shaders_;  // one per worker, the last the consumer's
-    std::vector<int32_t> consumer_winner_;  // the consumer's scratch for the raster core
+    bool timing_only_;
+    thread_scratch consumer_scratch_;
     int64_t range_count_ = 0;
     raster_counts counts_;  // the setup's, then each block's as the consumer takes it
 

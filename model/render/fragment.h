@@ -41,4 +41,37 @@ struct fragment {
     rgba8 pixel{0, 0, 0, 255};
 };
 
+// What the timing model reads of a fragment shaded ahead (model/render/block_shading.h): the
+// BVF's texel addresses (object, u, v), the VRU's rotations (unrotated, light_count, specular),
+// the IU's counts and framebuffer write (object, x, y, pixel). 32 bytes against the fragment's
+// 368: what crosses from a shading thread to the SystemC thread when nothing else reads the
+// vectors (no fragment file, no light-map reads).
+struct fragment_timing {
+    uint16_t x = 0, y = 0;
+    int32_t object = 0;
+    double u = 0.0, v = 0.0;
+    rgba8 pixel{0, 0, 0, 255};
+    uint8_t light_count = 1;
+    bool specular = false;
+    bool unrotated = false;
+};
+
+inline fragment_timing timing_of(const fragment& f) {
+    return {f.x, f.y, f.object, f.u, f.v, f.pixel, f.light_count, f.specular, f.unrotated};
+}
+
+// `t`'s fields into `f` (a fragment as it starts: its depth, vectors, intensity and base color
+// stay so).
+inline void set_timing(fragment& f, const fragment_timing& t) {
+    f.x = t.x;
+    f.y = t.y;
+    f.object = t.object;
+    f.u = t.u;
+    f.v = t.v;
+    f.pixel = t.pixel;
+    f.light_count = t.light_count;
+    f.specular = t.specular;
+    f.unrotated = t.unrotated;
+}
+
 }  // namespace bumpsim

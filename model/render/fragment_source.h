@@ -48,6 +48,9 @@ public:
     // Whether the fragments come with N', the base color, L', H' and the pixel already computed
     // (model/render/block_shading.h): the later units then only time and count them.
     virtual bool shades_ahead() const { return false; }
+    // Whether those fragments hold only what the timing model reads (fragment_timing,
+    // model/render/fragment.h): no fragment tap may read them.
+    virtual bool timing_only() const { return false; }
     // Where its threads waited (final once next_block has returned false).
     virtual thread_waits waits() const { return {}; }
 };

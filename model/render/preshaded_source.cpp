@@ -9,6 +9,7 @@ namespace bumpsim {
 
 preshaded_source::preshaded_source(const scene_data& scene, const frame_options& options, int threads) {
     shading_ahead ahead(scene, options, threads);
+    timing_only_ = ahead.timing_only();
     int index = 0;
     raster_block region;
     std::vector<uint32_t> words;

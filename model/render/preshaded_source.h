@@ -23,6 +23,7 @@ public:
     block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) override;
     const raster_counts& counts() const override { return counts_; }
     bool shades_ahead() const override { return true; }
+    bool timing_only() const override { return timing_only_; }  // as shading_ahead's
 
     uint64_t fragment_count() const { return fragment_count_; }
 
@@ -36,6 +37,7 @@ private:
     };
     std::vector<block> blocks_;
     uint64_t fragment_count_ = 0;
+    bool timing_only_ = false;
     std::vector<uint32_t> depth_;  // each block's depth words after its test, row-major
     raster_counts counts_;
     size_t next_ = 0;  // the block next_block returns next

@@ -360,17 +360,28 @@ threads_same_outputs)
       "$bumpsim" run --scene $scene --set frame.width=96 --set frame.height=80 --set host.threads=$t --out $d \
         --vcd $d/trace.vcd --perfetto $d/trace.json --stl $d/stl --fragments-csv $d/fragments.csv \
         --record-fragments $d/frame.frag >/dev/null || fail "run $scene with $t threads failed"
-      /usr/bin/python3 -c 'import json, sys
+      # without a fragment file or record only the fragments' timing records cross between the
+      # threads (model/render/fragment.h, fragment_timing): the same outputs
+      [ $t = 1 ] || { mkdir $d/lean && "$bumpsim" run --scene $scene --set frame.width=96 --set frame.height=80 \
+        --set host.threads=$t --out $d/lean --vcd $d/lean/trace.vcd --perfetto $d/lean/trace.json --stl $d/lean/stl \
+        >/dev/null || fail "run $scene with $t threads and no fragment file failed"; }
+      for r in $d/report.json $(ls $d/lean/report.json 2>/dev/null); do
+        /usr/bin/python3 -c 'import json, sys
 r = json.load(open(sys.argv[1])); h = r.pop("host")
 assert h["threads"] == int(sys.argv[2]), h["threads"]
-json.dump(r, open(sys.argv[1] + ".less_host", "w"), sort_keys=True)' $d/report.json $t ||
-        fail "$d/report.json: no host section or host.threads is not $t"
+json.dump(r, open(sys.argv[1] + ".less_host", "w"), sort_keys=True)' $r $t ||
+          fail "$r: no host section or host.threads is not $t"
+      done
     done
     [ "$(wc -l < $scene.t1/fragments.csv)" -gt 100 ] || fail "$scene: almost no fragments"
     for t in 2 7; do
       for f in frame.png report.json.less_host trace.vcd trace.json fragments.csv frame.frag \
                stl/bvf.stl stl/texture.stl stl/framebuffer.stl stl/depth.stl; do
         cmp -s $scene.t1/$f $scene.t$t/$f || fail "$scene: $f differs between 1 and $t threads"
+      done
+      for f in frame.png report.json.less_host trace.vcd trace.json \
+               stl/bvf.stl stl/texture.stl stl/framebuffer.stl stl/depth.stl; do
+        cmp -s $scene.t1/$f $scene.t$t/lean/$f || fail "$scene: $f differs between 1 and $t threads without a fragment file"
       done
     done
   done

@@ -116,7 +116,12 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
         }
         return blocks;
     };
-    shading_ahead alone(quad, c.frame, 1);
+    frame_options whole = c.frame;  // whole fragments cross (as for a fragment file)
+    whole.raster.every_field = true;
+    frame_options timing = c.frame;  // only what the timing reads crosses (fragment_timing)
+    timing.raster.every_field = false;
+    shading_ahead alone(quad, whole, 1);
+    REQUIRE(!alone.timing_only());
     const std::vector<taken> reference = take_all(alone);
     const uint64_t ranges = static_cast<uint64_t>(alone.range_count());
     REQUIRE(ranges > 8);
@@ -124,33 +129,55 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
     CHECK(alone.waits().worker_ranges == 0);
     CHECK(alone.waits().consumer_waits == 0);
     REQUIRE(reference.size() > 100);
-    for (int threads : {2, 3, 7}) {
-        INFO(threads << " threads");
-        shading_ahead ahead(quad, c.frame, threads);
-        const std::vector<taken> blocks = take_all(ahead);
-        const thread_waits w = ahead.waits();
-        CHECK(w.consumer_ranges + w.worker_ranges == ranges);
-        CHECK(w.consumer_waits <= ranges);
-        CHECK(w.consumer_seconds >= 0);
-        CHECK(w.worker_seconds_max <= w.worker_seconds);
-        CHECK(w.tail_seconds >= 0);
-        CHECK(ahead.counts().fragments_shaded == alone.counts().fragments_shaded);
-        CHECK(ahead.counts().depth_tests == alone.counts().depth_tests);
-        REQUIRE(blocks.size() == reference.size());
-        size_t differing = 0;  // fragments not equal to the one thread's
-        for (size_t b = 0; b < blocks.size(); ++b) {
-            INFO("block " << blocks[b].index);
-            REQUIRE(blocks[b].index == reference[b].index);
-            CHECK(blocks[b].result.shaded == reference[b].result.shaded);
-            CHECK(blocks[b].depth == reference[b].depth);
-            REQUIRE(blocks[b].fragments.size() == reference[b].fragments.size());
-            for (size_t f = 0; f < blocks[b].fragments.size(); ++f) {
-                const fragment &x = blocks[b].fragments[f], &y = reference[b].fragments[f];
-                differing += !(x.x == y.x && x.y == y.y && x.pixel == y.pixel && x.intensity == y.intensity &&
-                               x.n_perturbed.theta == y.n_perturbed.theta && x.l_ref[1].phi == y.l_ref[1].phi &&
-                               x.h_ref[0].theta == y.h_ref[0].theta && x.base_color == y.base_color);
+    const fragment start;  // a fragment's fields before anything fills them in
+    for (int threads : {1, 2, 3, 7})
+        for (const frame_options* options : {&whole, &timing}) {
+            const bool timing_only = options == &timing;
+            if (threads == 1 && !timing_only) continue;  // the reference
+            INFO(threads << " threads, " << (timing_only ? "timing records" : "whole fragments"));
+            shading_ahead ahead(quad, *options, threads);
+            REQUIRE(ahead.timing_only() == timing_only);
+            const std::vector<taken> blocks = take_all(ahead);
+            const thread_waits w = ahead.waits();
+            CHECK(w.consumer_ranges + w.worker_ranges == ranges);
+            CHECK(w.consumer_waits <= ranges);
+            CHECK(w.consumer_seconds >= 0);
+            CHECK(w.worker_seconds_max <= w.worker_seconds);
+            CHECK(w.tail_seconds >= 0);
+            CHECK(ahead.counts().fragments_shaded == alone.counts().fragments_shaded);
+            CHECK(ahead.counts().depth_tests == alone.counts().depth_tests);
+            REQUIRE(blocks.size() == reference.size());
+            size_t differing = 0;  // fragments not equal to the one thread's whole ones
+            size_t filled = 0;     // timing records: fragments with a field beyond the record's filled in
+            size_t textured = 0;   // fragments with u, v not both zero (the taps' coordinates are compared)
+            for (size_t b = 0; b < blocks.size(); ++b) {
+                INFO("block " << blocks[b].index);
+                REQUIRE(blocks[b].index == reference[b].index);
+                CHECK(blocks[b].result.shaded == reference[b].result.shaded);
+                CHECK(blocks[b].depth == reference[b].depth);
+                REQUIRE(blocks[b].fragments.size() == reference[b].fragments.size());
+                for (size_t f = 0; f < blocks[b].fragments.size(); ++f) {
+                    const fragment &x = blocks[b].fragments[f], &y = reference[b].fragments[f];
+                    // u, v: where a map is read (raster_options::every_field: else not computed)
+                    const scene_object& o = quad.objects[static_cast<size_t>(y.object)];
+                    const bool mapped = o.bump_map >= 0 || o.color_texture >= 0;
+                    textured += mapped && (y.u != 0 || y.v != 0);
+                    differing += !(x.x == y.x && x.y == y.y && x.object == y.object &&
+                                   ((timing_only && !mapped) || (x.u == y.u && x.v == y.v)) &&
+                                   x.pixel == y.pixel && x.light_count == y.light_count && x.specular == y.specular &&
+                                   x.unrotated == y.unrotated);
+                    if (timing_only)
+                        filled += !(x.intensity == start.intensity && x.depth == start.depth &&
+                                    x.n_perturbed.theta == start.n_perturbed.theta &&
+                                    x.l_ref[1].phi == start.l_ref[1].phi && x.base_color == start.base_color);
+                    else
+                        differing += !(x.intensity == y.intensity && x.n_perturbed.theta == y.n_perturbed.theta &&
+                                       x.l_ref[1].phi == y.l_ref[1].phi && x.h_ref[0].theta == y.h_ref[0].theta &&
+                                       x.base_color == y.base_color && x.depth == y.depth);
+                }
             }
+            CHECK(differing == 0);
+            CHECK(filled == 0);
+            CHECK(textured > 100);
         }
-        CHECK(differing == 0);
-    }
 }
