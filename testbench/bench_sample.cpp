@@ -68,6 +68,7 @@ nlohmann::json tile_figures(frame_sampler& s, bool all) {
         t["tile"].push_back(tile);
         t["depth_tests"].push_back(s.known_figures().depth_tests[static_cast<size_t>(tile)]);
         t["visible"].push_back(s.known_figures().visible[static_cast<size_t>(tile)]);
+        t["depth_bytes"].push_back(s.known_figures().depth_bytes[static_cast<size_t>(tile)]);
         for (size_t q = 0; q < s.estimates().size(); ++q) t["q" + std::to_string(q)].push_back(s.tile_value(q, tile));
     }
     for (size_t q = 0; q < s.estimates().size(); ++q) t["whole"].push_back(s.booked_whole(q));

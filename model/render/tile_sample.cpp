@@ -87,42 +87,33 @@ double t_quantile_975(int df) {
 
 namespace {
 
-// The combined regression estimate of the total from the tiles `kept` (per stratum, a subset
-// of its chosen tiles): sum_h N_h ybar_h + b (X - sum_h N_h xbar_h), b the pooled
-// within-stratum slope (weights w_h = N_h^2 (1 - n_h / N_h) / n_h over the strata with 2 tiles
-// or more), or the auxiliary's known slope; b = 0 without an auxiliary. Also gives the sum of y over the kept tiles.
-struct regression_total {
+// The estimate of the total from the tiles `kept` (per stratum, a subset of its chosen tiles):
+// sum_h N_h ybar_h + b (X - sum_h N_h xbar_h), b the auxiliary's known slope or, fitted, the
+// combined ratio y_st / x_st of the stratified estimates (then the estimate is X y_st / x_st);
+// b = 0 without an auxiliary. Also gives the sum of y over the kept tiles.
+struct stratified_total {
     double total = 0, observed = 0;
 };
 
-regression_total regression_estimate(const std::vector<tile_stratum>& strata, const std::vector<std::vector<int>>& kept,
-                                     const std::function<double(int)>& y, const std::function<double(int)>& x,
-                                     const tile_auxiliary* auxiliary) {
-    regression_total r;
-    double y_st = 0, x_st = 0, pooled_xx = 0, pooled_xy = 0;
+stratified_total auxiliary_estimate(const std::vector<tile_stratum>& strata, const std::vector<std::vector<int>>& kept,
+                                    const std::function<double(int)>& y, const std::function<double(int)>& x,
+                                    const tile_auxiliary* auxiliary) {
+    stratified_total r;
+    double y_st = 0, x_st = 0;
     for (size_t h = 0; h < strata.size(); ++h) {
         const std::vector<int>& units = kept[h];
         const double n = static_cast<double>(units.size()), size = strata[h].size;
         if (n == 0) continue;
-        double mean_x = 0, mean_y = 0, sxx = 0, sxy = 0;
+        double sum_x = 0, sum_y = 0;
         for (int t : units) {
-            mean_x += x(t) / n;
-            mean_y += y(t) / n;
-            r.observed += y(t);
+            sum_x += x(t);
+            sum_y += y(t);
         }
-        for (int t : units) {
-            sxx += (x(t) - mean_x) * (x(t) - mean_x);
-            sxy += (x(t) - mean_x) * (y(t) - mean_y);
-        }
-        y_st += size * mean_y;
-        x_st += size * mean_x;
-        if (n > 1) {
-            const double weight = size * size * (1.0 - n / size) / n / (n - 1);
-            pooled_xx += weight * sxx;
-            pooled_xy += weight * sxy;
-        }
+        r.observed += sum_y;
+        y_st += size * sum_y / n;
+        x_st += size * sum_x / n;
     }
-    const double b = !auxiliary ? 0.0 : auxiliary->slope ? *auxiliary->slope : pooled_xx > 0 ? pooled_xy / pooled_xx : 0.0;
+    const double b = !auxiliary ? 0.0 : auxiliary->slope ? *auxiliary->slope : x_st > 0 ? y_st / x_st : 0.0;
     r.total = auxiliary ? y_st + b * (auxiliary->total - x_st) : y_st;
     return r;
 }
@@ -136,7 +127,7 @@ interval_estimate estimate_total(const tile_sample& s, const std::function<doubl
     const std::vector<tile_stratum>& strata = s.strata();
     std::vector<std::vector<int>> kept;
     for (const tile_stratum& h : strata) kept.push_back(h.chosen);
-    const regression_total full = regression_estimate(strata, kept, y, x, auxiliary);
+    const stratified_total full = auxiliary_estimate(strata, kept, y, x, auxiliary);
 
     // The stratified delete-one jackknife: each chosen tile left out in turn (its stratum's
     // others standing for it) and the estimate made again, slope and all;
@@ -152,7 +143,7 @@ interval_estimate estimate_total(const tile_sample& s, const std::function<doubl
         for (size_t j = 0; j < chosen.size(); ++j) {
             kept[h] = chosen;
             kept[h].erase(kept[h].begin() + static_cast<std::ptrdiff_t>(j));
-            left_out.push_back(regression_estimate(strata, kept, y, x, auxiliary).total);
+            left_out.push_back(auxiliary_estimate(strata, kept, y, x, auxiliary).total);
         }
         kept[h] = chosen;
         double mean = 0, ss = 0;
@@ -160,7 +151,7 @@ interval_estimate estimate_total(const tile_sample& s, const std::function<doubl
         for (double v : left_out) ss += (v - mean) * (v - mean);
         variance += (1.0 - n / size) * (n - 1) / n * ss;
     }
-    if (auxiliary && !auxiliary->slope && df > 1) --df;  // the fitted slope
+    if (auxiliary && !auxiliary->slope && df > 1) --df;  // the fitted ratio
     const double half = df > 0 ? t_quantile_975(df) * std::sqrt(variance) : 0.0;
     const double total = full.total, observed = full.observed;
     return {fixed + total, fixed + std::max(observed, total - half) - non_sampling,

@@ -73,7 +73,7 @@ struct interval_estimate {
 // depth tests and visible fragments), that the quantity to estimate roughly follows.
 // `slope`: what y costs per unit of x when the model knows it (frame cycles: the rasterizer's
 // cycles per depth test); set, the estimate is the difference estimator with that slope;
-// unset, the slope is fitted from the drawn tiles.
+// unset, the ratio of y to x is fitted from the drawn tiles (y taken as proportional to x).
 struct tile_auxiliary {
     std::function<double(int tile)> x;
     double total = 0;  // over every tile
@@ -86,17 +86,15 @@ struct tile_auxiliary {
 // the auxiliary's known total. With a known slope b (tile_auxiliary::slope) it is the
 // difference estimator: the stratified estimate of sum (y - b x) plus b X, unbiased, with the
 // classic variance of y - b x, and exact wherever y = b x + a constant per stratum. Otherwise
-// the combined regression estimate, b the pooled within-stratum slope of y on x (weighted by
-// w_h = N_h^2 (1 - n_h / N_h) / n_h; nearly unbiased: O(1/n)); where no stratum's drawn tiles
-// differ in x, b = 0 and it is the plain stratified estimate.
+// the combined ratio estimate X y_st / x_st (y_st, x_st the stratified estimates of y's and x's
+// totals; nearly unbiased: O(1/n)), exact wherever y is proportional to x (a count per visible
+// fragment), whether or not any stratum's drawn tiles differ in x.
 // The variance is the stratified delete-one jackknife: each chosen tile left out in turn, the
-// estimate made again (slope included) from the rest, v = sum_h (1 - n_h / N_h) (n_h - 1) / n_h
+// estimate made again (ratio included) from the rest, v = sum_h (1 - n_h / N_h) (n_h - 1) / n_h
 // sum_j (Y_(hj) - mean_j Y_(hj))^2; for the plain estimate it is exactly sum_h w_h s_h^2, and
-// with an auxiliary it also holds the slope's own uncertainty, which the linearised formula
-// leaves out (a slope fitted from few strata leaves residuals near 0 and an interval near 0
-// wide). A certainty stratum (n_h = N_h) adds its sum and nothing to v or df. The interval is
+// with a fitted ratio it also holds the ratio's own uncertainty. A certainty stratum (n_h = N_h) adds its sum and nothing to v or df. The interval is
 // the estimate +- t(0.975, df) sqrt(v), df = sum (n_h - 1) over the other strata, one less
-// with a fitted slope; its low end no lower than the sum over the chosen tiles (y >= 0: the
+// with a fitted ratio; its low end no lower than the sum over the chosen tiles (y >= 0: the
 // other tiles add nothing negative). `fixed`, a part known whole (not extrapolated), is added
 // to all three. `non_sampling`: a bound on an error that is not sampling error (a sampled frame's
 // cycles: the pipeline's backlog, tlm/frame_sampler.h), added to both ends (the low end's floor

@@ -162,7 +162,7 @@ TEST_CASE("the stratified estimate is unbiased on a synthetic frame with a known
     CHECK(flat.high == Approx(flat.estimate));
 }
 
-TEST_CASE("the jackknife interval: the classic variance when plain, exact at f = 1, the slope's own uncertainty", "[sample]") {
+TEST_CASE("the jackknife interval: the classic variance when plain, exact at f = 1, the fitted ratio's own uncertainty", "[sample]") {
     const int n_tiles = 500;
     const auto sum_over = [&](const std::function<double(int)>& f) {
         double total = 0;
@@ -190,20 +190,25 @@ TEST_CASE("the jackknife interval: the classic variance when plain, exact at f =
         CHECK(all.low == Approx(all.estimate));
         CHECK(all.high == Approx(all.estimate));
     }
-    // y a linear function of the auxiliary: exact with no width at any fraction.
-    const auto linear = [](int t) { return 3.0 * (t % 17) + 2.0; };
-    const interval_estimate exact = estimate_total(s, linear, 0.0, &index);
-    CHECK(exact.estimate == Approx(sum_over(linear)));
+    // y proportional to the auxiliary (a count per visible fragment): the fitted ratio is exact
+    // with no width at any fraction; with an intercept the ratio does not know, it is not.
+    const auto proportional = [](int t) { return 3.0 * (t % 17); };
+    const interval_estimate exact = estimate_total(s, proportional, 0.0, &index);
+    CHECK(exact.estimate == Approx(sum_over(proportional)));
     CHECK(exact.high - exact.low == Approx(0).margin(1e-6 * exact.estimate));
+    const auto with_intercept = [](int t) { return 3.0 * (t % 17) + 2.0; };
+    const interval_estimate off = estimate_total(s, with_intercept, 0.0, &index);
+    CHECK(off.high - off.low > 0);
+    CHECK(off.low <= sum_over(with_intercept));
+    CHECK(sum_over(with_intercept) <= off.high);
 
-    // A slope fitted from a few strata: the auxiliary ramps up over tiles 200 .. 259 and is flat
-    // elsewhere, y follows it but saturates (as frame cycles do where another unit becomes the
-    // bottleneck). The strata on the ramp give the slope alone, their residuals are near 0, and
-    // the linearised variance near 0 wide; the jackknife leaves them out in turn and sees the
-    // slope move. Over 2000 seeds its interval holds the truth 84 % of the time: far better than
-    // near 0 wide, still below the nominal 95 % (docs/pipeline.md, "What it misses").
+    // A ratio fitted where y is not proportional to x: the auxiliary ramps up over tiles 200 ..
+    // 259 and is flat elsewhere, y follows it but saturates (as frame cycles do where another
+    // unit becomes the bottleneck), with a scatter of +-12 % that x does not explain. The jackknife leaves each drawn
+    // tile out in turn and sees the ratio move; over 2000 seeds its interval holds the truth on
+    // 93 % (1864; docs/pipeline.md, "Sampled frames").
     const auto ramp = [](int t) { return t < 200 ? 0.0 : t < 260 ? 10.0 * (t - 200) : 600.0; };
-    const auto saturating = [&](int t) { return std::min(ramp(t), 400.0) + 100.0 + (t * 7919 % 13); };
+    const auto saturating = [&](int t) { return std::min(ramp(t), 400.0) * (1.0 + 0.02 * (t * 7919 % 13 - 6)); };
     const tile_auxiliary ramp_known{ramp, sum_over(ramp)};
     const double saturating_truth = sum_over(saturating);
     const int seeds = 2000;
@@ -216,7 +221,7 @@ TEST_CASE("the jackknife interval: the classic variance when plain, exact at f =
     }
     INFO("covered " << covered << " of " << seeds << ", worst error " << worst);
     CHECK(worst > 0.01);  // the case is not trivially exact
-    CHECK(covered >= 0.8 * seeds);
+    CHECK(covered >= 0.9 * seeds);
 }
 
 TEST_CASE("the difference estimator: a known slope, exact where y follows it, right where no drawn tiles differ in x", "[sample]") {
@@ -227,24 +232,36 @@ TEST_CASE("the difference estimator: a known slope, exact where y follows it, ri
         return total;
     };
     // The auxiliary ramps over the first 12 tiles (of the first stratum's 20) and saturates (a
-    // band the screen's width full of depth tests: fig11b's shape); y is 1 per unit of it. Where
-    // both tiles drawn there lie on the flat part, no stratum's tiles differ in x: a fitted slope
-    // is 0 and the estimate is the plain one, off by the ramp's share; the known slope stays
-    // exact, with no width.
+    // band the screen's width full of depth tests: fig11b's shape). Where both tiles drawn there
+    // lie on the flat part, no stratum's tiles differ in x and no within-stratum slope can be
+    // fitted (the pooled regression used before took 0 and booked the ramp as full bands: fig11b's
+    // table accesses 2.9 % off with an interval 0 wide). For y proportional to x the fitted ratio
+    // and the known slope are both exact with no width; with a cost per tile that x does not
+    // explain (y = x + 40: the ratio takes it as a cost per unit of x), the fitted ratio is off on
+    // some seeds and the known slope stays exact.
     const auto ramp = [](int t) { return t < 12 ? 80.0 * t : 1000.0; };
+    const auto ramp_and_fixed = [&](int t) { return ramp(t) + 40.0; };
     tile_auxiliary known{ramp, sum_over(ramp), 1.0};
     tile_auxiliary fitted{ramp, sum_over(ramp)};
-    const double truth = sum_over(ramp);
+    const double truth = sum_over(ramp), truth_fixed = sum_over(ramp_and_fixed);
     double worst_fitted = 0;
+    int flat_draws = 0;
     for (int seed = 1; seed <= 500; ++seed) {
         const tile_sample s(n_tiles, 0.1, static_cast<uint64_t>(seed));
-        const interval_estimate e = estimate_total(s, ramp, 0.0, &known);
-        REQUIRE(e.estimate == Approx(truth).epsilon(1e-12));
-        REQUIRE(e.high - e.low == Approx(0).margin(1e-9 * truth));
-        worst_fitted = std::max(worst_fitted, std::abs(estimate_total(s, ramp, 0.0, &fitted).estimate - truth) / truth);
+        for (const tile_auxiliary* aux : {&known, &fitted}) {
+            const interval_estimate e = estimate_total(s, ramp, 0.0, aux);
+            REQUIRE(e.estimate == Approx(truth).epsilon(1e-12));
+            REQUIRE(e.high - e.low == Approx(0).margin(1e-9 * truth));
+        }
+        const interval_estimate k = estimate_total(s, ramp_and_fixed, 0.0, &known);
+        REQUIRE(k.estimate == Approx(truth_fixed).epsilon(1e-12));
+        worst_fitted = std::max(worst_fitted,
+                                std::abs(estimate_total(s, ramp_and_fixed, 0.0, &fitted).estimate - truth_fixed) / truth_fixed);
+        flat_draws += std::all_of(s.strata()[0].chosen.begin(), s.strata()[0].chosen.end(), [](int t) { return t >= 12; });
     }
-    INFO("worst error with a fitted slope " << worst_fitted);
-    CHECK(worst_fitted > 0.01);  // the case the known slope is for
+    INFO("worst error with a fitted ratio " << worst_fitted << ", seeds drawing only the flat part " << flat_draws);
+    CHECK(flat_draws > 0);  // the case is drawn
+    CHECK(worst_fitted > 0.0001);  // the case the known slope is for
 
     // y = 2 x + a figure x does not explain: unbiased over many seeds, and the interval's
     // half-width is t(0.975, df) times the classic stratified deviation of y - 2 x (no degree of
