@@ -86,9 +86,9 @@ public:
     // A frame total to extrapolate: its name in the `sample` section, unit, description and
     // the current total. `paid_once`: its first growth and the rest after the last block are
     // kept whole (frame cycles: the fill and the drain). `follows`: the known figure it is
-    // regressed on (model/render/tile_sample.h estimate_total); `per_known`: what it costs per
+    // extrapolated by (model/render/tile_sample.h estimate_total); `per_known`: what it costs per
     // unit of that figure when the model knows it (frame cycles: the rasterizer's cycles per
-    // depth test), for the difference estimator; unset, the slope is fitted.
+    // depth test), for the difference estimator; unset, the ratio to it is fitted.
     struct quantity {
         std::string name;
         stat_unit unit;
