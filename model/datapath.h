@@ -113,8 +113,9 @@ struct fixed_arith {
     [[gnu::always_inline]] static value add(value a, value b, const fixed_format& f) { return word_add(a, b, f); }
     [[gnu::always_inline]] static value sub(value a, value b, const fixed_format& f) { return word_sub(a, b, f); }
     [[gnu::always_inline]] static value mul(value a, value b, const fixed_format& f) { return word_mul(a, b, f); }
-    static value div(value a, value b, const fixed_format& f) { return word_div(a, b, f); }
-    static value sqrt(value a, const fixed_format& f) { return word_sqrt(a, f); }
+    // Words of f (the binary point restated, a constant where f is: see word_add_wide).
+    static value div(value a, value b, const fixed_format& f) { return {word_div(a, b, f).raw, f.frac}; }
+    static value sqrt(value a, const fixed_format& f) { return {word_sqrt(a, f).raw, f.frac}; }
     [[gnu::always_inline]] static value read(const lookup_table& t, table_id, value x) { return t.read_word(x); }
     static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
         return {read(t[a], a, x), read(t[b], b, x)};
@@ -122,7 +123,7 @@ struct fixed_arith {
 };
 
 // Bit-accurate mode with the formats of the paper's datapath as constants: 32-bit adders and
-// multipliers, 16-bit ROM entries (what every preset runs; fits() says when a configuration is
+// multipliers, 16-bit ROM entries (what every preset runs; fits() says when a table set is
 // that). The same operations on the same words as fixed_arith, so the same results bit for bit
 // (tests/core/test_datapath.cpp, "constant formats"; tests/core/test_counts.cpp compares every
 // algorithm's results with the per-operation counting path, which runs fixed_arith); but with
@@ -132,11 +133,20 @@ struct fixed_arith {
 struct fixed_arith_paper_formats : fixed_arith {
     static constexpr bool constant_formats = true;
     static constexpr datapath_formats formats = datapath_formats::for_width(32);
-    static bool fits(const numeric_config& c) { return c.datapath_bits == 32 && c.entry_bits == 16; }
-    // The entry's binary point from entry_frac_at_16_bits (checked when the table is built),
-    // or from the table where its format follows the material (the light tables).
+    // The light tables' entries, whose range follows the material: u16.15 for every material
+    // whose diffuse (Ia ka + Ii kd) and specular (Ii ks) maxima are below 2, the paper's and every
+    // built-in scene's; a brighter material runs fixed_arith (fits() is false).
+    static constexpr int light_entry_frac = 15;
+    static bool fits(const table_set& t) {
+        const numeric_config& c = t.config();
+        return c.datapath_bits == 32 && c.entry_bits == 16 &&
+               t.entry_format(table_id::diffuse).frac == light_entry_frac &&
+               t.entry_format(table_id::specular).frac == light_entry_frac;
+    }
+    // The entry's binary point: entry_frac_at_16_bits (checked when the table is built), or
+    // light_entry_frac (checked by fits()).
     [[gnu::always_inline]] static value read(const lookup_table& t, table_id id, value x) {
-        const int frac = entry_frac_at_16_bits(id) >= 0 ? entry_frac_at_16_bits(id) : t.entry_format().frac;
+        const int frac = entry_frac_at_16_bits(id) >= 0 ? entry_frac_at_16_bits(id) : light_entry_frac;
         switch (index_kind_of(id)) {  // a constant where the algorithm names its table
             case index_map::kind::periodic: return {t.code_at_kind<index_map::kind::periodic>(x), frac};
             case index_map::kind::linear: return {t.code_at_kind<index_map::kind::linear>(x), frac};
@@ -223,7 +233,7 @@ auto with_datapath(const table_set& tables, op_counts* each, F&& algorithm) {
         return algorithm(basic_datapath<float_arith>(tables));
     }
     if (each) return algorithm(basic_datapath<fixed_arith, count_each_op>(tables, {each}));
-    if (fixed_arith_paper_formats::fits(tables.config()))
+    if (fixed_arith_paper_formats::fits(tables))
         return algorithm(basic_datapath<fixed_arith_paper_formats>(tables));
     return algorithm(basic_datapath<fixed_arith>(tables));
 }

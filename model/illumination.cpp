@@ -47,7 +47,7 @@ public:
 
     // N'.H' (the specular table's address): the same dot product unless a unit says otherwise.
     template <class Dp, class V = typename Dp::value>
-    V dot_h(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot_h(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         return static_cast<const Unit&>(*this).dot(dp, a, n);
     }
 
@@ -100,7 +100,7 @@ public:
     const char* name() const override { return "paper"; }
 
     template <class Dp, class V = typename Dp::value>
-    V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         const auto& f = dp.formats();
         const V sum = dp.add(a.theta, n.theta, f.angle);
         const V diff = dp.sub(a.theta, n.theta, f.angle);
@@ -128,7 +128,7 @@ public:
     const char* name() const override { return "kim"; }
 
     template <class Dp, class V = typename Dp::value>
-    V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         const auto& f = dp.formats();
         const V dphi = dp.sub(a.phi, n.phi, f.angle);
         const auto [cos_a, sin_a] = dp.read_pair(table_id::cos, table_id::sin, a.theta);
@@ -142,7 +142,7 @@ public:
 // A Cartesian dot product: the vectors arrive as Cartesian table-format words (the conversion
 // from polar is outside the unit). 3 multiplies, 2 adds.
 template <class Dp, class V = typename Dp::value>
-V cartesian_dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n, int entry_bits) {
+[[gnu::always_inline]] inline V cartesian_dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n, int entry_bits) {
     const fixed_format& v = dp.formats().value;
     const fixed_format component = fixed_format::for_range(entry_bits, 1.0, true);
     struct vec {
@@ -168,7 +168,7 @@ public:
     }
 
     template <class Dp, class V = typename Dp::value>
-    V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         return cartesian_dot(dp, a, n, tables_.config().entry_bits);
     }
 
@@ -244,7 +244,7 @@ public:
     const char* name() const override { return "truga001"; }
 
     template <class Dp, class V = typename Dp::value>
-    V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         const auto& f = dp.formats();
         const V dtheta = dp.sub(a.theta, n.theta, f.angle);
         const V dphi = dp.sub(a.phi, n.phi, f.angle);
@@ -254,7 +254,7 @@ public:
         return dp.sub(cos_dtheta, dp.mul(sin_sin, one_minus, f.value), f.value);
     }
     template <class Dp, class V = typename Dp::value>
-    V dot_h(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot_h(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
         const fixed_format& v = dp.formats().value;
         auto plane_x = [&](const polar_turns<V>& p) { return dp.mul(p.theta, dp.read(table_id::cos, p.phi), v); };
         auto plane_y = [&](const polar_turns<V>& p) { return dp.mul(p.theta, dp.read(table_id::sin, p.phi), v); };
@@ -503,11 +503,6 @@ std::unique_ptr<illumination_algorithm> make_illumination(const std::string& nam
     std::unique_ptr<illumination_algorithm> a = make_algorithm(name, config, phong, options);
     a->set_specular_gate(options.specular_gate);
     return a;
-}
-
-int to_8bit(double intensity) {
-    if (!(intensity > 0.0)) return 0;  // also NaN
-    return static_cast<int>(std::floor(std::min(intensity, 1.0) * 255.0 + 0.5));
 }
 
 }  // namespace bumpsim

@@ -18,7 +18,8 @@ struct angular_inputs {
     V phi_a, theta_a, phi_n, theta_n;
 };
 
-// Inline, so that the words' binary points stay constants where the formats are.
+// Inline, as every helper below, so that the words' binary points stay constants where the
+// formats are (a word passed to a function compiled apart carries its point at run time).
 template <class Dp>
 [[gnu::always_inline]] inline angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const polar& a, const polar& n) {
     const fixed_format& f = dp.formats().angle;
@@ -50,10 +51,12 @@ paper_rotation::paper_rotation(const numeric_config& config, bool printed_e1_hal
 }
 
 polar paper_rotation::compute(const polar& a, const polar& n, const polar*, op_counts* each) {
-    return with_datapath(tables_, each, [&](auto dp) { return run(dp, a, n); });
+    return with_datapath(tables_, each, [&](auto dp) {
+        return printed_e1_halves_ ? run<true>(dp, a, n) : run<false>(dp, a, n);
+    });
 }
 
-template <class Dp>
+template <bool PrintedE1Halves, class Dp>
 polar paper_rotation::run(Dp& dp, const polar& a, const polar& n) const {
     using value = typename Dp::value;
     const auto& f = dp.formats();
@@ -62,7 +65,7 @@ polar paper_rotation::run(Dp& dp, const polar& a, const polar& n) const {
     const value dphi = dp.sub(in.phi_a, in.phi_n, f.angle);  // adder 1
     value x_angle = dp.add(in.theta_a, dphi, f.angle);       // adder 2 (eq. 6, E1)
     value y_angle = dp.sub(in.theta_a, dphi, f.angle);       // adder 3
-    if (printed_e1_halves_) {  // eq. 6 as printed, for study: far off (docs/errata.md, E1)
+    if constexpr (PrintedE1Halves) {  // eq. 6 as printed, for study: far off (docs/errata.md, E1)
         x_angle = half(x_angle);
         y_angle = half(y_angle);
     }
@@ -126,7 +129,7 @@ struct reduced_angle {
 // is normalised first (leading-one detector and shifters: wiring), so the reciprocal ROM only
 // holds 1/m for m in [1, 2] at full entry precision.
 template <class Dp, class V = typename Dp::value>
-reduced_angle<V> octant_atan2(Dp& dp, V num, V den) {
+[[gnu::always_inline]] inline reduced_angle<V> octant_atan2(Dp& dp, V num, V den) {
     const auto& f = dp.formats();
     const V a = magnitude(num), b = magnitude(den);              // sign-magnitude: wiring
     const bool steep = value_of(dp.sub(a, b, f.value)) > 0.0;  // comparator
@@ -158,7 +161,7 @@ struct reference_components {
 };
 
 template <class Dp, class V = typename Dp::value>
-reference_components<V> components_in_frame(Dp& dp, const angular_inputs<V>& in) {
+[[gnu::always_inline]] inline reference_components<V> components_in_frame(Dp& dp, const angular_inputs<V>& in) {
     const auto& f = dp.formats();
     const V dphi = dp.sub(in.phi_a, in.phi_n, f.angle);
     const V x_angle = dp.add(in.theta_a, dphi, f.angle);

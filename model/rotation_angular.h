@@ -23,7 +23,9 @@ protected:
     polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) override;
 
 private:
-    template <class Dp>
+    // Eq. 6 as printed or with E1 as a template parameter, so that X's and Y's binary points
+    // stay constants in the datapath of constant formats.
+    template <bool PrintedE1Halves, class Dp>
     polar run(Dp& dp, const polar& a, const polar& n) const;
     bool printed_e1_halves_;
 };

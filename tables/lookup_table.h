@@ -26,6 +26,7 @@ struct index_map {
     int exp_bits = 4;           // minifloat
     int emin = -8;              // minifloat: values below 2^emin are subnormal (linear)
     int range_log2 = 0;         // linear: log2(hi - lo) when that is an integer (see linear())
+    int64_t lo_integer = 0;     // linear: lo, an integer (checked by lookup_table)
 
     static index_map periodic(int bits);
     static index_map linear(int bits, double lo, double hi);
@@ -65,6 +66,13 @@ template <index_map::kind K>
         if (s > 0 && s < 64) return static_cast<uint32_t>(((w.raw >> (s - 1)) + 1) >> 1) & (n - 1);
         return static_cast<uint32_t>(static_cast<uint64_t>(round_shift_nearest(w.raw, s))) & (n - 1);
     } else if constexpr (K == kind::linear) {
+        const int s = w.frac + range_log2;
+        if (w.frac >= 0 && w.frac < 40 && s > 0 && s < 62 && below_pow2(w.raw, 40)) {
+            // the same in 64 bits: |offset| <= 2^41 and n <= 2^20, so the sum stays below 2^62
+            const int64_t offset = w.raw - lo_integer * (int64_t{1} << w.frac);
+            const int64_t k = (offset * (n - 1) + (int64_t{1} << (s - 1))) >> s;
+            return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
+        }
         const __int128 offset = w.raw - times_pow2(static_cast<int64_t>(lo), w.frac);
         const __int128 k = round_shift_nearest(offset * (n - 1), w.frac + range_log2);
         return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));

@@ -73,6 +73,7 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
     auto put = [&](table_id id, std::string function, std::function<double(double)> f,
                    index_map idx, fixed_format entry, std::string domain,
                    std::function<double(double)> exact = nullptr) {
+        entry_formats_[static_cast<int>(id)] = entry;
         recipes_[static_cast<int>(id)] = [=] {
             return std::make_unique<lookup_table>(table_name(id), function, f, idx, entry, domain, exact);
         };

@@ -132,6 +132,8 @@ public:
     std::pair<double, double> exact_pair(table_id a, table_id b, double x) const;
     // Whether table `id` has been generated (read at least once).
     bool built(table_id id) const { return tables_[static_cast<int>(id)] != nullptr; }
+    // The format of table `id`'s entries, without generating it.
+    const fixed_format& entry_format(table_id id) const { return entry_formats_[static_cast<int>(id)]; }
     const numeric_config& config() const { return config_; }
     void reset_accesses();
 
@@ -140,6 +142,7 @@ private:
 
     numeric_config config_;
     std::array<std::function<std::unique_ptr<lookup_table>()>, table_count> recipes_;
+    std::array<fixed_format, table_count> entry_formats_;
     mutable std::array<std::unique_ptr<lookup_table>, table_count> tables_;
 };
 

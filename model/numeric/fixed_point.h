@@ -111,7 +111,9 @@ inline fixed_word to_word(double x, const fixed_format& f) {
     return {r, f.frac};
 }
 
-// The general forms of word_add and word_mul (128-bit sums and products), out of line.
+// The general forms of word_add and word_mul (128-bit sums and products), out of line. Their
+// result is a word of f (as round_to's): the inline callers restate its binary point as f.frac,
+// so that where f is a constant the compiler keeps the point a constant after the call too.
 fixed_word word_add_wide(fixed_word a, fixed_word b, const fixed_format& f);
 fixed_word word_mul_wide(fixed_word a, fixed_word b, const fixed_format& f);
 
@@ -145,7 +147,7 @@ inline bool below_pow2(int64_t raw, int k) {
     const int sa = point - a.frac, sb = point - b.frac, s = point - f.frac;
     if (sa < 28 && sb < 28 && s > -62 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31))
         return round_to_64(a.raw * (int64_t{1} << sa) + b.raw * (int64_t{1} << sb), s, f);
-    return word_add_wide(a, b, f);
+    return {word_add_wide(a, b, f).raw, f.frac};
 }
 [[gnu::always_inline]] inline fixed_word word_sub(fixed_word a, fixed_word b, const fixed_format& f) {
     return word_add(a, {-b.raw, b.frac}, f);
@@ -154,7 +156,7 @@ inline bool below_pow2(int64_t raw, int k) {
     const int s = a.frac + b.frac - f.frac;
     if (s > -62 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31))
         return round_to_64(a.raw * b.raw, s, f);
-    return word_mul_wide(a, b, f);
+    return {word_mul_wide(a, b, f).raw, f.frac};
 }
 // A divider saturates on a zero divisor: +-max (0 for 0 / 0). The quotient is rounded once,
 // from the exact ratio.

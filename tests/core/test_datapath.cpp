@@ -85,8 +85,8 @@ TEST_CASE("constant formats: the paper's datapath gives the words of the run-tim
         numeric_config c;
         c.index_bits = index_bits;
         CAPTURE(index_bits);
-        REQUIRE(fixed_arith_paper_formats::fits(c));
         const table_set tables(c);
+        REQUIRE(fixed_arith_paper_formats::fits(tables));
         basic_datapath<fixed_arith> runtime(tables);
         basic_datapath<fixed_arith_paper_formats> constant(tables);
         const datapath_formats& f = runtime.formats();
@@ -126,10 +126,21 @@ TEST_CASE("constant formats: the paper's datapath gives the words of the run-tim
     }
     numeric_config narrow;
     narrow.datapath_bits = 24;
-    CHECK_FALSE(fixed_arith_paper_formats::fits(narrow));
+    CHECK_FALSE(fixed_arith_paper_formats::fits(table_set(narrow)));
     numeric_config wide_entries;
     wide_entries.entry_bits = 20;
-    CHECK_FALSE(fixed_arith_paper_formats::fits(wide_entries));
+    CHECK_FALSE(fixed_arith_paper_formats::fits(table_set(wide_entries)));
+    // the light tables' entries at the constant point only while the material's maxima are below 2
+    phong_params bright;
+    bright.light_intensity = 1.9;  // diffuse maximum 0.1 + 1.9 * 0.6 = 1.24: still u16.15
+    const table_set still(numeric_config{}, bright);
+    CHECK(fixed_arith_paper_formats::fits(still));
+    CHECK(still.entry_format(table_id::diffuse) == still[table_id::diffuse].entry_format());
+    bright.light_intensity = 4.0;  // diffuse maximum 2.5: u16.14
+    const table_set brighter(numeric_config{}, bright);
+    CHECK(brighter.entry_format(table_id::diffuse).frac == 14);
+    CHECK(brighter.entry_format(table_id::diffuse) == brighter[table_id::diffuse].entry_format());
+    CHECK_FALSE(fixed_arith_paper_formats::fits(brighter));
 }
 
 TEST_CASE("paired reads: two reads at one address, the same values and counts", "[datapath]") {
