@@ -67,8 +67,10 @@ template <index_map::kind K>
         return static_cast<uint32_t>(static_cast<uint64_t>(round_shift_nearest(w.raw, s))) & (n - 1);
     } else if constexpr (K == kind::linear) {
         const int s = w.frac + range_log2;
-        if (w.frac >= 0 && w.frac < 40 && s > 0 && s < 62 && below_pow2(w.raw, 40)) {
-            // the same in 64 bits: |offset| <= 2^41 and n <= 2^20, so the sum stays below 2^62
+        if (w.frac >= 0 && w.frac < 40 && s > 0 && s < 62 && below_pow2(w.raw, 40) && lo_integer >= -1 &&
+            lo_integer <= 1) {
+            // the same in 64 bits: |lo| <= 1 makes |offset| <= 2^41, and n <= 2^20, so the sum
+            // stays below 2^62
             const int64_t offset = w.raw - lo_integer * (int64_t{1} << w.frac);
             const int64_t k = (offset * (n - 1) + (int64_t{1} << (s - 1))) >> s;
             return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));

@@ -364,7 +364,6 @@ bool covers(const setup& s, const int64_t (&e)[3]) {
     return (e[0] >= s.least_e[0]) & (e[1] >= s.least_e[1]) & (e[2] >= s.least_e[2]);
 }
 
-
 // The hierarchical depth test. floor(n / d) and ceil(n / d) for d > 0.
 int64_t floor_div(int64_t n, int64_t d) { return n / d - ((n % d != 0) && (n < 0) ? 1 : 0); }
 int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }

@@ -92,9 +92,10 @@ struct tile_auxiliary {
 // The variance is the stratified delete-one jackknife: each chosen tile left out in turn, the
 // estimate made again (ratio included) from the rest, v = sum_h (1 - n_h / N_h) (n_h - 1) / n_h
 // sum_j (Y_(hj) - mean_j Y_(hj))^2; for the plain estimate it is exactly sum_h w_h s_h^2, and
-// with a fitted ratio it also holds the ratio's own uncertainty. A certainty stratum (n_h = N_h) adds its sum and nothing to v or df. The interval is
-// the estimate +- t(0.975, df) sqrt(v), df = sum (n_h - 1) over the other strata, one less
-// with a fitted ratio; its low end no lower than the sum over the chosen tiles (y >= 0: the
+// with a fitted ratio it also holds the ratio's own uncertainty. A certainty stratum
+// (n_h = N_h) adds its sum and nothing to v or df. The interval is the estimate
+// +- t(0.975, df) sqrt(v), df = sum (n_h - 1) over the other strata, one less with a fitted
+// ratio; its low end no lower than the sum over the chosen tiles (y >= 0: the
 // other tiles add nothing negative). `fixed`, a part known whole (not extrapolated), is added
 // to all three. `non_sampling`: a bound on an error that is not sampling error (a sampled frame's
 // cycles: the pipeline's backlog, tlm/frame_sampler.h), added to both ends (the low end's floor
