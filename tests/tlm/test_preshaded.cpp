@@ -6,6 +6,7 @@
 #include "test_scenes.h"
 #include "model/render/preshaded_source.h"
 #include "tlm/pipeline.h"
+#include "traces/fragment_tap.h"
 
 #include <memory>
 #include <string>
@@ -180,4 +181,22 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
             CHECK(filled == 0);
             CHECK(textured > 100);
         }
+}
+
+TEST_CASE("a fragment tap on fragments shaded ahead without their vectors stops the run", "[frame][guard]") {
+    // raster_options::every_field unset: only the timing records cross the threads, so a tap
+    // would read fields that were never handed over. The illumination unit refuses.
+    struct counting_tap final : fragment_tap {
+        int batches = 0;
+        void shaded(const fragment_batch&) override { ++batches; }
+    } tap;
+    const scene_data quad = test::full_screen_quad();
+    pipeline_config c = test::small_config();
+    c.frame.raster.every_field = false;
+    auto source = std::make_unique<preshaded_source>(quad, c.frame, 2);
+    REQUIRE(source->timing_only());
+    pipeline p("p", quad, c, std::move(source));
+    p.iu.tap = &tap;
+    CHECK_THROWS_WITH(simulate(), Catch::Contains("fragment tap") && Catch::Contains("every_field"));
+    CHECK(tap.batches == 0);
 }
