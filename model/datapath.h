@@ -133,16 +133,10 @@ struct fixed_arith {
 struct fixed_arith_paper_formats : fixed_arith {
     static constexpr bool constant_formats = true;
     static constexpr datapath_formats formats = datapath_formats::for_width(32);
-    // The light tables' entries, whose range follows the material: u16.15 for every material
-    // whose diffuse (Ia ka + Ii kd) and specular (Ii ks) maxima are below 2, the paper's and every
-    // built-in scene's; a brighter material runs fixed_arith (fits() is false).
-    static constexpr int light_entry_frac = 15;
-    static bool fits(const table_set& t) {
-        const numeric_config& c = t.config();
-        return c.datapath_bits == 32 && c.entry_bits == 16 &&
-               t.entry_format(table_id::diffuse).frac == light_entry_frac &&
-               t.entry_format(table_id::specular).frac == light_entry_frac;
-    }
+    // The light tables' entries, whose range follows the material: light_entry_frac_at_16_bits
+    // where table_set::paper_formats() holds; a brighter material runs fixed_arith.
+    static constexpr int light_entry_frac = light_entry_frac_at_16_bits;
+    static bool fits(const table_set& t) { return t.paper_formats(); }
     // The entry's binary point: entry_frac_at_16_bits (checked when the table is built), or
     // light_entry_frac (checked by fits()).
     [[gnu::always_inline]] static value read(const lookup_table& t, table_id id, value x) {

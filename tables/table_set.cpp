@@ -124,6 +124,9 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
         [=](double x) { return ii * ks * std::pow(std::max(0.0, x), sh); },
         index_map::linear(nl, light_lo, 1.0), fmt::for_range(e, std::max(smax, 1.0), false),
         positive ? "x = N'.H' in [0, 1] (below 0: the entry at 0)" : "x = N'.H' in [-1, 1]");
+    paper_formats_ = config_.datapath_bits == 32 && config_.entry_bits == 16 &&
+                     entry_format(table_id::diffuse).frac == light_entry_frac_at_16_bits &&
+                     entry_format(table_id::specular).frac == light_entry_frac_at_16_bits;
 }
 
 const lookup_table& table_set::build(table_id id) const {

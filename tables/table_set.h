@@ -64,6 +64,11 @@ constexpr int entry_frac_at_16_bits(table_id id) {
     }
 }
 
+// The light tables' binary point at 16-bit entries for every material whose diffuse
+// (Ia ka + Ii kd) and specular (Ii ks) maxima are below 2: u16.15, the paper's material's and
+// every built-in scene's (table_set::paper_formats says whether a table set's are).
+constexpr int light_entry_frac_at_16_bits = 15;
+
 // The kind of each table's index map (tables/table_set.cpp), as a constant for the same datapath;
 // checked when a table is built.
 constexpr index_map::kind index_kind_of(table_id id) {
@@ -134,6 +139,10 @@ public:
     bool built(table_id id) const { return tables_[static_cast<int>(id)] != nullptr; }
     // The format of table `id`'s entries, without generating it.
     const fixed_format& entry_format(table_id id) const { return entry_formats_[static_cast<int>(id)]; }
+    // Whether the tables are those of the paper's datapath, whose formats model/datapath.h's
+    // fixed_arith_paper_formats holds as constants: 32-bit words, 16-bit entries, the light
+    // tables' at light_entry_frac_at_16_bits. Decided once, when the set is made.
+    bool paper_formats() const { return paper_formats_; }
     const numeric_config& config() const { return config_; }
     void reset_accesses();
 
@@ -143,6 +152,7 @@ private:
     numeric_config config_;
     std::array<std::function<std::unique_ptr<lookup_table>()>, table_count> recipes_;
     std::array<fixed_format, table_count> entry_formats_;
+    bool paper_formats_ = false;
     mutable std::array<std::unique_ptr<lookup_table>, table_count> tables_;
 };
 
