@@ -2,13 +2,14 @@
 // (numeric.index_bits) and float mode x scene: the error taken apart against `ideal`
 // (testbench/error_decomposition.h: total, interpolation, algorithm, quantisation) and the
 // design against `reference` (algorithm + quantisation: the shading error of the architecture),
-// the host time of one frame, the ROM bits, the operations per fragment and the hardware cost
+// the host time of one frame (CPU time of the rendering thread, the least over --loops frames), the ROM bits, the operations per fragment and the hardware cost
 // (model/cost). Frames are rendered by the bare loop (model/render/reference_loop.h), the
 // SystemC pipeline's images bit for bit, one after the other on one thread. A CSV (--csv, atomic)
 // and a table on stdout; README "Run time against error" has the command and the full run's time.
 #include "model/cost/design_inventory.h"
 #include "model/errors.h"
 #include "model/render/reference_loop.h"
+#include "testbench/bench_support.h"
 #include "testbench/commands.h"
 #include "testbench/config/atomic_file.h"
 #include "testbench/config/presets.h"
@@ -38,7 +39,7 @@ struct accuracy_options {
     std::string widths = "6,7,8,9,10,11,12,13,14";
     std::string designs;  // empty: every preset but reference and ideal
     std::string scenes;   // empty: the built-in scenes and the dense meshes
-    int loops = 1;        // frames per timing, the fastest counts
+    int loops = 3;        // frames per timing, the fastest counts
     bool quick = false;
 };
 
@@ -73,7 +74,7 @@ bool float_only(const preset& p) {
 struct frame {
     reference_result result;
     image8 rgb;
-    double seconds = 0;  // the fastest of the loops
+    double seconds = 0;  // the least CPU time of this thread over the loops
 };
 
 struct configured {
@@ -95,9 +96,9 @@ frame render(const scene_data& scene, const pipeline_config& config, int loops) 
     frame f;
     f.seconds = 1e300;
     for (int i = 0; i < loops; ++i) {
-        const auto t0 = steady::now();
+        const double t0 = thread_cpu_seconds();
         f.result = render_reference(scene, config.frame);
-        f.seconds = std::min(f.seconds, std::chrono::duration<double>(steady::now() - t0).count());
+        f.seconds = std::min(f.seconds, thread_cpu_seconds() - t0);
     }
     f.rgb = image8(f.result.width, f.result.height, 3);
     for (size_t i = 0, n = static_cast<size_t>(f.result.width) * f.result.height; i < n; ++i)
@@ -261,7 +262,7 @@ void add_bench_accuracy_command(CLI::App& bench, command_runner& run) {
     cmd->add_option("--designs", o->designs, "presets, comma-separated (default: every preset but reference and ideal)");
     cmd->add_option("--scenes", o->scenes, "scenes, comma-separated (default: the built-in scenes, then "
                                            "scenes/fig11a_dense.toml and scenes/fig12a_dense.toml, from the repository root)");
-    cmd->add_option("--loops", o->loops, "frames per timing (the fastest counts)")->check(CLI::Range(1, 100))->capture_default_str();
+    cmd->add_option("--loops", o->loops, "frames per timing (the least CPU time of the thread counts)")->check(CLI::Range(1, 100))->capture_default_str();
     cmd->add_flag("--quick", o->quick, "frames of at most 128 x 128, widths 8, 10, 12, the built-in scenes only");
     cmd->callback([&run, o] { run = [o] { return run_accuracy_bench(*o); }; });
 }

@@ -13,6 +13,10 @@ namespace bumpsim {
 
 double seconds_since(std::chrono::steady_clock::time_point t0);
 
+// The CPU time this thread has used (CLOCK_THREAD_CPUTIME_ID): a frame timed with it does not count
+// the time the thread waited for a core, so a loaded machine disturbs it far less than wall time.
+double thread_cpu_seconds();
+
 // A scratch folder for the child processes' outputs, removed at the end.
 struct scratch_dir {
     std::filesystem::path path;

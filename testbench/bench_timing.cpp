@@ -19,6 +19,7 @@
 // only against the reference's stepping. Then the cost of back-pressure: LT with the bounded
 // defaults against LT with every FIFO depth, outstanding limit and queue depth 0 (unbounded),
 // per scene, the least of several repeats, host time per fragment.
+#include "testbench/bench_support.h"
 #include "testbench/commands.h"
 #include "model/errors.h"
 #include "model/render/preshaded_source.h"
@@ -129,10 +130,6 @@ struct bench_point {
         return r ? 100.0 * std::fabs(static_cast<double>(lt.model->frame_cycles()) - r) / r : 0.0;
     }
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 double ratio_or_zero(double a, double b) { return b > 0 ? a / b : 0.0; }
 

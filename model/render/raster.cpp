@@ -94,6 +94,7 @@ struct vector_attribute {
     }
 };
 
+// What the depth pass needs of a triangle: its edges, depth and pixel bounding box.
 struct raster_core::triangle_setup {
     int64_t a[3], b[3], c[3];  // edge i (opposite vertex i): E_i = a X + b Y + c, sub-pixels
     bool owns[3];              // top-left rule: samples exactly on edge i belong to it
@@ -101,18 +102,12 @@ struct raster_core::triangle_setup {
     int64_t step_x[3];         // E_i's change from one pixel to the next in x: a[i] 2^subpixel_bits
     double inv_area2 = 0.0;    // 1 / (twice the signed area), sub-pixel units
     double inv_w[3], depth[3];
-    glm::dvec2 uv[3];
-    vector_attribute n;
-    vector_attribute l[max_lights], h[max_lights];
-    double twist[3] = {};  // unwrapped along the shortest arcs
-    glm::dvec3 position[3], tangent[3];  // per-fragment vectors only
-    bool has_tangents = false;
-    int8_t handedness = 1;
-    int light_count = 1;
-    bool specular = false;
-    bool needs_uv = true, needs_twist = true;  // raster_options::every_field or a map reads them
     int x0, y0, x1, y1;  // pixel bounding box, inclusive, clipped to the screen
     int object = 0;
+    // Its attributes in attributes_, or no_attributes for a triangle that covers no sample: a
+    // triangle smaller than a pixel is depth-tested like any other (it covers nothing, so it
+    // wins nothing), but what a fragment interpolates is neither set up nor kept for it.
+    uint32_t attributes = no_attributes;
 
     // Barycentric weights (screen-space) of a sample whose edge values are e.
     void screen_weights(const int64_t (&e)[3], double (&w)[3]) const {
@@ -120,19 +115,39 @@ struct raster_core::triangle_setup {
     }
 };
 
+// What a visible fragment of a triangle interpolates. The vectors are in vectors_ from
+// first_vector: N, then L of each light, then H of each light when the object is specular.
+struct raster_core::triangle_attributes {
+    glm::dvec2 uv[3];
+    double twist[3] = {};  // unwrapped along the shortest arcs
+    glm::dvec3 position[3], tangent[3];  // per-fragment vectors only
+    uint32_t first_vector = 0;
+    bool has_tangents = false;
+    int8_t handedness = 1;
+    int light_count = 1;
+    bool specular = false;
+    bool needs_uv = true, needs_twist = true;  // raster_options::every_field or a map reads them
+
+    const vector_attribute& n(const std::vector<vector_attribute>& v) const { return v[first_vector]; }
+    const vector_attribute& l(const std::vector<vector_attribute>& v, int k) const { return v[first_vector + 1 + k]; }
+    const vector_attribute& h(const std::vector<vector_attribute>& v, int k) const {
+        return v[first_vector + 1 + light_count + k];
+    }
+};
+
 namespace {
 
 using setup = raster_core::triangle_setup;
 
-// Set up one triangle; false when it is culled or dropped (counted).
+// Set up one triangle's edges, depth and bounding box; false when it is culled or dropped
+// (counted). `order` is the corners' order that makes its area positive.
 using corners = std::array<const scene_vertex*, 3>;
-
 bool set_up(const scene_data& scene, const corners& corner, int object, const raster_options& o,
-            setup& s, raster_counts& counts) {
+            setup& s, int (&order)[3], raster_counts& counts) {
     const int width = scene.width, height = scene.height;
     const double scale = std::ldexp(1.0, o.subpixel_bits);
     int64_t sx[3], sy[3];
-    int order[3] = {0, 1, 2};
+    order[0] = 0, order[1] = 1, order[2] = 2;
     for (int i = 0; i < 3; ++i) {
         const glm::dvec4& c = corner[i]->clip;
         if (!(c.w > 1e-12)) { ++counts.triangles_dropped; return false; }
@@ -164,42 +179,12 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
         s.step_x[i] = s.a[i] * (int64_t{1} << o.subpixel_bits);
     }
     s.inv_area2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
-
-    glm::dvec3 nv[3];
-    double twist[3];
-    bool pole[3];
     for (int i = 0; i < 3; ++i) {
         const scene_vertex& v = *corner[order[i]];
         s.inv_w[i] = 1.0 / v.clip.w;
         s.depth[i] = (v.clip.z / v.clip.w + 1.0) * 0.5;
-        s.uv[i] = v.uv;
-        nv[i] = v.normal;
-        twist[i] = v.twist;
-        s.position[i] = v.position;
-        s.tangent[i] = v.tangent;
-        pole[i] = on_pole(to_polar(v.normal));
     }
-    s.n.set(nv, o.interpolation);
     s.object = object;
-    s.light_count = scene.light_count;
-    s.specular = specular_enabled(scene.objects[object].phong);
-    const scene_object& obj = scene.objects[object];
-    s.needs_twist = o.every_field || obj.bump_map >= 0;
-    s.needs_uv = s.needs_twist || obj.color_texture >= 0;
-    for (int k = 0; k < s.light_count; ++k) {
-        glm::dvec3 lv[3], hv[3];
-        for (int i = 0; i < 3; ++i) {
-            const scene_vertex& v = *corner[order[i]];
-            lv[i] = v.light[k];
-            hv[i] = v.half[k];
-        }
-        s.l[k].set(lv, o.interpolation);
-        if (s.specular) s.h[k].set(hv, o.interpolation);
-    }
-    set_twist(twist, pole, s.twist);
-    s.has_tangents = glm::dot(s.tangent[0], s.tangent[0]) > 0.0 && glm::dot(s.tangent[1], s.tangent[1]) > 0.0 &&
-                     glm::dot(s.tangent[2], s.tangent[2]) > 0.0;
-    s.handedness = corner[0]->handedness < 0.0 ? -1 : 1;
 
     auto lo = [&](const int64_t* p) { return std::min({p[0], p[1], p[2]}) >> o.subpixel_bits; };
     auto hi = [&](const int64_t* p) { return std::max({p[0], p[1], p[2]}) >> o.subpixel_bits; };
@@ -208,6 +193,44 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
     s.x1 = static_cast<int>(std::min<int64_t>(width - 1, hi(X)));
     s.y1 = static_cast<int>(std::min<int64_t>(height - 1, hi(Y)));
     return s.x0 <= s.x1 && s.y0 <= s.y1;
+}
+
+// Set up what the fragments of a triangle interpolate, its corners in `order`; its vectors are
+// appended to `vectors`.
+raster_core::triangle_attributes set_up_attributes(const scene_data& scene, const corners& corner, int object,
+                                                   const raster_options& o, const int (&order)[3],
+                                                   std::vector<vector_attribute>& vectors) {
+    raster_core::triangle_attributes s;
+    glm::dvec3 nv[3];
+    double twist[3];
+    bool pole[3];
+    for (int i = 0; i < 3; ++i) {
+        const scene_vertex& v = *corner[order[i]];
+        s.uv[i] = v.uv;
+        nv[i] = v.normal;
+        twist[i] = v.twist;
+        s.position[i] = v.position;
+        s.tangent[i] = v.tangent;
+        pole[i] = on_pole(to_polar(v.normal));
+    }
+    s.first_vector = static_cast<uint32_t>(vectors.size());
+    vectors.emplace_back().set(nv, o.interpolation);
+    s.light_count = scene.light_count;
+    s.specular = specular_enabled(scene.objects[object].phong);
+    const scene_object& obj = scene.objects[object];
+    s.needs_twist = o.every_field || obj.bump_map >= 0;
+    s.needs_uv = s.needs_twist || obj.color_texture >= 0;
+    for (int pass = 0; pass < (s.specular ? 2 : 1); ++pass)  // L of every light, then H
+        for (int k = 0; k < s.light_count; ++k) {
+            glm::dvec3 v[3];
+            for (int i = 0; i < 3; ++i) v[i] = pass == 0 ? corner[order[i]]->light[k] : corner[order[i]]->half[k];
+            vectors.emplace_back().set(v, o.interpolation);
+        }
+    set_twist(twist, pole, s.twist);
+    s.has_tangents = glm::dot(s.tangent[0], s.tangent[0]) > 0.0 && glm::dot(s.tangent[1], s.tangent[1]) > 0.0 &&
+                     glm::dot(s.tangent[2], s.tangent[2]) > 0.0;
+    s.handedness = corner[0]->handedness < 0.0 ? -1 : 1;
+    return s;
 }
 
 // v / |v|, or `fallback` for a vector too short to have a direction.
@@ -275,6 +298,10 @@ uint32_t quantize_depth(double d) {
 
 }  // namespace
 
+namespace {
+bool covers_a_sample(const setup& s, int subpixel_bits);
+}  // namespace
+
 raster_core::raster_core(const scene_data& scene, const raster_options& options)
     : options_(options), width_(scene.width), height_(scene.height), lights_(scene.lights),
       viewer_(scene.viewer) {
@@ -299,7 +326,13 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
         if (n == 0) ++counts_.triangles_dropped;  // wholly behind the near plane
         for (int i = 0; i < n; ++i) {
             setup s;
-            if (set_up(scene, parts[i], t.object, options, s, counts_)) setups_.push_back(s);
+            int order[3];
+            if (!set_up(scene, parts[i], t.object, options, s, order, counts_)) continue;
+            if (covers_a_sample(s, options.subpixel_bits)) {
+                s.attributes = static_cast<uint32_t>(attributes_.size());
+                attributes_.push_back(set_up_attributes(scene, parts[i], t.object, options, order, vectors_));
+            }
+            setups_.push_back(s);
         }
     }
     // Bin the triangles to the blocks their bounding boxes touch (two passes: count, fill).
@@ -320,6 +353,9 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
 
 raster_core::~raster_core() = default;
 
+size_t raster_core::triangles_set_up() const { return setups_.size(); }
+size_t raster_core::triangles_with_attributes() const { return attributes_.size(); }
+
 raster_block raster_core::block(int index) const {
     raster_block b;
     b.x0 = (index % blocks_x_) * options_.block_width;
@@ -329,7 +365,7 @@ raster_block raster_core::block(int index) const {
     return b;
 }
 
-void raster_core::form_vectors(const triangle_setup& s, const double (&p)[3], fragment& f) const {
+void raster_core::form_vectors(const triangle_attributes& s, const double (&p)[3], fragment& f) const {
     const glm::dvec3 position = p[0] * s.position[0] + p[1] * s.position[1] + p[2] * s.position[2];
     const glm::dvec3 n = to_cartesian(f.n);
     const glm::dvec3 to_eye = viewer_.infinite ? viewer_.direction : unit_or(viewer_.eye - position, n);
@@ -362,6 +398,20 @@ void edges_at(const setup& s, int subpixel_bits, int x, int y, int64_t (&e)[3]) 
 // Whether a sample with edge functions e is inside triangle s (top-left rule).
 bool covers(const setup& s, const int64_t (&e)[3]) {
     return (e[0] >= s.least_e[0]) & (e[1] >= s.least_e[1]) & (e[2] >= s.least_e[2]);
+}
+
+// Whether triangle s covers a sample of its bounding box. Tested sample by sample (as the depth
+// pass does) only where the box is small; a larger triangle is taken to cover one.
+bool covers_a_sample(const setup& s, int subpixel_bits) {
+    constexpr int64_t tested_pixels = 64;
+    if (int64_t{s.x1 - s.x0 + 1} * (s.y1 - s.y0 + 1) > tested_pixels) return true;
+    for (int y = s.y0; y <= s.y1; ++y)
+        for (int x = s.x0; x <= s.x1; ++x) {
+            int64_t e[3];
+            edges_at(s, subpixel_bits, x, y, e);
+            if (covers(s, e)) return true;
+        }
+    return false;
 }
 
 // The hierarchical depth test. floor(n / d) and ceil(n / d) for d > 0.
@@ -487,13 +537,15 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
         for (int x = blk.x0; x < blk.x0 + blk.width; ++x) {
             const int i = (y - blk.y0) * blk.width + (x - blk.x0);
             if (winner[i] < 0) continue;
-            const setup& s = setups_[winner[i]];
+            const setup& g = setups_[winner[i]];
+            if (g.attributes == no_attributes) throw model_bug("raster_core: a triangle covering no sample won one");
+            const triangle_attributes& s = attributes_[g.attributes];
             int64_t e[3];
-            edges_at(s, sp, x, y, e);
+            edges_at(g, sp, x, y, e);
             double w[3];
-            s.screen_weights(e, w);
+            g.screen_weights(e, w);
             double p[3];
-            for (int j = 0; j < 3; ++j) p[j] = w[j] * s.inv_w[j];
+            for (int j = 0; j < 3; ++j) p[j] = w[j] * g.inv_w[j];
             const double norm = 1.0 / (p[0] + p[1] + p[2]);
             for (double& pj : p) pj *= norm;
 
@@ -501,13 +553,13 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             f.x = static_cast<uint16_t>(x);
             f.y = static_cast<uint16_t>(y);
             f.depth = depth[i];
-            f.object = s.object;
+            f.object = g.object;
             if (s.needs_uv) {
                 const glm::dvec2 uv = p[0] * s.uv[0] + p[1] * s.uv[1] + p[2] * s.uv[2];
                 f.u = uv.x;
                 f.v = uv.y;
             }
-            f.n = s.n.at(p, mode);
+            f.n = s.n(vectors_).at(p, mode);
             f.light_count = static_cast<uint8_t>(s.light_count);
             f.specular = s.specular;
             if (s.needs_twist) f.twist = wrap_phi(p[0] * s.twist[0] + p[1] * s.twist[1] + p[2] * s.twist[2]);
@@ -515,8 +567,8 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
                 form_vectors(s, p, f);
             else
                 for (int k = 0; k < s.light_count; ++k) {
-                    f.l[k] = s.l[k].at(p, mode);
-                    if (s.specular) f.h[k] = s.h[k].at(p, mode);
+                    f.l[k] = s.l(vectors_, k).at(p, mode);
+                    if (s.specular) f.h[k] = s.h(vectors_, k).at(p, mode);
                 }
             counts.l_interpolations += s.light_count;
             if (s.specular) counts.h_interpolations += s.light_count;

@@ -93,6 +93,8 @@ struct block_result {
 
 constexpr uint32_t depth_clear = 0xffffffffu;
 
+struct vector_attribute;  // a vector attribute of one triangle (raster.cpp)
+
 class raster_core {
 public:
     raster_core(const scene_data& scene, const raster_options& options);
@@ -112,6 +114,11 @@ public:
                (!options_.kept_blocks || (*options_.kept_blocks)[static_cast<size_t>(index)]);
     }
 
+    // Triangles set up (binned to blocks), and of them those whose fragment attributes are set up:
+    // a triangle that covers no sample (smaller than a pixel, between the samples) has none.
+    size_t triangles_set_up() const;
+    size_t triangles_with_attributes() const;
+
     // Depth-test every triangle of the block against `depth` (the block's words, row-major,
     // block.width per row; read and updated), then append its visible fragments to `out` in
     // row-major order.
@@ -128,12 +135,14 @@ public:
 
     const raster_counts& counts() const { return counts_; }
 
-    struct triangle_setup;  // defined in raster.cpp
+    struct triangle_setup;       // defined in raster.cpp
+    struct triangle_attributes;  // defined in raster.cpp
+    static constexpr uint32_t no_attributes = 0xffffffffu;
 
 private:
     // raster_options::per_fragment_vectors: L, H and the twist of fragment f (N set) at the
     // perspective-correct weights p.
-    void form_vectors(const triangle_setup& s, const double (&p)[3], fragment& f) const;
+    void form_vectors(const triangle_attributes& s, const double (&p)[3], fragment& f) const;
 
     raster_options options_;
     int width_ = 0, height_ = 0;  // the scene's frame size
@@ -141,6 +150,8 @@ private:
     viewer viewer_;
     int blocks_x_ = 0, blocks_y_ = 0;
     std::vector<triangle_setup> setups_;
+    std::vector<triangle_attributes> attributes_;  // of the triangles that cover a sample
+    std::vector<vector_attribute> vectors_;        // their N, L and H (triangle_attributes)
     std::vector<uint32_t> bin_start_;  // CSR: triangles of block b at bins_[bin_start_[b] ..)
     std::vector<uint32_t> bins_;
     std::vector<int32_t> winner_;  // per block pixel: the visible triangle, scratch

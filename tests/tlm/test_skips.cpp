@@ -4,13 +4,15 @@
 // not depth-tested per sample (raster.hierarchical_depth), and nothing after the test changes;
 // the ROM tables no unit reads are not built (tables/table_set.h), and the memories start with
 // their contents without a fill before them; u, v and the twist are interpolated only where a
-// map reads them or a fragment file takes them (raster_options::every_field).
+// map reads them or a fragment file takes them (raster_options::every_field); a triangle that
+// covers no sample gets no attribute setup, and the fragments are those of the mesh without it.
 #include "pipeline_stat.h"
 #include "test_scenes.h"
 #include "model/render/fragment_source.h"
 #include "model/render/reference_loop.h"
 #include "tlm/pipeline.h"
 
+#include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <array>
@@ -161,7 +163,79 @@ std::vector<fragment> core_fragments(const scene_data& s, const raster_options& 
     return all;
 }
 
+// The full-screen quad cut into n x n quads (2 n^2 triangles), every vertex attribute
+// interpolated bilinearly from the quad's four corners (unit vectors renormalised).
+scene_data dense_quad(int n, const test::quad_options& o) {
+    scene_data s = test::full_screen_quad(o);
+    const std::vector<scene_vertex> c = s.vertices;  // corners (-1,-1), (1,-1), (1,1), (-1,1)
+    const auto mix = [](const auto& a, const auto& b, double t) { return a + (b - a) * t; };
+    const auto unit = [](const glm::dvec3& v) { return glm::normalize(v); };
+    s.vertices.clear();
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const double a = double(i) / n, b = double(j) / n;
+            const auto at = [&](auto field) { return mix(mix(field(c[0]), field(c[1]), a), mix(field(c[3]), field(c[2]), a), b); };
+            scene_vertex v = c[0];
+            v.clip = at([](const scene_vertex& x) { return x.clip; });
+            v.uv = at([](const scene_vertex& x) { return x.uv; });
+            v.normal = unit(at([](const scene_vertex& x) { return x.normal; }));
+            for (int k = 0; k < max_lights; ++k) {
+                v.light[k] = unit(at([k](const scene_vertex& x) { return x.light[k]; }));
+                v.half[k] = unit(at([k](const scene_vertex& x) { return x.half[k]; }));
+            }
+            s.vertices.push_back(v);
+        }
+    s.triangles.clear();
+    const auto index = [n](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            s.triangles.push_back({{index(i, j), index(i + 1, j), index(i + 1, j + 1)}, 0});
+            s.triangles.push_back({{index(i, j), index(i + 1, j + 1), index(i, j + 1)}, 0});
+        }
+    return s;
+}
+
 }  // namespace
+
+TEST_CASE("a triangle that covers no sample gets no attributes, and the fragments are the same without it", "[frame][skip]") {
+    // 48 x 48 quads on a 32 x 32 frame: a triangle is about a tenth of a pixel, most cover no sample.
+    const scene_data dense = dense_quad(48, {32, 32, true, false, 0.3, 2});
+    raster_options options = test::small_config().frame.raster;
+    options.every_field = true;  // u, v and the twist compared too
+    const raster_core core(dense, options);
+    REQUIRE(core.triangles_set_up() == dense.triangles.size());
+    // Which triangles cover a sample, found apart: each rasterized alone.
+    scene_data covering = dense;
+    covering.triangles.clear();
+    for (const scene_triangle& t : dense.triangles) {
+        scene_data alone = dense;
+        alone.triangles = {t};
+        if (!core_fragments(alone, options).empty()) covering.triangles.push_back(t);
+    }
+    CHECK(core.triangles_with_attributes() == covering.triangles.size());
+    CHECK(covering.triangles.size() < dense.triangles.size() / 2);  // the skip is exercised
+    CHECK(covering.triangles.size() > 0);
+    const std::vector<fragment> all = core_fragments(dense, options), kept = core_fragments(covering, options);
+    REQUIRE(all.size() == 32u * 32u);  // the mesh is watertight: every sample once
+    REQUIRE(kept.size() == all.size());
+    for (size_t i = 0; i < all.size(); ++i) {
+        INFO("fragment " << i);
+        CHECK(kept[i].x == all[i].x);
+        CHECK(kept[i].y == all[i].y);
+        CHECK(kept[i].depth == all[i].depth);
+        CHECK(kept[i].u == all[i].u);
+        CHECK(kept[i].v == all[i].v);
+        CHECK(kept[i].twist == all[i].twist);
+        CHECK(kept[i].n.phi == all[i].n.phi);
+        CHECK(kept[i].n.theta == all[i].n.theta);
+        for (int k = 0; k < 2; ++k) {
+            CHECK(kept[i].l[k].phi == all[i].l[k].phi);
+            CHECK(kept[i].l[k].theta == all[i].l[k].theta);
+            CHECK(kept[i].h[k].phi == all[i].h[k].phi);
+            CHECK(kept[i].h[k].theta == all[i].h[k].theta);
+        }
+    }
+}
 
 TEST_CASE("u, v and the twist are left out where nothing reads them, and the frame is the same", "[frame][skip]") {
     const scene_data none = test::full_screen_quad({64, 64, false, false, 0.3, 2});

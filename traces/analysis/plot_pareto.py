@@ -6,8 +6,8 @@
 One point per design and table width (float mode is the width "float"), its figures over the
 scenes of the CSV: the error is the mean over the scenes of the mean pixel error (8-bit levels;
 --error total: against the per-pixel ideal, the default; shading: against reference, the
-design's own error without the interpolation of L and H), the run time the mean host seconds
-per frame, the cost the area of VRU + IU (mul32 areas, docs/cost_model.md). Left panel: error
+design's own error without the interpolation of L and H), the run time the geometric mean over
+the scenes of the host CPU seconds per frame, the cost the area of VRU + IU (mul32 areas, docs/cost_model.md). Left panel: error
 against run time; right: error against area; the Pareto front of each (no other point both
 faster or cheaper and more accurate) drawn as a line and its points labelled. --table prints
 the front of each panel as a Markdown table (README, "Run time against error"), with
@@ -69,7 +69,10 @@ def read_points(path, error):
     points = []
     for (design, width), g in groups.items():
         n = len(g["error"])
-        points.append({"design": design, "width": width, "seconds": sum(g["seconds"]) / n,
+        # Run time as the geometric mean over the scenes, so that each scene weighs the same
+        # whatever its size (a dense mesh's frame takes many times a plane's).
+        seconds = math.exp(sum(math.log(max(s, 1e-9)) for s in g["seconds"]) / n)
+        points.append({"design": design, "width": width, "seconds": seconds,
                        "error": sum(g["error"]) / n, "worst_within": min(g["within"]), "area": g["area"],
                        "multiplies": g["multiplies"], "rom_bits": g["rom_bits"], "scenes": n})
     return points
@@ -92,7 +95,7 @@ def draw(points, error):
     positive = [p["error"] for p in points if p["error"] > 0]
     floor = min(positive) / 2 if positive else 1e-3
     fig, axes = plt.subplots(1, 2, figsize=(13, 5.5))
-    for ax, cost, xlabel in ((axes[0], "seconds", "host seconds per frame (bare loop, one thread)"),
+    for ax, cost, xlabel in ((axes[0], "seconds", "host CPU seconds per frame, geometric mean over the scenes (bare loop, one thread)"),
                              (axes[1], "area", "area of VRU + IU (mul32 areas, docs/cost_model.md)")):
         designs = sorted({p["design"] for p in points})
         colours = plt.get_cmap("tab20")
@@ -121,7 +124,7 @@ def draw(points, error):
 
 
 def print_table(points, cost):
-    print("| design | tables | s / frame | area (mul32) | multipliers / fragment | ROM kbit | mean error "
+    print("| design | tables | CPU s / frame (geo. mean) | area (mul32) | multipliers / fragment | ROM kbit | mean error "
           "(levels) | worst scene within 1 level |")
     print("|---|---|--:|--:|--:|--:|--:|--:|")
     for p in pareto_front(points, cost):
