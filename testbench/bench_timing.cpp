@@ -79,8 +79,14 @@ public:
         fragments_ += out.size();
         return r;
     }
+    block_result process_block_timing(int index, uint32_t* depth, std::vector<fragment_timing>& out) override {
+        const block_result r = inner_->process_block_timing(index, depth, out);
+        fragments_ += out.size();
+        return r;
+    }
     const raster_counts& counts() const override { return inner_->counts(); }
     bool shades_ahead() const override { return inner_->shades_ahead(); }
+    bool timing_only() const override { return inner_->timing_only(); }
     double seconds() const {
         if (seconds_ < 0) throw model_bug("bench timing: a frame's host time was not measured");
         return seconds_;

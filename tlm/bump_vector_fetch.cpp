@@ -4,6 +4,7 @@
 #include "model/render/shading.h"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace bumpsim {
 
@@ -30,12 +31,14 @@ bump_vector_fetch::bump_vector_fetch(sc_core::sc_module_name name, const clock_d
 }
 
 uint64_t bump_vector_fetch::work_items(const fragment_batch& batch) const {
-    uint64_t n = 0;
-    for (const fragment& f : batch.fragments) {
-        const scene_object& o = objects_[f.object];
-        n += (o.bump_map >= 0 || o.color_texture >= 0) ? 1 : 0;
-    }
-    return n;
+    return visit_records(batch, [this](const auto* fs, size_t n) {
+        uint64_t items = 0;
+        for (size_t k = 0; k < n; ++k) {
+            const scene_object& o = objects_[fs[k].object];
+            items += (o.bump_map >= 0 || o.color_texture >= 0) ? 1 : 0;
+        }
+        return items;
+    });
 }
 
 cycle_count bump_vector_fetch::read_taps(texel_stream& stream, const mapped_texture& map,
@@ -49,38 +52,48 @@ cycle_count bump_vector_fetch::read_taps(texel_stream& stream, const mapped_text
 }
 
 cycle_count bump_vector_fetch::process(fragment_batch& batch, stage_slot& slot) {
-    cycle_count ready = 0;
-    uint64_t item = 0;
-    const uint8_t* texel_ptrs[4] = {texels_[0], texels_[1], texels_[2], texels_[3]};
-    for (fragment& f : batch.fragments) {
-        const scene_object& o = objects_[f.object];
-        if (!batch.shaded_ahead) f.base_color = o.color;
-        f.unrotated = bypasses_rotation(o);
-        if (o.bump_map < 0 && o.color_texture < 0) continue;
-        // the fragment enters at its turn, or later if its reads had to wait for room in a
-        // request or miss queue (the stage stalls: every later item is later too)
-        const uint64_t i = item++;
-        cycle_count at = stage_.issue(slot, i);
-        if (o.bump_map >= 0) {
-            const mapped_texture& m = bump_maps_[o.bump_map];
-            const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
-            ready = std::max(ready, read_taps(bump_, m, taps, batch.shaded_ahead, at));
-            if (!batch.shaded_ahead)
-                f.n_perturbed = bump_vector_in_reference_frame(filter_normal(m.format, texel_ptrs, taps), f,
-                                                               twist_correction_);
-            ++bump_samples_;
-            if (twist_correction_) ++twist_adds_;
+    const bool functional = !batch.shaded_ahead;  // else the fragments come with N' and the color
+    return visit_records(batch, [&](auto* fs, size_t n) {
+        // whole fragments: N' and the base color computed here unless shaded ahead
+        constexpr bool whole = std::is_same_v<std::remove_pointer_t<decltype(fs)>, fragment>;
+        cycle_count ready = 0;
+        uint64_t item = 0;
+        const uint8_t* texel_ptrs[4] = {texels_[0], texels_[1], texels_[2], texels_[3]};
+        for (size_t k = 0; k < n; ++k) {
+            auto& f = fs[k];
+            const scene_object& o = objects_[f.object];
+            if constexpr (whole) {
+                if (functional) f.base_color = o.color;
+                f.unrotated = bypasses_rotation(o);
+            }
+            if (o.bump_map < 0 && o.color_texture < 0) continue;
+            // the fragment enters at its turn, or later if its reads had to wait for room in a
+            // request or miss queue (the stage stalls: every later item is later too)
+            const uint64_t i = item++;
+            cycle_count at = stage_.issue(slot, i);
+            if (o.bump_map >= 0) {
+                const mapped_texture& m = bump_maps_[o.bump_map];
+                const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
+                ready = std::max(ready, read_taps(bump_, m, taps, !functional, at));
+                if constexpr (whole)
+                    if (functional)
+                        f.n_perturbed = bump_vector_in_reference_frame(filter_normal(m.format, texel_ptrs, taps), f,
+                                                                       twist_correction_);
+                ++bump_samples_;
+                if (twist_correction_) ++twist_adds_;
+            }
+            if (o.color_texture >= 0) {
+                const mapped_texture& m = color_maps_[o.color_texture];
+                const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
+                ready = std::max(ready, read_taps(color_, m, taps, !functional, at));
+                if constexpr (whole)
+                    if (functional) f.base_color = filter_color(texel_ptrs, taps);
+                ++color_samples_;
+            }
+            stage_.stall(slot, i, at);
         }
-        if (o.color_texture >= 0) {
-            const mapped_texture& m = color_maps_[o.color_texture];
-            const sample_taps taps = taps_for(m.format.width, m.format.height, f.u, f.v, sampling_);
-            ready = std::max(ready, read_taps(color_, m, taps, batch.shaded_ahead, at));
-            if (!batch.shaded_ahead) f.base_color = filter_color(texel_ptrs, taps);
-            ++color_samples_;
-        }
-        stage_.stall(slot, i, at);
-    }
-    return ready;
+        return ready;
+    });
 }
 
 cycle_count bump_vector_fetch::deliver(tlm::tlm_generic_payload& payload, fragment_batch&,

@@ -28,6 +28,7 @@ tlm::tlm_generic_payload& batch_pool::acquire() {
         all_.push_back(std::make_unique<slot>(this));
         slot* s = all_.back().get();
         s->batch.fragments.reserve(reserve_);
+        s->batch.timing.reserve(reserve_);
         auto* e = new batch_extension;
         e->batch = &s->batch;
         s->payload.set_extension(e);
@@ -36,6 +37,7 @@ tlm::tlm_generic_payload& batch_pool::acquire() {
     slot* s = free_.back();
     free_.pop_back();
     s->batch.fragments.clear();
+    s->batch.timing.clear();
     s->batch.completed = 0;
     s->payload.set_command(tlm::TLM_WRITE_COMMAND);
     s->payload.set_address(0);

@@ -26,14 +26,27 @@ namespace bumpsim {
 struct fragment_batch {
     int block = 0;        // the rasterizer's block index
     raster_block region;  // its pixels
-    std::vector<fragment> fragments;
+    std::vector<fragment> fragments;  // empty when timing_only
     uint64_t completed = 0;  // cycle its last pixel write completed (set by the IU)
     // The fragments arrive shaded (threads ran the functional work ahead, model/render/
     // block_shading.h): the units only time and count them.
     bool shaded_ahead = false;
-    // Their fields are only those the units' timing reads (fragment_timing, model/render/fragment.h).
+    // They arrive as the fields the units' timing reads only (fragment_timing, model/render/
+    // fragment.h), in `timing`; `fragments` stays empty.
     bool timing_only = false;
+    std::vector<fragment_timing> timing;
+
+    size_t size() const { return timing_only ? timing.size() : fragments.size(); }
 };
+
+// `visit(first, n)` on the batch's fragments as they came: whole (fragment*) or timing records
+// (fragment_timing*). The fields a unit's timing reads have the same names in both, so one text
+// (a generic lambda) times either; both calls must return the same type.
+template <class Batch, class Visit>
+decltype(auto) visit_records(Batch& batch, Visit&& visit) {
+    if (batch.timing_only) return visit(batch.timing.data(), batch.timing.size());
+    return visit(batch.fragments.data(), batch.fragments.size());
+}
 
 // The fragment-batch protocol: the generic payload and phases, but a type of its own.
 struct batch_protocol_types {

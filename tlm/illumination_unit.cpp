@@ -64,42 +64,46 @@ cycle_count illumination_unit::read_light_maps(const fragment& f, cycle_count at
 }
 
 uint64_t illumination_unit::work_items(const fragment_batch& batch) const {
-    return batch.fragments.size();
+    return batch.size();
 }
 
 cycle_count illumination_unit::process(fragment_batch& batch, stage_slot& slot) {
+    if (batch.timing_only) {
+        if (map_mem) throw model_bug("illumination unit: light-map reads of fragments without their vectors");
+        if (tap)
+            throw model_bug("illumination unit: a fragment tap on fragments without their vectors "
+                            "(raster_options::every_field not set)");
+        count_illumination(illumination_, batch.timing.data(), batch.timing.data() + batch.timing.size());
+        return 0;
+    }
     cycle_count ready = 0;
     std::vector<fragment>& fs = batch.fragments;
     if (batch.shaded_ahead)
         count_illumination(illumination_, fs.data(), fs.data() + fs.size());
     else
         for (fragment& f : fs) illuminate_fragment(illumination_.for_object(f.object), f);
-    if (map_mem && batch.timing_only) throw model_bug("illumination unit: light-map reads of fragments without their vectors");
     if (map_mem)
         for (size_t i = 0; i < fs.size(); ++i) ready = std::max(ready, read_light_maps(fs[i], stage_.issue(slot, i)));
-    if (tap) {  // fragment tap (traces/fragment_tap.h)
-        if (batch.timing_only) throw model_bug("illumination unit: a fragment tap on fragments without their vectors "
-                                               "(raster_options::every_field not set)");
-        tap->shaded(batch);
-    }
+    if (tap) tap->shaded(batch);  // fragment tap (traces/fragment_tap.h)
     return ready;
 }
 
 cycle_count illumination_unit::deliver(tlm::tlm_generic_payload&, fragment_batch& batch,
                                        cycle_count leave) {
     cycle_count done = leave;
-    const std::vector<fragment>& fs = batch.fragments;
-    for (size_t i = 0; i < fs.size();) {
-        size_t j = i + 1;  // a run: same row, consecutive x
-        while (j < fs.size() && fs[j].y == fs[i].y && fs[j].x == fs[j - 1].x + 1) ++j;
-        run_.resize((j - i) * 4);
-        for (size_t k = i; k < j; ++k) std::copy(fs[k].pixel.begin(), fs[k].pixel.end(), &run_[(k - i) * 4]);
-        const uint64_t address = (static_cast<uint64_t>(fs[i].y) * frame_width_ + fs[i].x) * 4;
-        done = std::max(done, port_.write(mem, clock_, address, run_.data(),
-                                          static_cast<uint32_t>(run_.size()), leave));
-        pixels_written_ += j - i;
-        i = j;
-    }
+    visit_records(batch, [&](const auto* fs, size_t n) {
+        for (size_t i = 0; i < n;) {
+            size_t j = i + 1;  // a run: same row, consecutive x
+            while (j < n && fs[j].y == fs[i].y && fs[j].x == fs[j - 1].x + 1) ++j;
+            run_.resize((j - i) * 4);
+            for (size_t k = i; k < j; ++k) std::copy(fs[k].pixel.begin(), fs[k].pixel.end(), &run_[(k - i) * 4]);
+            const uint64_t address = (static_cast<uint64_t>(fs[i].y) * frame_width_ + fs[i].x) * 4;
+            done = std::max(done, port_.write(mem, clock_, address, run_.data(),
+                                              static_cast<uint32_t>(run_.size()), leave));
+            pixels_written_ += j - i;
+            i = j;
+        }
+    });
     last_write_ = std::max(last_write_, done);
     batch.completed = done;
     return leave;  // the last unit: nothing downstream to take the batch

@@ -19,7 +19,7 @@ pipeline_unit::pipeline_unit(sc_core::sc_module_name name, const clock_domain& c
 void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_time& delay) {
     fragment_batch& batch = batch_of(payload);
     const cycle_count arrival = clock_.at(delay);
-    const uint64_t n = batch.fragments.size();
+    const uint64_t n = batch.size();
     const cycle_count accepted = fifo_.accept(arrival, n);
     const uint64_t items = work_items(batch);
     hold_while_blocked(std::max(accepted * stage_.timing().lanes, stage_.next_free_ticks()));

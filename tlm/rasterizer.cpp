@@ -69,7 +69,8 @@ void rasterizer::run() {
         batch.region = blk;
         batch.shaded_ahead = source_->shades_ahead();
         batch.timing_only = source_->timing_only();
-        const block_result r = source_->process_block(b, block_depth_.data(), batch.fragments);
+        const block_result r = batch.timing_only ? source_->process_block_timing(b, block_depth_.data(), batch.timing)
+                                                 : source_->process_block(b, block_depth_.data(), batch.fragments);
         stage_slot slot;  // never stalls: no allocation
         stage_.occupy(slot, t, r.depth_tests);
         if (r.depth_updates) {  // posted: issued with the next block's read (issue_depth_write)
@@ -84,9 +85,9 @@ void rasterizer::run() {
         const uint32_t lanes = stage_.timing().lanes;
         if (tap_)  // trace tap (docs/traces.md)
             trace_batch(tap_, tap_id_, lanes, idle, slot,
-                        {tap_id_, b, static_cast<uint32_t>(batch.fragments.size()), r.depth_tests, t,
+                        {tap_id_, b, static_cast<uint32_t>(batch.size()), r.depth_tests, t,
                          slot.start_ticks / lanes, stage_.next_free(), slot.finish, depth_ready, leave});
-        if (!batch.fragments.empty()) {
+        if (batch.size() > 0) {
             cycle_count offered = 0;
             const cycle_count taken = send_batch(out, clock_, payload, leave + hop_latency_, &offered);
             blocking_.sent(offered, taken);  // back-pressure when the BVF's input FIFO was full

@@ -2,6 +2,8 @@
 
 #include "model/render/shading.h"
 
+#include <type_traits>
+
 namespace bumpsim {
 
 vector_rotation_unit::vector_rotation_unit(sc_core::sc_module_name name, const clock_domain& clock,
@@ -13,23 +15,29 @@ vector_rotation_unit::vector_rotation_unit(sc_core::sc_module_name name, const c
       rotation_(make_rotation(algorithm, numeric)) {}
 
 uint64_t vector_rotation_unit::work_items(const fragment_batch& batch) const {
-    uint64_t n = 0;
-    for (const fragment& f : batch.fragments) n += rotations_of(f);
-    return n;
+    return visit_records(batch, [](const auto* fs, size_t n) {
+        uint64_t items = 0;
+        for (size_t k = 0; k < n; ++k) items += rotations_of(fs[k]);
+        return items;
+    });
 }
 
 cycle_count vector_rotation_unit::process(fragment_batch& batch, stage_slot&) {
     // Shaded ahead: the batch's rotations counted at once (the path table times the calls).
     if (batch.shaded_ahead) rotation_->count_calls(work_items(batch));
-    for (fragment& f : batch.fragments) {
-        if (f.unrotated) {
-            ++fragments_unrotated_;
-            continue;
+    visit_records(batch, [&](auto* fs, size_t n) {
+        for (size_t k = 0; k < n; ++k) {
+            auto& f = fs[k];
+            if (f.unrotated) {
+                ++fragments_unrotated_;
+                continue;
+            }
+            if constexpr (std::is_same_v<std::remove_reference_t<decltype(f)>, fragment>)
+                if (!batch.shaded_ahead) rotate_fragment(*rotation_, f);
+            light_rotations_ += f.light_count;
+            if (f.specular) half_rotations_ += f.light_count;
         }
-        if (!batch.shaded_ahead) rotate_fragment(*rotation_, f);
-        light_rotations_ += f.light_count;
-        if (f.specular) half_rotations_ += f.light_count;
-    }
+    });
     return 0;
 }
 

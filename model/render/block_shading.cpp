@@ -233,26 +233,19 @@ bool shading_ahead::next_block(int& index, raster_block& region) {
     }
 }
 
-block_result shading_ahead::process_block(int index, uint32_t* depth, std::vector<fragment>& out) {
-    range& r = slots_[static_cast<size_t>(current_range_ % static_cast<int64_t>(slots_.size()))];
+const shading_ahead::block_out& shading_ahead::take_block(int index, uint32_t* depth, bool timing_only) {
+    range& r = current_slot();
     if (current_range_ < 0 || current_block_ >= r.blocks.size() || r.blocks[current_block_].index != index)
         throw model_bug("shading_ahead: blocks taken out of order");
+    if (timing_only != timing_only_)
+        throw model_bug(timing_only ? "shading_ahead: timing records asked of whole fragments"
+                                    : "shading_ahead: whole fragments asked of timing records");
     const block_out& b = r.blocks[current_block_];
     const raster_block blk = core_.block(index);
     const size_t words = static_cast<size_t>(blk.width) * blk.height;
     if (std::any_of(depth, depth + words, [](uint32_t d) { return d != depth_clear; }))
         throw model_bug("shading_ahead: the depth buffer was not clear (one frame per pipeline)");
     std::copy_n(r.depth.begin() + b.first_depth, words, depth);
-    if (timing_only_) {
-        const auto first = r.timing.begin() + b.first_timing;
-        for (auto t = first; t != first + b.fragments; ++t) set_timing(out.emplace_back(), *t);
-    } else {
-        std::vector<fragment>& fragments = r.fragments[current_block_];
-        if (out.empty())
-            std::swap(out, fragments);  // taken once: out's buffer goes back to the slot for a later range
-        else
-            out.insert(out.end(), fragments.begin(), fragments.end());
-    }
     counts_.depth_tests += b.result.depth_tests;
     counts_.depth_updates += b.result.depth_updates;
     counts_.fragments_shaded += b.result.shaded;
@@ -262,6 +255,24 @@ block_result shading_ahead::process_block(int index, uint32_t* depth, std::vecto
         counts_ += rest;
     }
     ++current_block_;
+    return b;
+}
+
+block_result shading_ahead::process_block(int index, uint32_t* depth, std::vector<fragment>& out) {
+    const size_t k = current_block_;
+    const block_out& b = take_block(index, depth, false);
+    std::vector<fragment>& fragments = current_slot().fragments[k];
+    if (out.empty())
+        std::swap(out, fragments);  // taken once: out's buffer goes back to the slot for a later range
+    else
+        out.insert(out.end(), fragments.begin(), fragments.end());
+    return b.result;
+}
+
+block_result shading_ahead::process_block_timing(int index, uint32_t* depth, std::vector<fragment_timing>& out) {
+    const block_out& b = take_block(index, depth, true);
+    const auto first = current_slot().timing.begin() + b.first_timing;
+    out.insert(out.end(), first, first + b.fragments);
     return b.result;
 }
 

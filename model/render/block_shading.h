@@ -34,9 +34,12 @@ struct frame_textures {
 };
 frame_textures encode_textures(const scene_data& scene, const texture_options& options);
 
+// Bytes of a cache line: state that one thread writes and another reads starts on a line of its own.
+constexpr size_t cache_line = 64;
+
 // One thread's algorithms (each owns its tables and counts, so shaders never share state). Keeps
-// no reference to the scene.
-class block_shader {
+// no reference to the scene. On cache lines of its own: its counts are written per fragment.
+class alignas(cache_line) block_shader {
 public:
     block_shader(const scene_data& scene, const frame_options& options);
 
@@ -68,9 +71,10 @@ private:
 // ranges ahead, so memory does not grow with the frame. Assumes one frame from a cleared depth
 // buffer (checked: each block's depth words must be depth_clear when the consumer takes the block).
 // What crosses from a worker to the consumer is a block's fragment_timing records (32 bytes a
-// fragment, model/render/fragment.h), the consumer making fragments of them that hold those
-// fields only, unless something reads the rest: a fragment file or record (raster_options::
-// every_field) or the light-map reads of the IU's timing (reads_light_maps); then whole fragments.
+// fragment, model/render/fragment.h), which the consumer's units time as they are
+// (process_block_timing), unless something reads the rest: a fragment file or record
+// (raster_options::every_field) or the light-map reads of the IU's timing (reads_light_maps);
+// then whole fragments (process_block).
 class shading_ahead final : public fragment_source {
 public:
     // `maps`: the scene's maps encoded for options.texture (none: encoded here).
@@ -82,6 +86,7 @@ public:
 
     bool next_block(int& index, raster_block& region) override;
     block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) override;
+    block_result process_block_timing(int index, uint32_t* depth, std::vector<fragment_timing>& out) override;
     const raster_counts& counts() const override { return counts_; }
     bool shades_ahead() const override { return true; }
     bool timing_only() const override { return timing_only_; }
@@ -97,7 +102,7 @@ private:
         uint32_t first_depth;  // into range::depth
         uint32_t first_timing, fragments;  // timing_only(): its fragments in range::timing
     };
-    struct range {  // the blocks [begin, end) of the frame, shaded by one worker
+    struct alignas(cache_line) range {  // the blocks [begin, end) of the frame, shaded by one thread
         int64_t number = -1;  // which range the slot holds; -1: none yet
         bool ready = false;
         std::vector<block_out> blocks;  // those with triangles, in order
@@ -125,17 +130,23 @@ private:
     // Shades the claimed range (an error is kept in the slot), then marks it ready.
     void shade_claimed(block_shader& shader, thread_scratch& scratch, int64_t number, range& r);
     range& wait_for(int64_t number);
+    // The consumer's next block: its depth words into `depth` (checked clear), its counts added;
+    // `timing_only` whether the caller takes timing records. Returns the block (its fragments
+    // still in the slot) and moves the consumer past it.
+    const block_out& take_block(int index, uint32_t* depth, bool timing_only);
+    range& current_slot() { return slots_[static_cast<size_t>(current_range_ % static_cast<int64_t>(slots_.size()))]; }
     void join_workers();  // once the frame's last range is taken: the workers have exited or are exiting
 
+    // Three groups, each on cache lines of its own so that no thread's writes evict what another
+    // reads per block or per fragment: what the shading threads only read; what the lock guards;
+    // what the consumer alone writes.
     raster_core core_;
     frame_textures maps_;
     std::vector<block_shader> shaders_;  // one per worker, the last the consumer's
     bool timing_only_;
-    thread_scratch consumer_scratch_;
     int64_t range_count_ = 0;
-    raster_counts counts_;  // the setup's, then each block's as the consumer takes it
 
-    std::mutex mutex_;
+    alignas(cache_line) std::mutex mutex_;
     std::condition_variable ready_, free_;
     std::vector<range> slots_;  // range n lives in slots_[n % slots_.size()]
     int64_t next_to_start_ = 0;  // the next range a thread takes
@@ -146,9 +157,11 @@ private:
     // lock when it exits; final after join_workers
     thread_waits waits_;
     std::chrono::steady_clock::time_point last_worker_exit_{};
-    double consumer_cpu_start_ = -1;  // its thread's CPU seconds at its first block; -1: not yet, -2: done
 
-    // consumer position
+    // the consumer's own: its scratch, the counts of the blocks it took, its position
+    alignas(cache_line) thread_scratch consumer_scratch_;
+    raster_counts counts_;  // the setup's, then each block's as the consumer takes it
+    double consumer_cpu_start_ = -1;  // its thread's CPU seconds at its first block; -1: not yet, -2: done
     int64_t current_range_ = -1;
     size_t current_block_ = 0;
 };

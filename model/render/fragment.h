@@ -44,8 +44,10 @@ struct fragment {
 // What the timing model reads of a fragment shaded ahead (model/render/block_shading.h): the
 // BVF's texel addresses (object, u, v), the VRU's rotations (unrotated, light_count, specular),
 // the IU's counts and framebuffer write (object, x, y, pixel). 32 bytes against the fragment's
-// 368: what crosses from a shading thread to the SystemC thread when nothing else reads the
-// vectors (no fragment file, no light-map reads).
+// 368: what crosses from a shading thread to the SystemC thread, and what the units time, when
+// nothing else reads the vectors (no fragment file, no light-map reads). The fields have the
+// names and types of the fragment's, so that one text of the units' timing reads either
+// (tlm/fragment_batch.h, visit_records).
 struct fragment_timing {
     uint16_t x = 0, y = 0;
     int32_t object = 0;
@@ -58,20 +60,6 @@ struct fragment_timing {
 
 inline fragment_timing timing_of(const fragment& f) {
     return {f.x, f.y, f.object, f.u, f.v, f.pixel, f.light_count, f.specular, f.unrotated};
-}
-
-// `t`'s fields into `f` (a fragment as it starts: its depth, vectors, intensity and base color
-// stay so).
-inline void set_timing(fragment& f, const fragment_timing& t) {
-    f.x = t.x;
-    f.y = t.y;
-    f.object = t.object;
-    f.u = t.u;
-    f.v = t.v;
-    f.pixel = t.pixel;
-    f.light_count = t.light_count;
-    f.specular = t.specular;
-    f.unrotated = t.unrotated;
 }
 
 }  // namespace bumpsim

@@ -6,6 +6,7 @@
 // replay reports what a full run reports.
 #pragma once
 
+#include "model/errors.h"
 #include "model/render/raster.h"
 
 #include <cstdint>
@@ -48,12 +49,19 @@ public:
     // Whether the fragments come with N', the base color, L', H' and the pixel already computed
     // (model/render/block_shading.h): the later units then only time and count them.
     virtual bool shades_ahead() const { return false; }
-    // Whether those fragments hold only what the timing model reads (fragment_timing,
-    // model/render/fragment.h): no fragment tap may read them.
+    // Whether those fragments come as what the timing model reads only (fragment_timing,
+    // model/render/fragment.h): then process_block_timing hands them over, not process_block,
+    // and no fragment tap may read them.
     virtual bool timing_only() const { return false; }
+    // process_block for a timing_only() source: the block's fragments as timing records.
+    virtual block_result process_block_timing(int index, uint32_t* depth, std::vector<fragment_timing>& out);
     // Where its threads waited (final once next_block has returned false).
     virtual thread_waits waits() const { return {}; }
 };
+
+inline block_result fragment_source::process_block_timing(int, uint32_t*, std::vector<fragment_timing>&) {
+    throw model_bug("fragment source: timing records asked of a source that hands over whole fragments");
+}
 
 // The raster core as a fragment source: blocks without triangles are skipped.
 class raster_core_source : public fragment_source {

@@ -21,6 +21,7 @@ public:
 
     bool next_block(int& index, raster_block& region) override;
     block_result process_block(int index, uint32_t* depth, std::vector<fragment>& out) override;
+    block_result process_block_timing(int index, uint32_t* depth, std::vector<fragment_timing>& out) override;
     const raster_counts& counts() const override { return counts_; }
     bool shades_ahead() const override { return true; }
     bool timing_only() const override { return timing_only_; }  // as shading_ahead's
@@ -32,9 +33,12 @@ private:
         int index;
         raster_block region;
         block_result result;
-        std::vector<fragment> fragments;  // moved out when the block is played
+        std::vector<fragment> fragments;  // moved out when the block is played (else timing_only_)
+        std::vector<fragment_timing> timing;  // timing_only_: the same, as timing records
         size_t first_depth;
     };
+    // The block played next, checked (order, a clear depth buffer) and its depth words in `depth`.
+    block& play(int index, uint32_t* depth);
     std::vector<block> blocks_;
     uint64_t fragment_count_ = 0;
     bool timing_only_ = false;

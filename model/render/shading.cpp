@@ -30,15 +30,6 @@ void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
     f.pixel = modulate(f.base_color, intensity);
 }
 
-void count_illumination(illumination_bank& bank, const fragment* first, const fragment* last) {
-    for (; first != last; ++first)  // shade per light, accumulate per light after the first
-        bank.for_object(first->object).count_calls(first->specular, first->light_count, first->light_count - 1u);
-}
-
-uint64_t rotations_of(const fragment& f) {
-    return f.unrotated ? 0 : static_cast<uint64_t>(f.light_count) * (f.specular ? 2 : 1);
-}
-
 const polar& shading_normal(const fragment& f) { return f.unrotated ? f.n : f.n_perturbed; }
 const polar& shading_light(const fragment& f, int k) { return f.unrotated ? f.l[k] : f.l_ref[k]; }
 const polar& shading_half(const fragment& f, int k) { return f.unrotated ? f.h[k] : f.h_ref[k]; }

@@ -30,8 +30,12 @@ inline bool bypasses_rotation(const scene_object& o) { return o.bump_map < 0; }
 // Every light's L (and, when f.specular, H) into the reference space of the interpolated normal;
 // nothing for an unrotated fragment.
 void rotate_fragment(rotation_algorithm& rotation, fragment& f);
-// The vector rotations a fragment needs: lights x (1 + specular), 0 when unrotated.
-uint64_t rotations_of(const fragment& f);
+// The vector rotations a fragment (or its fragment_timing record) needs: lights x (1 + specular),
+// 0 when unrotated.
+template <class Record>
+uint64_t rotations_of(const Record& f) {
+    return f.unrotated ? 0 : static_cast<uint64_t>(f.light_count) * (f.specular ? 2 : 1);
+}
 // What the IU shades with: N', L', H' in reference space, or N, L, H for an unrotated fragment.
 const polar& shading_normal(const fragment& f);
 const polar& shading_light(const fragment& f, int k);
@@ -57,11 +61,15 @@ private:
     std::vector<size_t> of_object_;
 };
 
-// The operations illuminate_fragment counts for the fragments [first, last), without computing:
-// for fragments shaded ahead by other threads (model/render/block_shading.h): each algorithm's
-// path tallies (model/datapath.h, path_tally). Rotations: rotation_algorithm::count_calls of
-// rotations_of.
-void count_illumination(illumination_bank& bank, const fragment* first, const fragment* last);
+// The operations illuminate_fragment counts for the fragments [first, last) (fragments or their
+// fragment_timing records), without computing: for fragments shaded ahead by other threads
+// (model/render/block_shading.h): each algorithm's path tallies (model/datapath.h, path_tally).
+// Rotations: rotation_algorithm::count_calls of rotations_of.
+template <class Record>
+void count_illumination(illumination_bank& bank, const Record* first, const Record* last) {
+    for (; first != last; ++first)  // shade per light, accumulate per light after the first
+        bank.for_object(first->object).count_calls(first->specular, first->light_count, first->light_count - 1u);
+}
 
 // The bump vector of a fragment in N's spherical frame: the texel as sampled (tangent frame),
 // turned by the fragment's twist when `twist_correction` (E7), taken as it is otherwise.

@@ -104,15 +104,17 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
         int index;
         block_result result;
         std::vector<uint32_t> depth;
-        std::vector<fragment> fragments;
+        std::vector<fragment> fragments;       // whole fragments
+        std::vector<fragment_timing> timing;   // timing records (a timing_only source)
     };
     const auto take_all = [&](shading_ahead& source) {
         std::vector<taken> blocks;
         int index = 0;
         raster_block region;
         while (source.next_block(index, region)) {
-            taken t{index, {}, std::vector<uint32_t>(static_cast<size_t>(region.width) * region.height, depth_clear), {}};
-            t.result = source.process_block(index, t.depth.data(), t.fragments);
+            taken t{index, {}, std::vector<uint32_t>(static_cast<size_t>(region.width) * region.height, depth_clear), {}, {}};
+            t.result = source.timing_only() ? source.process_block_timing(index, t.depth.data(), t.timing)
+                                            : source.process_block(index, t.depth.data(), t.fragments);
             blocks.push_back(std::move(t));
         }
         return blocks;
@@ -130,7 +132,6 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
     CHECK(alone.waits().worker_ranges == 0);
     CHECK(alone.waits().consumer_waits == 0);
     REQUIRE(reference.size() > 100);
-    const fragment start;  // a fragment's fields before anything fills them in
     for (int threads : {1, 2, 3, 7})
         for (const frame_options* options : {&whole, &timing}) {
             const bool timing_only = options == &timing;
@@ -148,17 +149,20 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
             CHECK(ahead.counts().fragments_shaded == alone.counts().fragments_shaded);
             CHECK(ahead.counts().depth_tests == alone.counts().depth_tests);
             REQUIRE(blocks.size() == reference.size());
-            size_t differing = 0;  // fragments not equal to the one thread's whole ones
-            size_t filled = 0;     // timing records: fragments with a field beyond the record's filled in
+            size_t differing = 0;  // fragments (or their records) not equal to the one thread's whole ones
             size_t textured = 0;   // fragments with u, v not both zero (the taps' coordinates are compared)
             for (size_t b = 0; b < blocks.size(); ++b) {
                 INFO("block " << blocks[b].index);
                 REQUIRE(blocks[b].index == reference[b].index);
                 CHECK(blocks[b].result.shaded == reference[b].result.shaded);
                 CHECK(blocks[b].depth == reference[b].depth);
-                REQUIRE(blocks[b].fragments.size() == reference[b].fragments.size());
-                for (size_t f = 0; f < blocks[b].fragments.size(); ++f) {
-                    const fragment &x = blocks[b].fragments[f], &y = reference[b].fragments[f];
+                // a source hands over one kind: records or whole fragments
+                CHECK((timing_only ? blocks[b].fragments.empty() : blocks[b].timing.empty()));
+                const size_t n = timing_only ? blocks[b].timing.size() : blocks[b].fragments.size();
+                REQUIRE(n == reference[b].fragments.size());
+                for (size_t f = 0; f < n; ++f) {
+                    const fragment& y = reference[b].fragments[f];
+                    const fragment_timing x = timing_only ? blocks[b].timing[f] : timing_of(blocks[b].fragments[f]);
                     // u, v: where a map is read (raster_options::every_field: else not computed)
                     const scene_object& o = quad.objects[static_cast<size_t>(y.object)];
                     const bool mapped = o.bump_map >= 0 || o.color_texture >= 0;
@@ -167,20 +171,26 @@ TEST_CASE("shading ahead: every range once, by a worker or the consumer, the sam
                                    ((timing_only && !mapped) || (x.u == y.u && x.v == y.v)) &&
                                    x.pixel == y.pixel && x.light_count == y.light_count && x.specular == y.specular &&
                                    x.unrotated == y.unrotated);
-                    if (timing_only)
-                        filled += !(x.intensity == start.intensity && x.depth == start.depth &&
-                                    x.n_perturbed.theta == start.n_perturbed.theta &&
-                                    x.l_ref[1].phi == start.l_ref[1].phi && x.base_color == start.base_color);
-                    else
-                        differing += !(x.intensity == y.intensity && x.n_perturbed.theta == y.n_perturbed.theta &&
-                                       x.l_ref[1].phi == y.l_ref[1].phi && x.h_ref[0].theta == y.h_ref[0].theta &&
-                                       x.base_color == y.base_color && x.depth == y.depth);
+                    if (!timing_only) {
+                        const fragment& w = blocks[b].fragments[f];
+                        differing += !(w.intensity == y.intensity && w.n_perturbed.theta == y.n_perturbed.theta &&
+                                       w.l_ref[1].phi == y.l_ref[1].phi && w.h_ref[0].theta == y.h_ref[0].theta &&
+                                       w.base_color == y.base_color && w.depth == y.depth);
+                    }
                 }
             }
             CHECK(differing == 0);
-            CHECK(filled == 0);
             CHECK(textured > 100);
         }
+    // a source hands over the kind it holds: the other kind asked of it is a model bug
+    shading_ahead records(quad, timing, 2);
+    int index = 0;
+    raster_block region;
+    REQUIRE(records.next_block(index, region));
+    std::vector<uint32_t> words(static_cast<size_t>(region.width) * region.height, depth_clear);
+    std::vector<fragment> fragments;
+    CHECK_THROWS_AS(records.process_block(index, words.data(), fragments), model_bug);
+    CHECK(fragments.empty());
 }
 
 TEST_CASE("a fragment tap on fragments shaded ahead without their vectors stops the run", "[frame][guard]") {
