@@ -48,7 +48,7 @@ op_counts make_op_counts(uint64_t multiplies, uint64_t adds,
 
 void record_table_accesses(const table_set& tables, const op_counts& c) {
     for (int i = 0; i < table_count; ++i)
-        if (c.table_reads[i]) tables[static_cast<table_id>(i)].record_accesses(c.table_reads[i]);
+        if (c.table_reads[i]) tables.record_accesses(static_cast<table_id>(i), c.table_reads[i]);
 }
 
 

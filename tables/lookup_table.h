@@ -1,5 +1,5 @@
-// One ROM lookup table: an index map (how an input value becomes an address), 2^bits entries
-// in a stated fixed-point format, and an access counter.
+// One ROM lookup table: an index map (how an input value becomes an address) and 2^bits entries
+// in a stated fixed-point format. Read-only once built.
 #pragma once
 
 #include "model/numeric/fixed_point.h"
@@ -116,28 +116,20 @@ public:
                  index_map index, fixed_format entry, std::string domain,
                  std::function<double(double)> exact = nullptr);
 
-    // The ROM entry at the address of a datapath word, as a word of the entry format. Not
-    // counted: the algorithms record their reads per call (record_accesses).
+    // The ROM entry at the address of a datapath word, as a word of the entry format. The reads
+    // are counted by the unit's table_set (table_set::record_accesses), not here: one table may
+    // serve several units and threads, read-only.
     [[gnu::always_inline]] fixed_word read_word(fixed_word x) const { return {code_at(x), entry_.frac}; }
     // The ROM code alone (its binary point: entry_format().frac).
     [[gnu::always_inline]] int64_t code_at(fixed_word x) const { return codes_[index_.address_of(x)]; }
     // code_at(x) for a table whose index map is of kind K.
     template <index_map::kind K>
     [[gnu::always_inline]] int64_t code_at_kind(fixed_word x) const { return codes_[index_.address_of_kind<K>(x)]; }
-    void record_accesses(uint64_t n) const { accesses_ += n; }
 
-    // Read in table mode: the entry at the address of x. Counts one access.
-    double read(double x) const {
-        ++accesses_;
-        return entries_[index_.address_of(x)];
-    }
-    // Read in float mode: the exact function. Counts one access.
-    double read_exact(double x) const {
-        ++accesses_;
-        return exact_(x);
-    }
-    double evaluate(double x) const { return function_(x); }  // not counted
-    double exact(double x) const { return exact_(x); }        // float mode's read, not counted
+    // The entry at the address of x (the specification's address map, in double).
+    double read(double x) const { return entries_[index_.address_of(x)]; }
+    double evaluate(double x) const { return function_(x); }
+    double exact(double x) const { return exact_(x); }  // float mode's read
 
     const std::string& name() const { return name_; }
     const std::string& function() const { return function_text_; }
@@ -146,9 +138,6 @@ public:
     const fixed_format& entry_format() const { return entry_; }
     const std::vector<double>& entries() const { return entries_; }  // the codes' values
     const std::vector<int64_t>& codes() const { return codes_; }     // the ROM words
-
-    uint64_t accesses() const { return accesses_; }
-    void reset_accesses() { accesses_ = 0; }
 
 private:
     std::string name_;
@@ -160,7 +149,6 @@ private:
     std::string domain_;
     std::vector<int64_t> codes_;
     std::vector<double> entries_;
-    mutable uint64_t accesses_ = 0;
 };
 
 }  // namespace bumpsim

@@ -5,8 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace bumpsim {
 
@@ -60,7 +64,33 @@ double reciprocal_limit(int entry_bits) { return std::ldexp(1.0, (entry_bits + 1
 
 using namespace table_functions;
 
+uint64_t bits_of(double x) {
+    uint64_t b = 0;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+// The tables some table_set holds, by what their entries depend on. Each is generated once while
+// any set holds it, by the first thread that reads it; the others wait for it at the lock (the
+// generation of a whole frame's tables is a few million instructions, once).
+std::shared_ptr<const lookup_table> shared_table(const table_set::table_key& key,
+                                                 const std::function<std::unique_ptr<lookup_table>()>& make) {
+    static std::mutex mutex;
+    static std::map<table_set::table_key, std::weak_ptr<const lookup_table>> tables;
+    std::lock_guard<std::mutex> lock(mutex);
+    std::weak_ptr<const lookup_table>& held = tables[key];
+    if (std::shared_ptr<const lookup_table> t = held.lock()) return t;
+    std::shared_ptr<const lookup_table> t = make();
+    held = t;
+    return t;
+}
+
 }  // namespace
+
+bool table_set::table_key::operator<(const table_key& o) const {
+    return std::tie(id, index_bits, entry_bits, light, positive_domain) <
+           std::tie(o.id, o.index_bits, o.entry_bits, o.light, o.positive_domain);
+}
 
 table_set::table_set(const numeric_config& config, const phong_params& phong, light_table_range light_range)
     : config_(config) {
@@ -70,9 +100,20 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
     const int nl = config_.effective_light_index_bits();
     const double rlim = reciprocal_limit(e);
     using fmt = fixed_format;
+    const bool positive = light_range == light_table_range::positive;
     auto put = [&](table_id id, std::string function, std::function<double(double)> f,
                    index_map idx, fixed_format entry, std::string domain,
                    std::function<double(double)> exact = nullptr) {
+        table_key& key = keys_[static_cast<int>(id)];
+        key.id = static_cast<int>(id);
+        key.index_bits = idx.bits;
+        key.entry_bits = entry.bits;
+        if (id == table_id::diffuse)  // Ia ka + Ii kd max(0, x)
+            key.light = {bits_of(phong.ambient_intensity), bits_of(phong.ka), bits_of(phong.light_intensity),
+                         bits_of(phong.kd)};
+        if (id == table_id::specular)  // Ii ks max(0, x)^n
+            key.light = {bits_of(phong.light_intensity), bits_of(phong.ks), bits_of(phong.shininess)};
+        key.positive_domain = positive && (id == table_id::diffuse || id == table_id::specular);
         entry_formats_[static_cast<int>(id)] = entry;
         recipes_[static_cast<int>(id)] = [=] {
             return std::make_unique<lookup_table>(table_name(id), function, f, idx, entry, domain, exact);
@@ -114,7 +155,6 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
     const double dmax = ambient + phong.light_intensity * phong.kd;
     const double smax = phong.light_intensity * phong.ks;
     const double ii = phong.light_intensity, kd = phong.kd, ks = phong.ks, sh = phong.shininess;
-    const bool positive = light_range == light_table_range::positive;
     const double light_lo = positive ? 0.0 : -1.0;
     put(table_id::diffuse, "Ia ka + Ii kd max(0, x)",
         [=](double x) { return ambient + ii * kd * std::max(0.0, x); },
@@ -129,9 +169,9 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
                      entry_format(table_id::specular).frac == light_entry_frac_at_16_bits;
 }
 
-const lookup_table& table_set::build(table_id id) const {
-    std::unique_ptr<lookup_table>& t = tables_[static_cast<int>(id)];
-    t = recipes_[static_cast<int>(id)]();
+const lookup_table& table_set::fetch(table_id id) const {
+    std::shared_ptr<const lookup_table>& t = tables_[static_cast<int>(id)];
+    t = shared_table(keys_[static_cast<int>(id)], recipes_[static_cast<int>(id)]);
     if (t->index().type != index_kind_of(id))
         throw model_bug("table " + t->name() + ": its index map is not of the kind index_kind_of says");
     const int constant_frac = entry_frac_at_16_bits(id);
@@ -139,11 +179,6 @@ const lookup_table& table_set::build(table_id id) const {
         throw model_bug("table " + t->name() + ": its 16-bit entries are " + t->entry_format().describe() +
                         ", entry_frac_at_16_bits says " + std::to_string(constant_frac) + " fraction bits");
     return *t;
-}
-
-void table_set::reset_accesses() {
-    for (auto& t : tables_)
-        if (t) t->reset_accesses();
 }
 
 }  // namespace bumpsim

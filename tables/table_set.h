@@ -118,24 +118,28 @@ struct numeric_config {
 // "angular-xyz").
 enum class light_table_range { whole, positive };
 
-// Each table is generated when it is first read: a unit builds only the ROMs it uses (a VRU
-// that rotates nothing, no object having a bump map, builds none). The entries are the same
-// whenever they are built. One table_set belongs to one thread (each shader owns its algorithms).
+// Each table is generated when a unit first reads it: a unit reads only the ROMs it uses (a VRU
+// that rotates nothing, no object having a bump map, reads none), and no table is generated twice
+// in a process while some table_set holds it: table sets of the same widths (and, for the light
+// tables, the same material) share one read-only table, whichever thread reads it first (the
+// shading threads, model/render/block_shading.h, and the pipeline's units). The entries are the
+// same whenever and wherever they are built. What a table_set keeps for itself is its access
+// counters: one table_set belongs to one unit and one thread (each shader owns its algorithms).
 class table_set {
 public:
     table_set(const numeric_config& config, const phong_params& phong = {},
               light_table_range light_range = light_table_range::whole);
 
     const lookup_table& operator[](table_id id) const {
-        const std::unique_ptr<lookup_table>& t = tables_[static_cast<int>(id)];
-        return t ? *t : build(id);
+        const std::shared_ptr<const lookup_table>& t = tables_[static_cast<int>(id)];
+        return t ? *t : fetch(id);
     }
     // Float mode's reads of two tables at one argument: {(*this)[a].exact(x), (*this)[b].exact(x)}.
     // sin and cos (either order), and 1/sin and 1/cos, come from one glibc sincos, which gives
     // the same doubles as sin and cos (checked by tests/core/test_datapath.cpp).
     // Inline: the algorithms name the tables by constants, so the tests below fold away.
     std::pair<double, double> exact_pair(table_id a, table_id b, double x) const;
-    // Whether table `id` has been generated (read at least once).
+    // Whether this set has read table `id` (and so holds it, generated here or shared).
     bool built(table_id id) const { return tables_[static_cast<int>(id)] != nullptr; }
     // The format of table `id`'s entries, without generating it.
     const fixed_format& entry_format(table_id id) const { return entry_formats_[static_cast<int>(id)]; }
@@ -144,16 +148,31 @@ public:
     // tables' at light_entry_frac_at_16_bits. Decided once, when the set is made.
     bool paper_formats() const { return paper_formats_; }
     const numeric_config& config() const { return config_; }
-    void reset_accesses();
+
+    // This unit's reads of table `id`: the algorithms record them per call (model/datapath.h,
+    // path_tally), without generating the table.
+    void record_accesses(table_id id, uint64_t n) const { accesses_[static_cast<int>(id)] += n; }
+    uint64_t accesses(table_id id) const { return accesses_[static_cast<int>(id)]; }
+    void reset_accesses() { accesses_ = {}; }
+
+    // What a table's entries depend on, the key under which table sets share it.
+    struct table_key {
+        int id = 0, index_bits = 0, entry_bits = 0;
+        std::array<uint64_t, 4> light{};  // the light tables: the bits of the material's doubles they use
+        bool positive_domain = false;      // the light tables: light_table_range::positive
+        bool operator<(const table_key& o) const;
+    };
 
 private:
-    const lookup_table& build(table_id id) const;
+    const lookup_table& fetch(table_id id) const;
 
     numeric_config config_;
     std::array<std::function<std::unique_ptr<lookup_table>()>, table_count> recipes_;
+    std::array<table_key, table_count> keys_;
     std::array<fixed_format, table_count> entry_formats_;
     bool paper_formats_ = false;
-    mutable std::array<std::unique_ptr<lookup_table>, table_count> tables_;
+    mutable std::array<std::shared_ptr<const lookup_table>, table_count> tables_;
+    mutable std::array<uint64_t, table_count> accesses_{};
 };
 
 inline std::pair<double, double> table_set::exact_pair(table_id a, table_id b, double x) const {
@@ -162,7 +181,7 @@ inline std::pair<double, double> table_set::exact_pair(table_id a, table_id b, d
     const bool cos_sin = a == table_id::cos && b == table_id::sin;
     const bool reciprocals = a == table_id::rsin && b == table_id::rcos;
     if (!sin_cos && !cos_sin && !reciprocals) return {(*this)[a].exact(x), (*this)[b].exact(x)};
-    (void)(*this)[a];  // built, as reads build them (they hold the access counters)
+    (void)(*this)[a];  // held, as every read holds the tables it reads (table_set::built)
     (void)(*this)[b];
     double s = 0.0, c = 0.0;
     sincos(two_pi * x, &s, &c);  // the argument of sin_of_turns and cos_of_turns

@@ -47,9 +47,9 @@ nlohmann::ordered_json counts_per_call_json(const op_counts& c, uint64_t calls) 
 void check_table_accesses(const op_counts& c, const table_set& tables, const std::string& who) {
     for (int i = 0; i < table_count; ++i) {
         const auto id = static_cast<table_id>(i);
-        if (tables[id].accesses() != c.table_reads[i])
+        if (tables.accesses(id) != c.table_reads[i])
             throw model_bug(who + ": table " + table_name(id) + " counted " +
-                            std::to_string(tables[id].accesses()) + " accesses but the datapath " +
+                            std::to_string(tables.accesses(id)) + " accesses but the datapath " +
                             std::to_string(c.table_reads[i]) + " reads");
     }
 }

@@ -67,7 +67,7 @@ op_counts per_call_counts(rotation_algorithm& r) {
     }
     CHECK(constant);
     for (int i = 0; i < table_count; ++i)
-        CHECK(r.tables()[static_cast<table_id>(i)].accesses() == r.counts().table_reads[i]);
+        CHECK(r.tables().accesses(static_cast<table_id>(i)) == r.counts().table_reads[i]);
     return first;
 }
 
@@ -111,7 +111,7 @@ TEST_CASE("rotation op counts per call (section 5.1)", "[counts]") {
     (void)r->rotate({1, 1}, {2, 2});
     r->reset_counts();
     CHECK(r->counts() == op_counts{});
-    CHECK(r->tables()[table_id::sin].accesses() == 0u);
+    CHECK(r->tables().accesses(table_id::sin) == 0u);
 }
 
 namespace {
@@ -137,7 +137,7 @@ op_counts per_shade_counts(illumination_algorithm& u, bool with_h) {
     }
     CHECK(constant);
     for (int i = 0; i < table_count; ++i)
-        CHECK(u.tables()[static_cast<table_id>(i)].accesses() == u.counts().table_reads[i]);
+        CHECK(u.tables().accesses(static_cast<table_id>(i)) == u.counts().table_reads[i]);
     return first;
 }
 
@@ -237,11 +237,11 @@ TEST_CASE("op counts of a batch of calls, read once", "[counts]") {
     for (const auto& in : inputs) (void)r->rotate(in.a, in.n);
     r->count_calls(7);  // rotations computed elsewhere on its behalf
     const op_counts want_rotations = r->path_counts().times(inputs.size() + 7);
-    CHECK(r->tables()[table_id::sin].accesses() == want_rotations.table_reads[static_cast<int>(table_id::sin)]);
+    CHECK(r->tables().accesses(table_id::sin) == want_rotations.table_reads[static_cast<int>(table_id::sin)]);
     CHECK(r->counts() == want_rotations);
     CHECK(r->counts() == want_rotations);  // folded once
     for (int i = 0; i < table_count; ++i)
-        CHECK(r->tables()[static_cast<table_id>(i)].accesses() == want_rotations.table_reads[i]);
+        CHECK(r->tables().accesses(static_cast<table_id>(i)) == want_rotations.table_reads[i]);
     (void)r->rotate(inputs[0].a, inputs[0].n);
     r->reset_counts();  // drops the calls not yet folded too
     CHECK(r->counts() == op_counts{});
@@ -260,7 +260,7 @@ TEST_CASE("op counts of a batch of calls, read once", "[counts]") {
     want += u->accumulate_path_counts().times(shades.size() + 2);
     CHECK(want.table_accesses() > 0u);
     for (int i = 0; i < table_count; ++i)
-        CHECK(u->tables()[static_cast<table_id>(i)].accesses() == want.table_reads[i]);
+        CHECK(u->tables().accesses(static_cast<table_id>(i)) == want.table_reads[i]);
     CHECK(u->counts() == want);
     CHECK(u->counts() == want);
 }

@@ -12,6 +12,10 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <thread>
+#include <vector>
+#include <array>
+#include <memory>
 
 using namespace bumpsim;
 using testing::spec_of;
@@ -222,48 +226,102 @@ TEST_CASE("index maps: address_of(grid_value(a)) == a for every address", "[tabl
     }
 }
 
-TEST_CASE("access counters count reads, exact reads too, and reset", "[tables]") {
-    numeric_config c = table_config(8, 16);
-    table_set t(c, test_phong);
-    const lookup_table& s = t[table_id::sin];
-    CHECK(s.accesses() == 0u);
-    for (int i = 0; i < 37; ++i) (void)s.read(i * 0.01);
-    CHECK(s.accesses() == 37u);
-    for (int i = 0; i < 5; ++i) (void)s.read_exact(i * 0.01);
-    CHECK(s.accesses() == 42u);
-    (void)s.evaluate(0.3);  // not a hardware access
-    CHECK(s.accesses() == 42u);
-    CHECK(t[table_id::cos].accesses() == 0u);
-    (void)t[table_id::cos].read(0.2);
+TEST_CASE("access counters are each table set's own, kept without building the table, and reset", "[tables]") {
+    const numeric_config c = table_config(8, 16);
+    table_set t(c, test_phong), other(c, test_phong);
+    t.record_accesses(table_id::sin, 37);
+    t.record_accesses(table_id::sin, 5);
+    CHECK(t.accesses(table_id::sin) == 42u);
+    CHECK_FALSE(t.built(table_id::sin));  // counting builds nothing
+    CHECK(t.accesses(table_id::cos) == 0u);
+    (void)t[table_id::sin].read(0.3);  // reading the ROM is not what counts: the units record their reads
+    (void)t[table_id::sin].exact(0.3);
+    CHECK(t.accesses(table_id::sin) == 42u);
+    // a set of the same widths reads the same table and keeps its own counts
+    CHECK(&other[table_id::sin] == &t[table_id::sin]);
+    CHECK(other.accesses(table_id::sin) == 0u);
+    other.record_accesses(table_id::sin, 3);
+    CHECK(t.accesses(table_id::sin) == 42u);
     t.reset_accesses();
-    CHECK(s.accesses() == 0u);
-    CHECK(t[table_id::cos].accesses() == 0u);
+    CHECK(t.accesses(table_id::sin) == 0u);
+    CHECK(other.accesses(table_id::sin) == 3u);
 }
 
 TEST_CASE("a table is built when first read, with the same entries in any order", "[tables]") {
     const numeric_config c = table_config(10, 16);
-    table_set late(c, test_phong), early(c, test_phong);
+    std::vector<std::vector<int64_t>> codes(table_count);
+    std::vector<std::vector<double>> entries(table_count);
+    {
+        const table_set early(c, test_phong);  // built in id order
+        for (int i = 0; i < table_count; ++i) {
+            codes[i] = early[static_cast<table_id>(i)].codes();
+            entries[i] = early[static_cast<table_id>(i)].entries();
+        }
+    }
+    // no set holds them now: `late` builds them anew, in reverse order, cos read before the others exist
+    table_set late(c, test_phong);
     for (int i = 0; i < table_count; ++i) CHECK_FALSE(late.built(static_cast<table_id>(i)));
-    late.reset_accesses();  // resets what is built, builds nothing
+    late.reset_accesses();  // builds nothing
     CHECK_FALSE(late.built(table_id::cos));
-    // `early` built in id order, `late` in reverse, `late`'s cos read before the others exist
-    for (int i = 0; i < table_count; ++i) (void)early[static_cast<table_id>(i)];
-    (void)late[table_id::cos].read(0.2);
+    (void)late[table_id::cos];
     CHECK(late.built(table_id::cos));
     CHECK_FALSE(late.built(table_id::sin));
-    CHECK(late[table_id::cos].accesses() == 1u);
     for (int i = table_count - 1; i >= 0; --i) {
         const table_id id = static_cast<table_id>(i);
         INFO(table_name(id));
-        CHECK(late[id].codes() == early[id].codes());
-        CHECK(late[id].entries() == early[id].entries());
-        CHECK(late[id].name() == early[id].name());
+        CHECK(late[id].codes() == codes[i]);
+        CHECK(late[id].entries() == entries[i]);
         CHECK(late.built(id));
     }
-    CHECK(late[table_id::cos].accesses() == 1u);  // built once: the count is kept
 }
 
-TEST_CASE("float mode: read_exact is the exact function", "[tables]") {
+TEST_CASE("table sets share the tables whose entries are the same, and only those", "[tables]") {
+    const numeric_config c10 = table_config(10, 16), c12 = table_config(12, 16);
+    numeric_config float_mode = c10;
+    float_mode.float_mode = true;
+    phong_params shinier = test_phong;
+    shinier.shininess = 40.0;
+    const table_set a(c10, test_phong), b(c10, test_phong), wider(c12, test_phong), f(float_mode, test_phong),
+        other_material(c10, shinier), positive(c10, test_phong, light_table_range::positive);
+    for (int i = 0; i < table_count; ++i) {
+        const table_id id = static_cast<table_id>(i);
+        INFO(table_name(id));
+        CHECK(&a[id] == &b[id]);
+        CHECK(&a[id] == &f[id]);  // the same ROM: float mode reads its exact function
+        CHECK(&a[id] != &wider[id]);
+        CHECK(wider[id].codes().size() == 4 * a[id].codes().size());
+        const bool light = id == table_id::diffuse || id == table_id::specular;
+        CHECK((&a[id] == &positive[id]) == !light);
+        // the diffuse table does not depend on the shininess; the specular one does
+        CHECK((&a[id] == &other_material[id]) == (id != table_id::specular));
+    }
+    CHECK(other_material[table_id::specular].codes() != a[table_id::specular].codes());
+}
+
+TEST_CASE("threads reading the same tables at once get one table each, built once", "[tables]") {
+    const numeric_config c = table_config(12, 16);
+    constexpr int threads = 4;
+    std::vector<std::unique_ptr<table_set>> sets;
+    for (int t = 0; t < threads; ++t) sets.push_back(std::make_unique<table_set>(c, test_phong));
+    std::vector<std::array<const lookup_table*, table_count>> seen(threads);
+    std::vector<std::thread> workers;
+    for (int t = 0; t < threads; ++t)
+        workers.emplace_back([&, t] {
+            for (int k = 0; k < table_count; ++k) {
+                const int i = (k + 3 * t) % table_count;  // each thread in another order
+                seen[t][i] = &(*sets[t])[static_cast<table_id>(i)];
+            }
+        });
+    for (std::thread& w : workers) w.join();
+    const table_set alone(table_config(12, 16), test_phong);
+    for (int i = 0; i < table_count; ++i) {
+        INFO(table_name(static_cast<table_id>(i)));
+        for (int t = 1; t < threads; ++t) CHECK(seen[t][i] == seen[0][i]);
+        CHECK(seen[0][i] == &alone[static_cast<table_id>(i)]);
+    }
+}
+
+TEST_CASE("float mode: exact is the exact function", "[tables]") {
     numeric_config c;
     c.float_mode = true;
     const table_set t(c, test_phong);
@@ -273,7 +331,7 @@ TEST_CASE("float mode: read_exact is the exact function", "[tables]") {
         testing::failure_log bad;
         for (int i = 0; i < 20000; ++i) {
             const double x = g.uniform(s.lo, s.hi);
-            const double got = t[id].read_exact(x), want = s.exact(x);
+            const double got = t[id].exact(x), want = s.exact(x);
             const double bound = 1e-14 * std::max(1.0, std::fabs(want));
             if (!(std::fabs(got - want) <= bound)) note(bad, "exact", x, got, want, bound);
         }
@@ -282,11 +340,11 @@ TEST_CASE("float mode: read_exact is the exact function", "[tables]") {
     }
     // exact reciprocals stay finite on their poles (float mode never divides by zero)
     for (double x : {0.0, 0.25, 0.5, 0.75}) {
-        CHECK(std::isfinite(t[table_id::rsin].read_exact(x)));
-        CHECK(std::isfinite(t[table_id::rcos].read_exact(x)));
+        CHECK(std::isfinite(t[table_id::rsin].exact(x)));
+        CHECK(std::isfinite(t[table_id::rcos].exact(x)));
     }
-    CHECK(t[table_id::rsin].read_exact(0.0) == 1e15);
-    CHECK(t[table_id::rsin].read_exact(1e-6) == Approx(1.0 / std::sin(two_pi * 1e-6)).epsilon(1e-14));
+    CHECK(t[table_id::rsin].exact(0.0) == 1e15);
+    CHECK(t[table_id::rsin].exact(1e-6) == Approx(1.0 / std::sin(two_pi * 1e-6)).epsilon(1e-14));
 }
 
 TEST_CASE("light tables can have their own width, configs are validated", "[tables]") {
