@@ -37,14 +37,15 @@ double angle_between(const polar& a, const polar& b) {
     return angle_between(to_cartesian(a), to_cartesian(b));
 }
 
+// k = round(x) for x = phi / 2 pi * 2^phi_bits in [0, 2^phi_bits] and for theta / pi * theta_max:
+// x + 0.5 >= 0.5 is positive, so its floor is its truncation; k = 2^phi_bits (phi just below
+// 2 pi) wraps to 0, the bits below 2^phi_bits.
 polar_encoding::code polar_encoding::encode(const polar& p) const {
-    const double phi_codes = pow2(phi_bits);  // 2^bits: the same double as ldexp(1, bits)
+    const uint32_t phi_codes = uint32_t{1} << phi_bits;
     const double theta_max = pow2(theta_bits) - 1.0;
     code c;
-    const double k = floor_exact(wrap_phi(p.phi) / two_pi * phi_codes + 0.5);
-    c.phi = static_cast<uint32_t>(k >= phi_codes ? k - phi_codes : k);  // k in [0, 2^bits]: k mod 2^bits
-    const double t = std::clamp(p.theta, 0.0, pi) / pi * theta_max;
-    c.theta = static_cast<uint32_t>(floor_exact(t + 0.5));
+    c.phi = static_cast<uint32_t>(wrap_phi(p.phi) / two_pi * pow2(phi_bits) + 0.5) & (phi_codes - 1);
+    c.theta = static_cast<uint32_t>(std::clamp(p.theta, 0.0, pi) / pi * theta_max + 0.5);
     return c;
 }
 

@@ -34,8 +34,8 @@ struct frame_textures {
 };
 frame_textures encode_textures(const scene_data& scene, const texture_options& options);
 
-// One thread's algorithms (each owns its tables and counts, so shaders never share state). Keeps
-// no reference to the scene.
+// One thread's algorithms (each owns its counts; their tables are shared read-only,
+// tables/table_set.h). Keeps no reference to the scene.
 class block_shader {
 public:
     block_shader(const scene_data& scene, const frame_options& options);

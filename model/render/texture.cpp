@@ -163,12 +163,15 @@ encoded_texture encode_normal_map(const normal_map& map, const texture_options& 
     if (o.normal_format == texel_format::rgba8)
         throw model_bug("a bump vector map is polar or cartesian");
     encoded_texture t = empty_texture(map.name, map.width, map.height, o.normal_format, o);
+    const polar* previous = nullptr;  // a texel whose bits equal the one before it has its code
+    polar_encoding::code c;
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x) {
             const polar& n = map.texels[static_cast<size_t>(y) * map.width + x];
             uint8_t* p = &t.bytes[t.offset(x, y)];
             if (t.format == texel_format::polar) {
-                const polar_encoding::code c = t.encoding.encode(n);
+                if (!previous || std::memcmp(&n, previous, sizeof n) != 0) c = t.encoding.encode(n);
+                previous = &n;
                 put_le(p, c.phi | (static_cast<uint64_t>(c.theta) << t.encoding.phi_bits),
                        t.texel_bytes);
             } else {

@@ -14,7 +14,8 @@ namespace {
 template <typename Read>
 double derivative(int i, int n, border_mode border, Read h) {
     if (n < 2) return 0.0;
-    if (border == border_mode::wrap) return 0.5 * (h((i + 1) % n) - h((i + n - 1) % n));
+    // wrap: (i + 1) mod n and (i - 1) mod n, without a division per texel
+    if (border == border_mode::wrap) return 0.5 * (h(i + 1 < n ? i + 1 : 0) - h(i > 0 ? i - 1 : n - 1));
     if (i == 0) return h(1) - h(0);
     if (i == n - 1) return h(n - 1) - h(n - 2);
     return 0.5 * (h(i + 1) - h(i - 1));

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 
 namespace bumpsim {
@@ -64,7 +65,12 @@ normal_map tangent_space_map(const std::string& name, int width, int height,
     out.width = width;
     out.height = height;
     out.texels.reserve(tangent_normals.size());
-    for (const glm::dvec3& t : tangent_normals) out.texels.push_back(to_polar(t));
+    // A texel whose bits equal those of the one before it has its polar form (a map's flat runs:
+    // two atan2 and a hypot each otherwise, most of a 256^2 grid map's build).
+    for (size_t i = 0; i < tangent_normals.size(); ++i) {
+        const bool repeat = i > 0 && std::memcmp(&tangent_normals[i], &tangent_normals[i - 1], sizeof(glm::dvec3)) == 0;
+        out.texels.push_back(repeat ? out.texels.back() : to_polar(tangent_normals[i]));
+    }
     return out;
 }
 

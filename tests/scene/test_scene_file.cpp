@@ -2,6 +2,7 @@
 // small file gives, the frame-size and run-parameter rules, every kind of bad input, and every
 // built-in scene.
 #include "model/numeric/polar.h"
+#include "model/render/texture.h"
 #include "testbench/scene/image_files.h"
 #include "testbench/pipeline_parameters.h"
 #include "testbench/scene/scene.h"
@@ -17,6 +18,7 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <sstream>
 
@@ -493,4 +495,27 @@ TEST_CASE("the example scene files in scenes/ build") {
         CHECK(s.triangles.size() > 0);
         check_vertices(s);
     }
+}
+
+TEST_CASE("a bump map's polar texels and memory codes are each texel's own, in runs of equal texels too", "[scene]") {
+    // runs of equal normals (what a flat map region gives), a zero whose sign differs, and single texels
+    const glm::dvec3 flat{0.0, 0.0, 1.0}, tilted = glm::normalize(glm::dvec3(0.3, -0.2, 1.0));
+    const glm::dvec3 negative_y = glm::normalize(glm::dvec3(0.4, -0.0, 1.0)), positive_y = glm::normalize(glm::dvec3(0.4, 0.0, 1.0));
+    const std::vector<glm::dvec3> normals = {flat, flat, flat, tilted, tilted, flat, negative_y, positive_y,
+                                             positive_y, negative_y, tilted, flat};
+    const normal_map map = tangent_space_map("runs", 4, 3, normals);
+    REQUIRE(map.texels.size() == normals.size());
+    texture_options o;
+    o.phi_bits = 9;
+    o.theta_bits = 7;
+    const encoded_texture t = encode_normal_map(map, o);
+    for (size_t i = 0; i < normals.size(); ++i) {
+        INFO("texel " << i);
+        const polar own = to_polar(normals[i]);
+        CHECK(std::memcmp(&map.texels[i], &own, sizeof own) == 0);  // the same bits
+        const polar_encoding::code c = t.encoding.encode(own);
+        const uint8_t* bytes = &t.bytes[t.offset(static_cast<int>(i % 4), static_cast<int>(i / 4))];
+        CHECK((bytes[0] | bytes[1] << 8) == (c.phi | c.theta << 9));
+    }
+    CHECK(std::signbit(map.texels[6].phi) != std::signbit(map.texels[7].phi));  // -0 and +0 kept apart
 }
