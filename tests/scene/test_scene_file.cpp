@@ -515,7 +515,7 @@ TEST_CASE("a bump map's polar texels and memory codes are each texel's own, in r
         CHECK(std::memcmp(&map.texels[i], &own, sizeof own) == 0);  // the same bits
         const polar_encoding::code c = t.encoding.encode(own);
         const uint8_t* bytes = &t.bytes[t.offset(static_cast<int>(i % 4), static_cast<int>(i / 4))];
-        CHECK((bytes[0] | bytes[1] << 8) == (c.phi | c.theta << 9));
+        CHECK(static_cast<uint32_t>(bytes[0] | bytes[1] << 8) == (c.phi | c.theta << 9));
     }
     CHECK(std::signbit(map.texels[6].phi) != std::signbit(map.texels[7].phi));  // -0 and +0 kept apart
 }
