@@ -37,8 +37,9 @@ frame_textures encode_textures(const scene_data& scene, const texture_options& o
 // Bytes of a cache line: state that one thread writes and another reads starts on a line of its own.
 constexpr size_t cache_line = 64;
 
-// One thread's algorithms (each owns its tables and counts, so shaders never share state). Keeps
-// no reference to the scene. On cache lines of its own: its counts are written per fragment.
+// One thread's algorithms (each owns its counts; their tables are shared read-only,
+// tables/table_set.h). Keeps no reference to the scene. On cache lines of its own: its counts are
+// written per fragment.
 class alignas(cache_line) block_shader {
 public:
     block_shader(const scene_data& scene, const frame_options& options);
