@@ -84,8 +84,24 @@ tile_sample draw_tiles(const tile_sample_options& o, const tile_grid& grid, cons
     const auto last = std::find_if(depth_tests.rbegin(), depth_tests.rend(), has_work);
     const int head = static_cast<int>(first - depth_tests.begin()) + frame_sampler::certain_work_tiles;
     const int tail = static_cast<int>(last - depth_tests.rbegin()) + 1;
-    return tile_sample(grid.count(), o.fraction, o.seed, head, tail);
+    return tile_sample(grid.count(), o.fraction, o.seed, head, tail, frame_sampler::load_edges(depth_tests));
 }
+
+}  // namespace
+
+std::vector<uint8_t> frame_sampler::load_edges(const std::vector<double>& depth_tests) {
+    const size_t n = depth_tests.size();
+    std::vector<uint8_t> edge(n, 0);
+    if (n == 0) return edge;
+    const double busiest = *std::max_element(depth_tests.begin(), depth_tests.end());
+    for (size_t t = 0; t < n; ++t) {
+        const double above = depth_tests[t > 0 ? t - 1 : t], below = depth_tests[t + 1 < n ? t + 1 : t];
+        edge[t] = std::abs(depth_tests[t] - above) + std::abs(below - depth_tests[t]) > load_edge_share * busiest;
+    }
+    return edge;
+}
+
+namespace {
 
 // A tile simulated as a warm-up: not drawn, but one of the `warm_up` tiles before a drawn tile.
 // Its growths are booked nowhere (frame_sampler::add_growth).

@@ -49,6 +49,15 @@ public:
     // every sampled frame; so does the end before the drain. Extrapolated from a random tile
     // instead, the start-up was a bias of +0.06 to +0.09 % (docs/pipeline.md, "Sampled frames").
     static constexpr int certain_work_tiles = 3;
+    // The load-edge tiles (tile_sample's `edge`, drawn at tile_sample::edge_rate times the rate of
+    // the others): where a tile's depth tests differ from the tiles' above and below by more than
+    // load_edge_share of the busiest tile's (the two differences added). There, at an object's
+    // top and bottom rows, the cycles beyond the rasterizer's own (the units' queueing, the depth
+    // memory) concentrate in a few tiles; in the steady tiles between they are 0 to 3 cycles.
+    // Drawn at one rate, a seed that drew none of those few tiles was short with a narrow
+    // interval (fig13: 91 of 100 held; docs/pipeline.md, "Sampled frames").
+    static constexpr double load_edge_share = 0.01;
+    static std::vector<uint8_t> load_edges(const std::vector<double>& depth_tests);
     // sim.sample_warm_up (tile_sample_options::warm_up, default 0): the tiles simulated before
     // each drawn tile (if not drawn themselves) as an uncounted warm-up. A tile's cycles depend
     // on the backlog the tile before it leaves in the units: where the load grows from band to

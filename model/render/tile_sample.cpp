@@ -25,9 +25,11 @@ struct splitmix64 {
 
 }  // namespace
 
-tile_sample::tile_sample(int tile_count, double fraction, uint64_t seed, int certain_head, int certain_tail)
+tile_sample::tile_sample(int tile_count, double fraction, uint64_t seed, int certain_head, int certain_tail,
+                         const std::vector<uint8_t>& edge)
     : tile_count_(tile_count), chosen_(static_cast<size_t>(std::max(tile_count, 0)), 0) {
     if (tile_count <= 0) return;
+    if (!edge.empty() && edge.size() != static_cast<size_t>(tile_count)) throw model_bug("tile_sample: one edge flag per tile");
     const int head = std::clamp(certain_head, 0, tile_count), tail = std::clamp(certain_tail, 0, tile_count - head);
     const auto take_all = [&](int first, int size) {  // a certainty stratum: every tile, booked whole
         if (size <= 0) return;
@@ -43,23 +45,42 @@ tile_sample::tile_sample(int tile_count, double fraction, uint64_t seed, int cer
         strata_.push_back(std::move(s));
     };
     take_all(0, head);
-    const int first = head, rest = tile_count - head - tail;
-    if (rest > 0) draw(first, rest, fraction, seed);
+    const int rest = tile_count - head - tail;
+    if (rest > 0) {
+        std::vector<int> edges, steady, all;
+        for (int t = head; t < head + rest; ++t) {
+            all.push_back(t);
+            (!edge.empty() && edge[static_cast<size_t>(t)] ? edges : steady).push_back(t);
+        }
+        const int n = std::min(rest, std::max(2, static_cast<int>(std::lround(fraction * rest))));
+        uint64_t rng_state = seed;
+        const double e = static_cast<double>(edges.size()), st = static_cast<double>(steady.size());
+        if (edges.size() < 2 || steady.size() < 2 || n < 4) {
+            draw(all, n, false, rng_state);
+        } else {  // n shared out, at least 2 to each kind and no more than it has
+            const int n_edges = std::clamp(static_cast<int>(std::lround(n * edge_rate * e / (edge_rate * e + st))),
+                                           std::max(2, n - static_cast<int>(steady.size())),
+                                           std::min(static_cast<int>(edges.size()), n - 2));
+            draw(edges, n_edges, true, rng_state);
+            draw(steady, n - n_edges, true, rng_state);
+        }
+    }
     take_all(tile_count - tail, tail);
 }
 
-void tile_sample::draw(int first, int rest, double fraction, uint64_t seed) {
-    const int n = std::min(rest, std::max(2, static_cast<int>(std::lround(fraction * rest))));
+void tile_sample::draw(const std::vector<int>& tiles, int n, bool listed, uint64_t& rng_state) {
+    const int count = static_cast<int>(tiles.size());
     const int strata = std::max(1, n / 2);
-    splitmix64 rng{seed};
+    splitmix64 rng{rng_state};
     std::vector<int> pool;
     for (int h = 0; h < strata; ++h) {
+        const int begin = static_cast<int>(int64_t(h) * count / strata), end = static_cast<int>(int64_t(h + 1) * count / strata);
         tile_stratum s;
-        s.first = first + static_cast<int>(int64_t(h) * rest / strata);
-        s.size = first + static_cast<int>(int64_t(h + 1) * rest / strata) - s.first;
+        s.first = tiles[static_cast<size_t>(begin)];
+        s.size = end - begin;
+        if (listed) s.tiles.assign(tiles.begin() + begin, tiles.begin() + end);
         const int want = std::min(s.size, static_cast<int>(int64_t(h + 1) * n / strata - int64_t(h) * n / strata));
-        pool.resize(static_cast<size_t>(s.size));
-        for (int i = 0; i < s.size; ++i) pool[static_cast<size_t>(i)] = s.first + i;
+        pool.assign(tiles.begin() + begin, tiles.begin() + end);
         for (int i = 0; i < want; ++i) {  // partial Fisher-Yates: `want` distinct tiles
             const int j = i + static_cast<int>(rng.below(static_cast<uint32_t>(s.size - i)));
             std::swap(pool[static_cast<size_t>(i)], pool[static_cast<size_t>(j)]);
@@ -70,6 +91,7 @@ void tile_sample::draw(int first, int rest, double fraction, uint64_t seed) {
         chosen_count_ += want;
         strata_.push_back(std::move(s));
     }
+    rng_state = rng.state;
 }
 
 tile_grid::tile_grid(int height, int band_rows) : bands((height + band_rows - 1) / band_rows), rows(band_rows) {}

@@ -6,7 +6,9 @@
 // The screen is cut into tiles: bands of whole rows (tile_grid below), numbered top down. The
 // tiles, in that order, are cut into strata of about 2 / fraction consecutive tiles (a band of the
 // screen each), and each stratum gives its share of the round(fraction x tiles) tiles (2 or
-// 3), drawn without replacement with a seeded generator. A stratified sample: every region of
+// 3), drawn without replacement with a seeded generator (with load-edge tiles flagged, each kind,
+// edge and steady, is cut into strata of its own and drawn at its own rate: the constructor
+// below). A stratified sample: every region of
 // the screen is represented, and the variance can be estimated within each stratum. Optionally
 // the first tiles are a certainty stratum: all simulated and booked whole (n_h = N_h, no
 // variance), and the fraction is drawn from the tiles after them (a sampled frame puts the
@@ -29,7 +31,8 @@ struct tile_sample_options {
 };
 
 struct tile_stratum {
-    int first = 0, size = 0;   // tiles [first, first + size) in row-major order
+    int first = 0, size = 0;   // its tiles: [first, first + size) in row-major order, or `tiles` when set
+    std::vector<int> tiles;    // a stratum of load-edge or steady tiles only (not consecutive), ascending; else empty
     std::vector<int> chosen;   // the drawn tiles, ascending
 };
 
@@ -37,8 +40,14 @@ class tile_sample {
 public:
     // Of a tile_count-tile screen: the first certain_head and the last certain_tail tiles all
     // chosen, each run a stratum of its own; round(fraction x the tiles between) drawn from
-    // those (at least 2, at most all).
-    tile_sample(int tile_count, double fraction, uint64_t seed, int certain_head = 0, int certain_tail = 0);
+    // those (at least 2, at most all). `edge` (one flag per tile, or empty): the load-edge
+    // tiles, drawn at edge_rate times the rate of the others (steady tiles): each kind is cut
+    // into strata of its own, in order, and the draw's n is shared out between the kinds in
+    // proportion to edge_rate x edge tiles and steady tiles (at least 2 each, n in all). Where
+    // fewer than 2 tiles of either kind lie between the certainty strata, or n < 4, no split.
+    tile_sample(int tile_count, double fraction, uint64_t seed, int certain_head = 0, int certain_tail = 0,
+                const std::vector<uint8_t>& edge = {});
+    static constexpr double edge_rate = 8.0;
 
     int tile_count() const { return tile_count_; }
     int certain_count() const { return certain_count_; }  // tiles of the certainty strata
@@ -47,7 +56,8 @@ public:
     const std::vector<tile_stratum>& strata() const { return strata_; }
 
 private:
-    void draw(int first, int count, double fraction, uint64_t seed);  // the strata of tiles [first, first + count)
+    // n tiles drawn from `tiles` (ascending), in strata of consecutive entries, 2 or 3 from each.
+    void draw(const std::vector<int>& tiles, int n, bool listed, uint64_t& rng_state);
     int tile_count_ = 0, certain_count_ = 0, chosen_count_ = 0;
     std::vector<tile_stratum> strata_;
     std::vector<uint8_t> chosen_;

@@ -6,6 +6,7 @@
 #include "test_scenes.h"
 #include "tests/support/child_process.h"
 #include "tests/support/scratch_files.h"
+#include "tlm/frame_sampler.h"
 #include "tlm/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -285,6 +286,91 @@ TEST_CASE("the difference estimator: a known slope, exact where y follows it, ri
     INFO("truth " << y_truth << ", mean " << mean << ", spread " << spread);
     REQUIRE(spread > 0);
     CHECK(std::abs(mean - y_truth) < 4 * spread / std::sqrt(double(seeds)));
+}
+
+TEST_CASE("load-edge tiles: drawn at edge_rate times the others' rate, in strata of their own, their excess held", "[sample]") {
+    // A frame of 200 tiles: 5 certain at the top and 5 at the bottom; an object whose load ramps
+    // up over tiles 20 .. 39 and down over 160 .. 179 (the load edges), flat between.
+    const int n_tiles = 200, head = 5, tail = 5;
+    const auto tests = [](int t) {
+        return t < 20 || t >= 180 ? 0.0 : t < 40 ? 35.0 * (t - 19) : t >= 160 ? 35.0 * (180 - t) : 700.0 + (t % 3);
+    };
+    std::vector<double> depth_tests;
+    for (int t = 0; t < n_tiles; ++t) depth_tests.push_back(tests(t));
+    const std::vector<uint8_t> edge = frame_sampler::load_edges(depth_tests);
+    for (int t = 0; t < n_tiles; ++t) {
+        INFO("tile " << t);
+        // the ramps and the empty tile beside each are edges; the flat part, whose 0 to 2
+        // depth tests of difference are under 1 % of the busiest tile's, and the empty rows are not
+        CHECK(edge[static_cast<size_t>(t)] == ((t >= 19 && t <= 39) || (t >= 160 && t <= 180)));
+    }
+    const int edges_between = 42, between = n_tiles - head - tail;
+    const int n = static_cast<int>(std::lround(0.1 * between));
+    const int n_edges = static_cast<int>(std::lround(n * tile_sample::edge_rate * edges_between /
+                                                     (tile_sample::edge_rate * edges_between + (between - edges_between))));
+    for (int seed = 1; seed <= 50; ++seed) {
+        const tile_sample s(n_tiles, 0.1, static_cast<uint64_t>(seed), head, tail, edge);
+        REQUIRE(s.chosen_count() == head + tail + n);
+        std::vector<int> covered(static_cast<size_t>(n_tiles), 0);
+        int edges_drawn = 0;
+        for (const tile_stratum& h : s.strata()) {
+            if (static_cast<int>(h.chosen.size()) == h.size && h.tiles.empty()) {  // a certainty stratum
+                for (int t : h.chosen) ++covered[static_cast<size_t>(t)];
+                continue;
+            }
+            REQUIRE(static_cast<int>(h.tiles.size()) == h.size);
+            const bool kind = edge[static_cast<size_t>(h.tiles.front())];
+            for (int t : h.tiles) {
+                CHECK(edge[static_cast<size_t>(t)] == kind);  // one kind per stratum
+                ++covered[static_cast<size_t>(t)];
+            }
+            CHECK((h.chosen.size() == 2 || h.chosen.size() == 3));
+            for (int t : h.chosen) CHECK(std::find(h.tiles.begin(), h.tiles.end(), t) != h.tiles.end());
+            if (kind) edges_drawn += static_cast<int>(h.chosen.size());
+        }
+        CHECK(std::all_of(covered.begin(), covered.end(), [](int c) { return c == 1; }));  // every tile in one stratum
+        CHECK(edges_drawn == n_edges);
+    }
+    // 13 of 42 edge tiles drawn and 6 of 148 steady ones: a rate about edge_rate times higher
+    CHECK(n_edges == 13);
+
+    // Cycles: the depth tests (the known slope, 1 cycle each) plus an excess only on the load
+    // edges (the units' queueing at an object's top and bottom rows), growing along them and
+    // alternating from tile to tile. Drawn at one rate, few edge tiles are drawn and a seed that
+    // draws the low ones is short with a narrow interval; drawn as edges, the estimate is unbiased
+    // and several times closer, and the interval holds the truth far more often.
+    const auto excess = [&](int t) {
+        if (!edge[static_cast<size_t>(t)]) return 0.0;
+        return (t < 100 ? 6.0 * (t - 19) : 6.0 * (181 - t)) + (t % 2 ? 20.0 : 0.0);
+    };
+    const auto cycles = [&](int t) { return tests(t) + excess(t); };
+    double truth = 0, known_total = 0;
+    for (int t = 0; t < n_tiles; ++t) truth += cycles(t), known_total += tests(t);
+    const tile_auxiliary known{tests, known_total, 1.0};
+    const int seeds = 2000;
+    struct figures {
+        double sum = 0, sum_sq = 0, worst = 0;
+        int held = 0;
+    } one_rate, edges;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        for (figures* f : {&one_rate, &edges}) {
+            const tile_sample s = f == &edges ? tile_sample(n_tiles, 0.1, static_cast<uint64_t>(seed), head, tail, edge)
+                                              : tile_sample(n_tiles, 0.1, static_cast<uint64_t>(seed), head, tail);
+            const interval_estimate e = estimate_total(s, cycles, 0.0, &known);
+            f->sum += e.estimate;
+            f->sum_sq += e.estimate * e.estimate;
+            f->worst = std::max(f->worst, std::abs(e.estimate - truth));
+            f->held += e.low <= truth && truth <= e.high;
+        }
+    }
+    const double mean = edges.sum / seeds, spread = std::sqrt(std::max(0.0, edges.sum_sq / seeds - mean * mean));
+    INFO("truth " << truth << "; edges: mean " << mean << ", spread " << spread << ", worst " << edges.worst << ", held "
+                  << edges.held << "; one rate: worst " << one_rate.worst << ", held " << one_rate.held);
+    REQUIRE(spread > 0);
+    CHECK(std::abs(mean - truth) < 4 * spread / std::sqrt(double(seeds)));  // unbiased
+    CHECK(edges.worst * 3 < one_rate.worst);
+    CHECK(edges.held >= 0.92 * seeds);  // 1,876 of 2,000
+    CHECK(one_rate.held < 0.9 * seeds);  // 1,723
 }
 
 TEST_CASE("a sampled frame draws only its tiles and extrapolates to the whole frame", "[sample][frame]") {
