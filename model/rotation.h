@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bumpsim {
@@ -31,6 +32,14 @@ public:
     polar rotate(const polar& a, const polar& n, const polar* tangent = nullptr) {
         const polar r = compute(a, n, tangent, nullptr);
         tally_.add(only_path);
+        return r;
+    }
+    // L and H about the same normal (a fragment's two vectors of one light): {rotate(l, n),
+    // rotate(h, n)}, the same results and counts, with n entering the unit once for both (the
+    // angular algorithms convert its angles to words once).
+    std::pair<polar, polar> rotate_pair(const polar& l, const polar& h, const polar& n) {
+        const std::pair<polar, polar> r = compute_pair(l, h, n);
+        tally_.add(only_path, 2);
         return r;
     }
     // Counts `calls` rotations that were computed elsewhere on this one's behalf (by the threads
@@ -63,6 +72,12 @@ public:
 protected:
     // The algorithm itself; `each` non-null counts every operation into it.
     virtual polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) = 0;
+    // rotate_pair's computation (not counted here): two compute() calls unless an algorithm
+    // shares the normal's input words.
+    virtual std::pair<polar, polar> compute_pair(const polar& a, const polar& b, const polar& n) {
+        const polar ra = compute(a, n, nullptr, nullptr);
+        return {ra, compute(b, n, nullptr, nullptr)};
+    }
 
     table_set tables_;
     op_counts path_counts_;  // set by each implementation's constructor

@@ -14,6 +14,11 @@ namespace {
 constexpr double quarter = 0.25;  // the paper's "90" (degrees)
 
 template <class V>
+struct angle_words {
+    V phi, theta;  // turns
+};
+
+template <class V>
 struct angular_inputs {
     V phi_a, theta_a, phi_n, theta_n;
 };
@@ -21,17 +26,19 @@ struct angular_inputs {
 // Inline, as every helper below, so that the words' binary points stay constants where the
 // formats are (a word passed to a function compiled apart carries its point at run time).
 template <class Dp>
-[[gnu::always_inline]] inline angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const polar& a, const polar& n) {
+[[gnu::always_inline]] inline angle_words<typename Dp::value> read_angles(const Dp& dp, const polar& p) {
     const fixed_format& f = dp.formats().angle;
-    return {dp.input(radians_to_turns(wrap_phi(a.phi)), f),
-            dp.input(radians_to_turns(std::clamp(a.theta, 0.0, pi)), f),
-            dp.input(radians_to_turns(wrap_phi(n.phi)), f),
-            dp.input(radians_to_turns(std::clamp(n.theta, 0.0, pi)), f)};
+    return {dp.input(radians_to_turns(wrap_phi(p.phi)), f), dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f)};
 }
 
-polar to_output(double phi_turns, double theta_turns) {
-    return {wrap_phi(turns_to_radians(wrap_unsigned_turns(phi_turns))),
-            std::clamp(turns_to_radians(theta_turns), 0.0, pi)};
+template <class V>
+[[gnu::always_inline]] inline angular_inputs<V> inputs_of(const angle_words<V>& a, const angle_words<V>& n) {
+    return {a.phi, a.theta, n.phi, n.theta};
+}
+
+template <class Dp>
+[[gnu::always_inline]] inline angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const polar& a, const polar& n) {
+    return inputs_of(read_angles(dp, a), read_angles(dp, n));
 }
 
 }  // namespace
@@ -52,15 +59,28 @@ paper_rotation::paper_rotation(const numeric_config& config, bool printed_e1_hal
 
 polar paper_rotation::compute(const polar& a, const polar& n, const polar*, op_counts* each) {
     return with_datapath(tables_, each, [&](auto dp) {
-        return printed_e1_halves_ ? run<true>(dp, a, n) : run<false>(dp, a, n);
+        const auto in = read_inputs(dp, a, n);
+        return printed_e1_halves_ ? run<true>(dp, in) : run<false>(dp, in);
     });
 }
 
-template <bool PrintedE1Halves, class Dp>
-polar paper_rotation::run(Dp& dp, const polar& a, const polar& n) const {
+std::pair<polar, polar> paper_rotation::compute_pair(const polar& a, const polar& b, const polar& n) {
+    return with_datapath(tables_, nullptr, [&](auto dp) {
+        const auto nw = read_angles(dp, n);
+        const auto in_a = inputs_of(read_angles(dp, a), nw), in_b = inputs_of(read_angles(dp, b), nw);
+        if (printed_e1_halves_) {
+            const polar ra = run<true>(dp, in_a);
+            return std::pair<polar, polar>{ra, run<true>(dp, in_b)};
+        }
+        const polar ra = run<false>(dp, in_a);
+        return std::pair<polar, polar>{ra, run<false>(dp, in_b)};
+    });
+}
+
+template <bool PrintedE1Halves, class Dp, class In>
+inline polar paper_rotation::run(Dp& dp, const In& in) const {
     using value = typename Dp::value;
     const auto& f = dp.formats();
-    const auto in = read_inputs(dp, a, n);
 
     const value dphi = dp.sub(in.phi_a, in.phi_n, f.angle);  // adder 1
     value x_angle = dp.add(in.theta_a, dphi, f.angle);       // adder 2 (eq. 6, E1)
@@ -104,7 +124,7 @@ polar paper_rotation::run(Dp& dp, const polar& a, const polar& n) const {
     const value to_equator = dp.sub(dp.constant(quarter, f.angle), z_mag, f.angle);  // adder 7
     const value lift = dp.mul(to_equator, prop, f.angle);                              // multiplier 3
     const value theta_out = dp.add(z_mag, lift, f.angle);                              // adder 8
-    return to_output(value_of(phi_out), value_of(theta_out));
+    return output_angles(phi_out, theta_out);
 }
 
 // The exact rotation in angles. With x' = T.A, y' = B.A, z' = N.A:
@@ -198,14 +218,20 @@ exact_angular_rotation::exact_angular_rotation(const numeric_config& config) : r
 }
 
 polar exact_angular_rotation::compute(const polar& a, const polar& n, const polar*, op_counts* each) {
-    return with_datapath(tables_, each, [&](auto dp) { return run(dp, a, n); });
+    return with_datapath(tables_, each, [&](auto dp) { return run(dp, read_inputs(dp, a, n)); });
 }
 
+std::pair<polar, polar> exact_angular_rotation::compute_pair(const polar& a, const polar& b, const polar& n) {
+    return with_datapath(tables_, nullptr, [&](auto dp) {
+        const auto nw = read_angles(dp, n);
+        const polar ra = run(dp, inputs_of(read_angles(dp, a), nw));
+        return std::pair<polar, polar>{ra, run(dp, inputs_of(read_angles(dp, b), nw))};
+    });
+}
 
-template <class Dp>
-polar exact_angular_rotation::run(Dp& dp, const polar& a, const polar& n) const {
+template <class Dp, class In>
+inline polar exact_angular_rotation::run(Dp& dp, const In& in) const {
     using value = typename Dp::value;
-    const auto in = read_inputs(dp, a, n);
     const auto [x_ref, y_ref, z_ref] = components_in_frame(dp, in);
 
     const auto azimuth = octant_atan2(dp, y_ref, x_ref);
@@ -215,7 +241,7 @@ polar exact_angular_rotation::run(Dp& dp, const polar& a, const polar& n) const 
     const value rho = dp.mul(azimuth.big, dp.read(table_id::sec_octant, azimuth.psi), dp.formats().value);
     const auto polar_angle = octant_atan2(dp, rho, z_ref);
     const value theta_out = is_negative(z_ref) ? from_half_turn(polar_angle.angle) : polar_angle.angle;
-    return to_output(value_of(phi_out), value_of(theta_out));
+    return output_angles(phi_out, theta_out);
 }
 
 // angular-xyz (docs/numeric_core.md): exact-angular's x', y', z' and no atan2: A' leaves the unit

@@ -1,5 +1,7 @@
 #include "model/render/shading.h"
 
+#include <tuple>
+
 namespace bumpsim {
 
 namespace {
@@ -14,8 +16,10 @@ bool same_material(const phong_params& a, const phong_params& b) {
 void rotate_fragment(rotation_algorithm& rotation, fragment& f) {
     if (f.unrotated) return;
     for (int k = 0; k < f.light_count; ++k) {
-        f.l_ref[k] = rotation.rotate(f.l[k], f.n);
-        if (f.specular) f.h_ref[k] = rotation.rotate(f.h[k], f.n);
+        if (f.specular)
+            std::tie(f.l_ref[k], f.h_ref[k]) = rotation.rotate_pair(f.l[k], f.h[k], f.n);
+        else
+            f.l_ref[k] = rotation.rotate(f.l[k], f.n);
     }
 }
 

@@ -264,3 +264,37 @@ TEST_CASE("op counts of a batch of calls, read once", "[counts]") {
     CHECK(u->counts() == want);
     CHECK(u->counts() == want);
 }
+
+// A fragment's L and H rotated about its normal in one call: the results of two rotate() calls
+// bit for bit and their counts, for every algorithm and option, in both modes.
+TEST_CASE("rotate_pair gives two rotate calls' results and counts", "[counts]") {
+    const auto inputs = count_inputs();
+    for (const numeric_config& c : {float_config(), table_config(6), table_config(10), table_config(14)}) {
+        CAPTURE(c.describe());
+        for (const std::string& name : rotation_algorithm_names())
+            for (bool printed_e1 : {false, true}) {
+                if (printed_e1 && name != "paper") continue;
+                CAPTURE(name, printed_e1);
+                rotation_options options;
+                options.printed_e1_halves = printed_e1;
+                auto single = make_rotation(name, c, options), paired = make_rotation(name, c, options);
+                int wrong = 0;
+                for (size_t i = 0; i < inputs.size(); ++i) {
+                    const polar& l = inputs[i].a;
+                    const polar& h = inputs[(i * 7 + 3) % inputs.size()].a;
+                    const polar& n = inputs[i].n;
+                    const polar want_l = single->rotate(l, n), want_h = single->rotate(h, n);
+                    const auto [got_l, got_h] = paired->rotate_pair(l, h, n);
+                    if (got_l.phi != want_l.phi || got_l.theta != want_l.theta || got_h.phi != want_h.phi ||
+                        got_h.theta != want_h.theta)
+                        ++wrong;
+                }
+                CHECK(wrong == 0);
+                CHECK(paired->counts() == single->counts());
+                CHECK(paired->counts() == single->path_counts().times(2 * inputs.size()));
+                for (int t = 0; t < table_count; ++t)
+                    CHECK(paired->tables()[static_cast<table_id>(t)].accesses() ==
+                          single->tables()[static_cast<table_id>(t)].accesses());
+            }
+    }
+}

@@ -1,6 +1,7 @@
 // Rotation algorithms: identities, the worked cases of docs/errata.md, agreement of the exact ones
 // with the reference, the tangent frame.
 #include "model/rotation.h"
+#include "model/rotation_angular.h"
 #include "rotation_support.h"
 
 #include <catch2/catch.hpp>
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 using namespace bumpsim;
 using namespace bumpsim::testing;
@@ -230,4 +232,36 @@ TEST_CASE("the angular algorithms ignore a tangent (E7: N's spherical frame)", "
             CAPTURE(name, c.describe(), log.first);
             CHECK(log.count == 0);
         }
+}
+
+// The angular units' output in radians from their words: the word form gives the doubles of the
+// double form on the words' values, at every format's edges and on random words.
+TEST_CASE("output_angles of words equals output_angles of their values", "[rotation]") {
+    for (int bits : {16, 24, 32}) {
+        const fixed_format angle = datapath_formats::for_width(bits).angle;
+        CAPTURE(angle.describe());
+        const int64_t turn = int64_t{1} << angle.frac;
+        std::vector<int64_t> phis{0, 1, turn / 4, turn / 2 - 1, turn / 2, turn / 2 + 1, turn - 2, turn - 1};
+        std::vector<int64_t> thetas{angle.min_raw(), -turn / 2, -1, 0, 1, turn / 4, turn / 2 - 1, turn / 2,
+                                    turn / 2 + 1, turn - 1, angle.max_raw()};
+        uint64_t state = 12345;
+        for (int i = 0; i < 20000; ++i) {
+            state = state * 6364136223846793005ull + 1442695040888963407ull;
+            phis.push_back(static_cast<int64_t>((state >> 20) % static_cast<uint64_t>(turn)));
+            thetas.push_back(angle.min_raw() + static_cast<int64_t>((state >> 8) % static_cast<uint64_t>(angle.max_raw() - angle.min_raw() + 1)));
+        }
+        int wrong = 0;
+        for (size_t i = 0; i < phis.size(); ++i) {
+            const fixed_word phi{phis[i], angle.frac};
+            for (size_t j : {i, (i * 13 + 5) % thetas.size()}) {
+                const fixed_word theta{thetas[j], angle.frac};
+                const polar got = output_angles(phi, theta);
+                const polar want = output_angles(value_of(phi), value_of(theta));
+                if (std::memcmp(&got.phi, &want.phi, sizeof(double)) != 0 ||
+                    std::memcmp(&got.theta, &want.theta, sizeof(double)) != 0)
+                    ++wrong;
+            }
+        }
+        CHECK(wrong == 0);
+    }
 }
