@@ -56,6 +56,12 @@ inline __int128 round_shift_nearest(__int128 x, int s) {
     return times_pow2(x, -s);
 }
 
+// round_shift_nearest in 64 bits for 0 <= x < 2^61 and s < 62 (s <= 0: an exact left shift
+// whose result the caller knows to fit, as a minifloat's mantissa does).
+inline int64_t round_shift_nearest_64(int64_t x, int s) {
+    return s > 0 ? (x + (int64_t{1} << (s - 1))) >> s : x * (int64_t{1} << -s);
+}
+
 // Inline: every table read of the bit-accurate datapath forms an address.
 template <index_map::kind K>
 [[gnu::always_inline]] inline uint32_t index_map::address_of_kind(fixed_word w) const {
@@ -85,6 +91,17 @@ template <index_map::kind K>
         const int lead = 63 - __builtin_clzll(m);  // leading-one detector
         const int exponent = lead - w.frac;         // |x| in [2^exponent, 2^(exponent+1))
         if (exponent >= emin + (1 << exp_bits) - 1) return n - 1;  // saturate
+        if (lead <= 60) {  // the same in 64 bits: every value shifted below is under 2^61
+            int64_t a;
+            if (exponent < emin) {  // subnormal; a shift of 62 or more rounds m < 2^61 to 0
+                const int s = w.frac + emin - mant_bits;
+                a = s >= 62 ? 0 : round_shift_nearest_64(static_cast<int64_t>(m), s);
+            } else {
+                const int64_t mant = round_shift_nearest_64(static_cast<int64_t>(m - (uint64_t{1} << lead)), lead - mant_bits);
+                a = (static_cast<int64_t>(exponent - emin + 1) << mant_bits) + mant;  // carry ok
+            }
+            return static_cast<uint32_t>(a > n - 1 ? n - 1 : a);
+        }
         __int128 address;
         if (exponent < emin) {  // subnormal: |x| / 2^emin in mant_bits bits
             address = round_shift_nearest(m, w.frac + emin - mant_bits);
