@@ -293,8 +293,8 @@ TEST_CASE("rotate_pair gives two rotate calls' results and counts", "[counts]") 
                 CHECK(paired->counts() == single->counts());
                 CHECK(paired->counts() == single->path_counts().times(2 * inputs.size()));
                 for (int t = 0; t < table_count; ++t)
-                    CHECK(paired->tables()[static_cast<table_id>(t)].accesses() ==
-                          single->tables()[static_cast<table_id>(t)].accesses());
+                    CHECK(paired->tables().accesses(static_cast<table_id>(t)) ==
+                          single->tables().accesses(static_cast<table_id>(t)));
             }
     }
 }
