@@ -101,6 +101,8 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
     const double rlim = reciprocal_limit(e);
     using fmt = fixed_format;
     const bool positive = light_range == light_table_range::positive;
+    // The key names everything a recipe's entries depend on (table sets with equal keys share the
+    // table): a new parameter of a table's function or format goes into table_key too.
     auto put = [&](table_id id, std::string function, std::function<double(double)> f,
                    index_map idx, fixed_format entry, std::string domain,
                    std::function<double(double)> exact = nullptr) {
