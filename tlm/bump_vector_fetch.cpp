@@ -55,7 +55,7 @@ cycle_count bump_vector_fetch::process(fragment_batch& batch, stage_slot& slot) 
     const bool functional = !batch.shaded_ahead;  // else the fragments come with N' and the color
     return visit_records(batch, [&](auto* fs, size_t n) {
         // whole fragments: N' and the base color computed here unless shaded ahead
-        constexpr bool whole = std::is_same_v<std::remove_pointer_t<decltype(fs)>, fragment>;
+        constexpr bool whole = is_whole_fragment<std::remove_pointer_t<decltype(fs)>>;
         cycle_count ready = 0;
         uint64_t item = 0;
         const uint8_t* texel_ptrs[4] = {texels_[0], texels_[1], texels_[2], texels_[3]};

@@ -19,6 +19,7 @@
 #include <cstdint>
 
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace bumpsim {
@@ -47,6 +48,10 @@ decltype(auto) visit_records(Batch& batch, Visit&& visit) {
     if (batch.timing_only) return visit(batch.timing.data(), batch.timing.size());
     return visit(batch.fragments.data(), batch.fragments.size());
 }
+
+// Whether a record visit_records hands over is a whole fragment (else a fragment_timing).
+template <class Record>
+constexpr bool is_whole_fragment = std::is_same_v<std::remove_cv_t<Record>, fragment>;
 
 // The fragment-batch protocol: the generic payload and phases, but a type of its own.
 struct batch_protocol_types {

@@ -23,8 +23,7 @@ uint64_t vector_rotation_unit::work_items(const fragment_batch& batch) const {
 }
 
 cycle_count vector_rotation_unit::process(fragment_batch& batch, stage_slot&) {
-    // Shaded ahead: the batch's rotations counted at once (the path table times the calls).
-    if (batch.shaded_ahead) rotation_->count_calls(work_items(batch));
+    const uint64_t rotations_before = light_rotations_ + half_rotations_;
     visit_records(batch, [&](auto* fs, size_t n) {
         for (size_t k = 0; k < n; ++k) {
             auto& f = fs[k];
@@ -32,12 +31,15 @@ cycle_count vector_rotation_unit::process(fragment_batch& batch, stage_slot&) {
                 ++fragments_unrotated_;
                 continue;
             }
-            if constexpr (std::is_same_v<std::remove_reference_t<decltype(f)>, fragment>)
+            if constexpr (is_whole_fragment<std::remove_reference_t<decltype(f)>>)
                 if (!batch.shaded_ahead) rotate_fragment(*rotation_, f);
             light_rotations_ += f.light_count;
             if (f.specular) half_rotations_ += f.light_count;
         }
     });
+    // Shaded ahead: the batch's rotations (rotations_of each fragment, as tallied above) counted
+    // at once (the path table times the calls).
+    if (batch.shaded_ahead) rotation_->count_calls(light_rotations_ + half_rotations_ - rotations_before);
     return 0;
 }
 
