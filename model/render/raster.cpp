@@ -54,45 +54,50 @@ void set_twist(const double (&in)[3], const bool (&pole)[3], double (&out)[3]) {
         if (ref < 0 || !defined_at(i)) out[i] = defined ? sum / defined : 0.0;
 }
 
-}  // namespace
-
-// A vector attribute of one triangle, ready to interpolate in the chosen mode.
-struct vector_attribute {
-    double phi[3] = {}, theta[3] = {};  // angular: phi unwrapped along the shortest arcs
-    glm::dvec3 cart[3];                 // cartesian
-
-    void set(const glm::dvec3 (&v)[3], interpolation_mode mode) {
-        if (mode == interpolation_mode::cartesian) {
-            for (int i = 0; i < 3; ++i) cart[i] = v[i];
-            return;
-        }
-        polar p[3];
-        for (int i = 0; i < 3; ++i) p[i] = to_polar(v[i]);
-        int ref = -1;
-        for (int i = 0; i < 3 && ref < 0; ++i)
-            if (!on_pole(p[i])) ref = i;
-        double sum = 0.0;
-        int defined = 0;
-        for (int i = 0; i < 3; ++i) {
-            theta[i] = p[i].theta;
-            if (ref >= 0 && !on_pole(p[i])) {
-                phi[i] = p[ref].phi + wrap_signed_radians(p[i].phi - p[ref].phi);
-                sum += phi[i];
-                ++defined;
-            }
-        }
-        const double pole_phi = defined ? sum / defined : 0.0;
+// The corner values of a vector attribute, in the channels it is interpolated in (`out`: the
+// channels of corner i at out[i * stride ..]): angular, phi and theta, phi unwrapped along the
+// shortest arcs (a corner on a pole takes the mean phi of the others); cartesian, x, y and z.
+void set_vector_channels(const glm::dvec3 (&v)[3], interpolation_mode mode, double* out, size_t stride) {
+    if (mode == interpolation_mode::cartesian) {
         for (int i = 0; i < 3; ++i)
-            if (ref < 0 || on_pole(p[i])) phi[i] = pole_phi;
+            for (int c = 0; c < 3; ++c) out[i * stride + c] = v[i][c];
+        return;
     }
+    polar p[3];
+    for (int i = 0; i < 3; ++i) p[i] = to_polar(v[i]);
+    int ref = -1;
+    for (int i = 0; i < 3 && ref < 0; ++i)
+        if (!on_pole(p[i])) ref = i;
+    double phi[3] = {};
+    double sum = 0.0;
+    int defined = 0;
+    for (int i = 0; i < 3; ++i)
+        if (ref >= 0 && !on_pole(p[i])) {
+            phi[i] = p[ref].phi + wrap_signed_radians(p[i].phi - p[ref].phi);
+            sum += phi[i];
+            ++defined;
+        }
+    const double pole_phi = defined ? sum / defined : 0.0;
+    for (int i = 0; i < 3; ++i) {
+        out[i * stride] = ref < 0 || on_pole(p[i]) ? pole_phi : phi[i];
+        out[i * stride + 1] = p[i].theta;
+    }
+}
 
-    polar at(const double (&w)[3], interpolation_mode mode) const {
-        if (mode == interpolation_mode::cartesian)
-            return to_polar(w[0] * cart[0] + w[1] * cart[1] + w[2] * cart[2]);
-        return {wrap_phi(w[0] * phi[0] + w[1] * phi[1] + w[2] * phi[2]),
-                std::clamp(w[0] * theta[0] + w[1] * theta[1] + w[2] * theta[2], 0.0, pi)};
-    }
-};
+// The polar vector of its interpolated channels v (set_vector_channels).
+template <interpolation_mode mode>
+polar vector_of_channels(const double* v) {
+    if constexpr (mode == interpolation_mode::cartesian)
+        return to_polar(glm::dvec3(v[0], v[1], v[2]));
+    else
+        return {wrap_phi(v[0]), std::clamp(v[1], 0.0, pi)};
+}
+
+constexpr size_t channels_per_vector(interpolation_mode mode) {
+    return mode == interpolation_mode::cartesian ? 3 : 2;
+}
+
+}  // namespace
 
 // What the depth pass needs of a triangle: its edges, depth and pixel bounding box.
 struct raster_core::triangle_setup {
@@ -100,6 +105,7 @@ struct raster_core::triangle_setup {
     bool owns[3];              // top-left rule: samples exactly on edge i belong to it
     int64_t least_e[3];        // a sample is inside edge i when E_i >= least_e[i] (owns: 0, else 1)
     int64_t step_x[3];         // E_i's change from one pixel to the next in x: a[i] 2^subpixel_bits
+    int64_t step_y[3];         // and in y: b[i] 2^subpixel_bits
     double inv_area2 = 0.0;    // 1 / (twice the signed area), sub-pixel units
     double inv_w[3], depth[3];
     int x0, y0, x1, y1;  // pixel bounding box, inclusive, clipped to the screen
@@ -115,24 +121,21 @@ struct raster_core::triangle_setup {
     }
 };
 
-// What a visible fragment of a triangle interpolates. The vectors are in vectors_ from
-// first_vector: N, then L of each light, then H of each light when the object is specular.
+// What a visible fragment of a triangle interpolates: its channels, in channels_ from
+// first_channel, corner 0's then corner 1's then corner 2's, each corner's channel_count values
+// u, v, the twist (unwrapped along the shortest arcs), then N, L of each light, H of each light
+// when the object is specular (channels_per_vector each, set_vector_channels). One loop over the
+// channels interpolates them all (the compiler vectorises it).
 struct raster_core::triangle_attributes {
-    glm::dvec2 uv[3];
-    double twist[3] = {};  // unwrapped along the shortest arcs
+    static constexpr size_t u = 0, v = 1, twist = 2, first_vector = 3;
+    static constexpr size_t max_channels = first_vector + (1 + 2 * max_lights) * 3;
     glm::dvec3 position[3], tangent[3];  // per-fragment vectors only
-    uint32_t first_vector = 0;
+    uint32_t first_channel = 0, channel_count = 0;
     bool has_tangents = false;
     int8_t handedness = 1;
     int light_count = 1;
     bool specular = false;
     bool needs_uv = true, needs_twist = true;  // raster_options::every_field or a map reads them
-
-    const vector_attribute& n(const std::vector<vector_attribute>& v) const { return v[first_vector]; }
-    const vector_attribute& l(const std::vector<vector_attribute>& v, int k) const { return v[first_vector + 1 + k]; }
-    const vector_attribute& h(const std::vector<vector_attribute>& v, int k) const {
-        return v[first_vector + 1 + light_count + k];
-    }
 };
 
 namespace {
@@ -177,6 +180,7 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
         s.owns[i] = dy < 0 || (dy == 0 && dx > 0);
         s.least_e[i] = s.owns[i] ? 0 : 1;
         s.step_x[i] = s.a[i] * (int64_t{1} << o.subpixel_bits);
+        s.step_y[i] = s.b[i] * (int64_t{1} << o.subpixel_bits);
     }
     s.inv_area2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
     for (int i = 0; i < 3; ++i) {
@@ -199,34 +203,47 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
 // appended to `vectors`.
 raster_core::triangle_attributes set_up_attributes(const scene_data& scene, const corners& corner, int object,
                                                    const raster_options& o, const int (&order)[3],
-                                                   std::vector<vector_attribute>& vectors) {
-    raster_core::triangle_attributes s;
-    glm::dvec3 nv[3];
-    double twist[3];
+                                                   std::vector<double>& channels) {
+    using attributes = raster_core::triangle_attributes;
+    attributes s;
+    double twist_in[3], twist[3] = {};
     bool pole[3];
     for (int i = 0; i < 3; ++i) {
         const scene_vertex& v = *corner[order[i]];
-        s.uv[i] = v.uv;
-        nv[i] = v.normal;
-        twist[i] = v.twist;
+        twist_in[i] = v.twist;
         s.position[i] = v.position;
         s.tangent[i] = v.tangent;
         pole[i] = on_pole(to_polar(v.normal));
     }
-    s.first_vector = static_cast<uint32_t>(vectors.size());
-    vectors.emplace_back().set(nv, o.interpolation);
     s.light_count = scene.light_count;
     s.specular = specular_enabled(scene.objects[object].phong);
     const scene_object& obj = scene.objects[object];
     s.needs_twist = o.every_field || obj.bump_map >= 0;
     s.needs_uv = s.needs_twist || obj.color_texture >= 0;
-    for (int pass = 0; pass < (s.specular ? 2 : 1); ++pass)  // L of every light, then H
-        for (int k = 0; k < s.light_count; ++k) {
-            glm::dvec3 v[3];
-            for (int i = 0; i < 3; ++i) v[i] = pass == 0 ? corner[order[i]]->light[k] : corner[order[i]]->half[k];
-            vectors.emplace_back().set(v, o.interpolation);
-        }
-    set_twist(twist, pole, s.twist);
+    const size_t vectors = 1 + static_cast<size_t>(s.light_count) * (s.specular ? 2 : 1);
+    const size_t stride = attributes::first_vector + vectors * channels_per_vector(o.interpolation);
+    s.first_channel = static_cast<uint32_t>(channels.size());
+    s.channel_count = static_cast<uint32_t>(stride);
+    channels.resize(channels.size() + 3 * stride);
+    double* const out = channels.data() + s.first_channel;
+    set_twist(twist_in, pole, twist);
+    for (int i = 0; i < 3; ++i) {
+        const scene_vertex& v = *corner[order[i]];
+        out[i * stride + attributes::u] = v.uv.x;
+        out[i * stride + attributes::v] = v.uv.y;
+        out[i * stride + attributes::twist] = twist[i];
+    }
+    // N, then L of every light, then H of every light
+    size_t at = attributes::first_vector;
+    const auto add_vector = [&](auto&& of_corner) {
+        const glm::dvec3 v[3] = {of_corner(*corner[order[0]]), of_corner(*corner[order[1]]), of_corner(*corner[order[2]])};
+        set_vector_channels(v, o.interpolation, out + at, stride);
+        at += channels_per_vector(o.interpolation);
+    };
+    add_vector([](const scene_vertex& v) { return v.normal; });
+    for (int pass = 0; pass < (s.specular ? 2 : 1); ++pass)
+        for (int k = 0; k < s.light_count; ++k)
+            add_vector([&](const scene_vertex& v) { return pass == 0 ? v.light[k] : v.half[k]; });
     s.has_tangents = glm::dot(s.tangent[0], s.tangent[0]) > 0.0 && glm::dot(s.tangent[1], s.tangent[1]) > 0.0 &&
                      glm::dot(s.tangent[2], s.tangent[2]) > 0.0;
     s.handedness = corner[0]->handedness < 0.0 ? -1 : 1;
@@ -330,7 +347,7 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
             if (!set_up(scene, parts[i], t.object, options, s, order, counts_)) continue;
             if (covers_a_sample(s, options.subpixel_bits)) {
                 s.attributes = static_cast<uint32_t>(attributes_.size());
-                attributes_.push_back(set_up_attributes(scene, parts[i], t.object, options, order, vectors_));
+                attributes_.push_back(set_up_attributes(scene, parts[i], t.object, options, order, channels_));
             }
             setups_.push_back(s);
         }
@@ -398,6 +415,18 @@ void edges_at(const setup& s, int subpixel_bits, int x, int y, int64_t (&e)[3]) 
 // Whether a sample with edge functions e is inside triangle s (top-left rule).
 bool covers(const setup& s, const int64_t (&e)[3]) {
     return (e[0] >= s.least_e[0]) & (e[1] >= s.least_e[1]) & (e[2] >= s.least_e[2]);
+}
+
+// Whether a sample of the pixel rectangle with corner edge values e (at its first pixel) and
+// `columns` x `rows` steps beyond it may be inside triangle s: false when some edge function is
+// below its bound at every corner (each is affine, so its greatest value is at a corner).
+bool may_cover(const setup& s, const int64_t (&e)[3], int columns, int rows) {
+    bool inside = true;
+    for (int i = 0; i < 3; ++i) {
+        const int64_t greatest = e[i] + std::max<int64_t>(0, s.step_x[i]) * columns + std::max<int64_t>(0, s.step_y[i]) * rows;
+        inside &= greatest >= s.least_e[i];
+    }
+    return inside;
 }
 
 // Whether triangle s covers a sample of its bounding box. Tested sample by sample (as the depth
@@ -498,12 +527,15 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
             continue;
         }
         const uint32_t updates_before = r.depth_updates;
+        int64_t e_row[3];  // the edge functions at (xa, y), stepped in y and then in x (exact integers)
+        edges_at(s, sp, xa, ya, e_row);
+        if (!may_cover(s, e_row, xb - xa, yb - ya)) continue;  // no sample covered: nothing to test
         for (int y = ya; y <= yb; ++y) {
-            int64_t e_row[3];  // the edge functions at (xa, y), stepped in x (exact integers)
-            edges_at(s, sp, xa, y, e_row);
+            int64_t e_step[3] = {e_row[0], e_row[1], e_row[2]};
+            for (int j = 0; j < 3; ++j) e_row[j] += s.step_y[j];
             for (int x = xa; x <= xb; ++x) {
-                const int64_t e[3] = {e_row[0], e_row[1], e_row[2]};
-                for (int j = 0; j < 3; ++j) e_row[j] += s.step_x[j];
+                const int64_t e[3] = {e_step[0], e_step[1], e_step[2]};
+                for (int j = 0; j < 3; ++j) e_step[j] += s.step_x[j];
                 if (!covers(s, e)) continue;
                 double w[3];
                 s.screen_weights(e, w);
@@ -524,22 +556,20 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
     return r;
 }
 
-block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out,
-                                        std::vector<int32_t>& winner, raster_counts& counts) const {
-    const raster_block blk = block(index);
+template <interpolation_mode mode>
+void raster_core::emit_fragments(const raster_block& blk, const uint32_t* depth, const std::vector<int32_t>& winner,
+                                 std::vector<fragment>& out, block_result& r, raster_counts& counts) const {
+    using attributes = triangle_attributes;
+    constexpr size_t per_vector = channels_per_vector(mode);
     const int sp = options_.subpixel_bits;
-    // Pass 1: depth test every binned triangle over the block.
-    block_result r = depth_pass(index, depth, winner, counts);
-
-    // Pass 2: the visible fragments, perspective-correct.
-    const interpolation_mode mode = options_.interpolation;
+    const bool per_fragment_vectors = options_.per_fragment_vectors;
     for (int y = blk.y0; y < blk.y0 + blk.height; ++y)
         for (int x = blk.x0; x < blk.x0 + blk.width; ++x) {
             const int i = (y - blk.y0) * blk.width + (x - blk.x0);
             if (winner[i] < 0) continue;
             const setup& g = setups_[winner[i]];
             if (g.attributes == no_attributes) throw model_bug("raster_core: a triangle covering no sample won one");
-            const triangle_attributes& s = attributes_[g.attributes];
+            const attributes& s = attributes_[g.attributes];
             int64_t e[3];
             edges_at(g, sp, x, y, e);
             double w[3];
@@ -548,6 +578,13 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             for (int j = 0; j < 3; ++j) p[j] = w[j] * g.inv_w[j];
             const double norm = 1.0 / (p[0] + p[1] + p[2]);
             for (double& pj : p) pj *= norm;
+            // every channel at once: p0 c0 + p1 c1 + p2 c2, in that order
+            const size_t n = s.channel_count;
+            const double* const c0 = channels_.data() + s.first_channel;
+            const double* const c1 = c0 + n;
+            const double* const c2 = c1 + n;
+            double value[attributes::max_channels];
+            for (size_t c = 0; c < n; ++c) value[c] = p[0] * c0[c] + p[1] * c1[c] + p[2] * c2[c];
 
             fragment& f = out.emplace_back();  // built in place: no copy of the record
             f.x = static_cast<uint16_t>(x);
@@ -555,26 +592,38 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
             f.depth = depth[i];
             f.object = g.object;
             if (s.needs_uv) {
-                const glm::dvec2 uv = p[0] * s.uv[0] + p[1] * s.uv[1] + p[2] * s.uv[2];
-                f.u = uv.x;
-                f.v = uv.y;
+                f.u = value[attributes::u];
+                f.v = value[attributes::v];
             }
-            f.n = s.n(vectors_).at(p, mode);
+            const double* const vectors = value + attributes::first_vector;
+            f.n = vector_of_channels<mode>(vectors);
             f.light_count = static_cast<uint8_t>(s.light_count);
             f.specular = s.specular;
-            if (s.needs_twist) f.twist = wrap_phi(p[0] * s.twist[0] + p[1] * s.twist[1] + p[2] * s.twist[2]);
-            if (options_.per_fragment_vectors)
+            if (s.needs_twist) f.twist = wrap_phi(value[attributes::twist]);
+            if (per_fragment_vectors)
                 form_vectors(s, p, f);
             else
                 for (int k = 0; k < s.light_count; ++k) {
-                    f.l[k] = s.l(vectors_, k).at(p, mode);
-                    if (s.specular) f.h[k] = s.h(vectors_, k).at(p, mode);
+                    f.l[k] = vector_of_channels<mode>(vectors + per_vector * (1 + k));
+                    if (s.specular) f.h[k] = vector_of_channels<mode>(vectors + per_vector * (1 + s.light_count + k));
                 }
             counts.l_interpolations += s.light_count;
             if (s.specular) counts.h_interpolations += s.light_count;
             f.handedness = s.handedness;
             ++r.shaded;
         }
+}
+
+block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out,
+                                        std::vector<int32_t>& winner, raster_counts& counts) const {
+    const raster_block blk = block(index);
+    // Pass 1: depth test every binned triangle over the block.
+    block_result r = depth_pass(index, depth, winner, counts);
+    // Pass 2: the visible fragments, perspective-correct.
+    if (options_.interpolation == interpolation_mode::angular)
+        emit_fragments<interpolation_mode::angular>(blk, depth, winner, out, r, counts);
+    else
+        emit_fragments<interpolation_mode::cartesian>(blk, depth, winner, out, r, counts);
     counts.depth_tests += r.depth_tests;
     counts.depth_updates += r.depth_updates;
     counts.fragments_shaded += r.shaded;

@@ -93,8 +93,6 @@ struct block_result {
 
 constexpr uint32_t depth_clear = 0xffffffffu;
 
-struct vector_attribute;  // a vector attribute of one triangle (raster.cpp)
-
 class raster_core {
 public:
     raster_core(const scene_data& scene, const raster_options& options);
@@ -143,6 +141,10 @@ private:
     // raster_options::per_fragment_vectors: L, H and the twist of fragment f (N set) at the
     // perspective-correct weights p.
     void form_vectors(const triangle_attributes& s, const double (&p)[3], fragment& f) const;
+    // Pass 2 of process_block: the visible fragments of the block (`winner` from the depth pass).
+    template <interpolation_mode mode>
+    void emit_fragments(const raster_block& blk, const uint32_t* depth, const std::vector<int32_t>& winner,
+                        std::vector<fragment>& out, block_result& r, raster_counts& counts) const;
 
     raster_options options_;
     int width_ = 0, height_ = 0;  // the scene's frame size
@@ -151,7 +153,7 @@ private:
     int blocks_x_ = 0, blocks_y_ = 0;
     std::vector<triangle_setup> setups_;
     std::vector<triangle_attributes> attributes_;  // of the triangles that cover a sample
-    std::vector<vector_attribute> vectors_;        // their N, L and H (triangle_attributes)
+    std::vector<double> channels_;  // their corners' values, u, v, the twist, N, L, H (triangle_attributes)
     std::vector<uint32_t> bin_start_;  // CSR: triangles of block b at bins_[bin_start_[b] ..)
     std::vector<uint32_t> bins_;
     std::vector<int32_t> winner_;  // per block pixel: the visible triangle, scratch
