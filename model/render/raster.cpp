@@ -507,7 +507,11 @@ uint32_t greatest_word(const uint32_t* depth, size_t n) { return *std::max_eleme
 
 block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int32_t>& winner,
                                      raster_counts& counts) const {
-    const raster_block blk = block(index);
+    return depth_pass(block(index), index, depth, winner, counts);
+}
+
+block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_t* depth, std::vector<int32_t>& winner,
+                                     raster_counts& counts) const {
     const int sp = options_.subpixel_bits;
     const size_t words = static_cast<size_t>(blk.width) * blk.height;
     winner.resize(words);  // no reallocation once the scratch has held a whole block
@@ -563,11 +567,12 @@ void raster_core::emit_fragments(const raster_block& blk, const uint32_t* depth,
     constexpr size_t per_vector = channels_per_vector(mode);
     const int sp = options_.subpixel_bits;
     const bool per_fragment_vectors = options_.per_fragment_vectors;
-    for (int y = blk.y0; y < blk.y0 + blk.height; ++y)
-        for (int x = blk.x0; x < blk.x0 + blk.width; ++x) {
-            const int i = (y - blk.y0) * blk.width + (x - blk.x0);
-            if (winner[i] < 0) continue;
-            const setup& g = setups_[winner[i]];
+    const int32_t* const won = winner.data();
+    for (int row = 0, i = 0; row < blk.height; ++row)
+        for (int column = 0; column < blk.width; ++column, ++i) {
+            if (won[i] < 0) continue;
+            const int x = blk.x0 + column, y = blk.y0 + row;
+            const setup& g = setups_[won[i]];
             if (g.attributes == no_attributes) throw model_bug("raster_core: a triangle covering no sample won one");
             const attributes& s = attributes_[g.attributes];
             int64_t e[3];
@@ -618,7 +623,7 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
                                         std::vector<int32_t>& winner, raster_counts& counts) const {
     const raster_block blk = block(index);
     // Pass 1: depth test every binned triangle over the block.
-    block_result r = depth_pass(index, depth, winner, counts);
+    block_result r = depth_pass(blk, index, depth, winner, counts);
     // Pass 2: the visible fragments, perspective-correct.
     if (options_.interpolation == interpolation_mode::angular)
         emit_fragments<interpolation_mode::angular>(blk, depth, winner, out, r, counts);

@@ -141,6 +141,9 @@ private:
     // raster_options::per_fragment_vectors: L, H and the twist of fragment f (N set) at the
     // perspective-correct weights p.
     void form_vectors(const triangle_attributes& s, const double (&p)[3], fragment& f) const;
+    // depth_pass of block `blk` (block(index)).
+    block_result depth_pass(const raster_block& blk, int index, uint32_t* depth, std::vector<int32_t>& winner,
+                            raster_counts& counts) const;
     // Pass 2 of process_block: the visible fragments of the block (`winner` from the depth pass).
     template <interpolation_mode mode>
     void emit_fragments(const raster_block& blk, const uint32_t* depth, const std::vector<int32_t>& winner,

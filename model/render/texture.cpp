@@ -59,17 +59,6 @@ int ceil_log2(int n) {
     return b;
 }
 
-// Bits of v spread to the even positions.
-uint64_t spread_bits(uint32_t v) {
-    uint64_t x = v;
-    x = (x | (x << 16)) & 0x0000ffff0000ffffull;
-    x = (x | (x << 8)) & 0x00ff00ff00ff00ffull;
-    x = (x | (x << 4)) & 0x0f0f0f0f0f0f0f0full;
-    x = (x | (x << 2)) & 0x3333333333333333ull;
-    x = (x | (x << 1)) & 0x5555555555555555ull;
-    return x;
-}
-
 int wrap_texel(int i, int n) {
     i %= n;
     return i < 0 ? i + n : i;
@@ -97,24 +86,6 @@ texel_addressing::texel_addressing(texel_layout layout, int width, int height, i
             break;
         }
     }
-}
-
-uint64_t texel_addressing::index(int x, int y) const {
-    switch (layout_) {
-        case texel_layout::linear:
-            return static_cast<uint64_t>(y) * width_ + x;
-        case texel_layout::tiled: {
-            const uint64_t tile = static_cast<uint64_t>(y / tile_) * tiles_per_row_ + x / tile_;
-            return tile * tile_ * tile_ + static_cast<uint64_t>(y % tile_) * tile_ + x % tile_;
-        }
-        case texel_layout::morton: {
-            const uint32_t mask = (1u << low_bits_) - 1u;
-            const uint64_t low = spread_bits(x & mask) | (spread_bits(y & mask) << 1);
-            const uint64_t high = x_is_wider_ ? (x >> low_bits_) : (y >> low_bits_);
-            return (high << (2 * low_bits_)) | low;
-        }
-    }
-    return 0;
 }
 
 int texel_bytes_of(texel_format format, const polar_encoding& encoding) {
@@ -148,6 +119,7 @@ void put_le(uint8_t* p, uint64_t value, int bytes) {
 }
 
 uint64_t get_le(const uint8_t* p, int bytes) {
+    if (bytes == 2) return p[0] | static_cast<uint64_t>(p[1]) << 8;  // the paper's 16-bit texel
     uint64_t v = 0;
     for (int i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(p[i]) << (8 * i);
     return v;
@@ -196,9 +168,15 @@ encoded_texture encode_color_map(const color_map& map, const texture_options& o)
 
 namespace {
 
+// u - floor(u), exactly; a u in (0, 2^31) (the common case) by truncation, without floor's tests.
+double fraction(double u) {
+    if (u > 0.0 && u < 2147483648.0) return u - static_cast<double>(static_cast<int32_t>(u));
+    return u - std::floor(u);
+}
+
 // The texel nearest sampling reads at (u, v), repeat addressing.
 void nearest_texel(int width, int height, double u, double v, int& x, int& y) {
-    const double fu = u - std::floor(u), fv = v - std::floor(v);
+    const double fu = fraction(u), fv = fraction(v);
     x = std::min(width - 1, static_cast<int>(fu * width));
     y = std::min(height - 1, static_cast<int>(fv * height));
 }
@@ -213,7 +191,7 @@ sample_taps taps_for(int width, int height, double u, double v, sampling_mode mo
         s.weight[0] = 65536;
         return s;
     }
-    const double fu = u - std::floor(u), fv = v - std::floor(v);  // repeat
+    const double fu = fraction(u), fv = fraction(v);  // repeat
     const double px = fu * width - 0.5, py = fv * height - 0.5;
     const double x0 = std::floor(px), y0 = std::floor(py);
     const uint32_t wx = static_cast<uint32_t>(std::floor((px - x0) * 256.0 + 0.5));
@@ -228,18 +206,27 @@ sample_taps taps_for(int width, int height, double u, double v, sampling_mode mo
     return s;
 }
 
-polar decode_normal(const encoded_texture& t, const uint8_t* texel) {
-    if (t.format == texel_format::polar) {
-        const uint64_t raw = get_le(texel, t.texel_bytes);
-        polar_encoding::code c;
-        c.phi = static_cast<uint32_t>(raw & ((uint64_t{1} << t.encoding.phi_bits) - 1));
-        c.theta = static_cast<uint32_t>((raw >> t.encoding.phi_bits) &
-                                        ((uint64_t{1} << t.encoding.theta_bits) - 1));
-        return t.encoding.decode(c);
-    }
+namespace {
+
+// A polar texel's vector: phi's code in the low bits of the little-endian word, theta's above.
+polar decode_polar(const encoded_texture& t, const uint8_t* texel) {
+    const uint64_t raw = get_le(texel, t.texel_bytes);
+    polar_encoding::code c;
+    c.phi = static_cast<uint32_t>(raw & ((uint64_t{1} << t.encoding.phi_bits) - 1));
+    c.theta = static_cast<uint32_t>((raw >> t.encoding.phi_bits) & ((uint64_t{1} << t.encoding.theta_bits) - 1));
+    return t.encoding.decode(c);
+}
+
+polar decode_cartesian(const uint8_t* texel) {
     const glm::dvec3 v{static_cast<int8_t>(texel[0]) / 127.0, static_cast<int8_t>(texel[1]) / 127.0,
                        static_cast<int8_t>(texel[2]) / 127.0};
     return to_polar(v);
+}
+
+}  // namespace
+
+polar decode_normal(const encoded_texture& t, const uint8_t* texel) {
+    return t.format == texel_format::polar ? decode_polar(t, texel) : decode_cartesian(texel);
 }
 
 polar filter_normal(const encoded_texture& t, const uint8_t* const* texels, const sample_taps& taps) {
@@ -278,15 +265,23 @@ auto sample_bilinear(const encoded_texture& t, double u, double v, Filter f) {
     return f(texels, taps);
 }
 
+[[gnu::noinline]] polar sample_bilinear_normal(const encoded_texture& t, double u, double v) {
+    return sample_bilinear(t, u, v, [&](const uint8_t* const* p, const sample_taps& s) {
+        return filter_normal(t, p, s);
+    });
+}
+
 }  // namespace
 
 // Nearest sampling takes its one texel without forming taps: what filter_normal and
 // filter_color give for one tap of weight 65536 (the texel's vector; its bytes).
+// The polar texel read inline, the rest called (the per-fragment path of the paper's maps).
 polar sample_normal(const encoded_texture& t, double u, double v, sampling_mode mode) {
-    if (mode == sampling_mode::nearest) return decode_normal(t, nearest_texel_bytes(t, u, v));
-    return sample_bilinear(t, u, v, [&](const uint8_t* const* p, const sample_taps& s) {
-        return filter_normal(t, p, s);
-    });
+    if (mode == sampling_mode::nearest) {
+        const uint8_t* texel = nearest_texel_bytes(t, u, v);
+        return t.format == texel_format::polar ? decode_polar(t, texel) : decode_normal(t, texel);
+    }
+    return sample_bilinear_normal(t, u, v);
 }
 
 rgba8 sample_color(const encoded_texture& t, double u, double v, sampling_mode mode) {

@@ -43,15 +43,43 @@ struct texture_options {
     bool twist_correction = true;  // E7: turn each bump vector by the fragment's twist
 };
 
-// Where texel (x, y) lies, in texels from the map's base.
+// Where texel (x, y) lies, in texels from the map's base. index() is inline: every fragment's
+// fetch calls it.
 class texel_addressing {
 public:
     texel_addressing() = default;
     texel_addressing(texel_layout layout, int width, int height, int tile_size);
-    uint64_t index(int x, int y) const;
+    uint64_t index(int x, int y) const {
+        switch (layout_) {
+            case texel_layout::linear:
+                return static_cast<uint64_t>(y) * width_ + x;
+            case texel_layout::tiled: {
+                const uint64_t tile = static_cast<uint64_t>(y / tile_) * tiles_per_row_ + x / tile_;
+                return tile * tile_ * tile_ + static_cast<uint64_t>(y % tile_) * tile_ + x % tile_;
+            }
+            case texel_layout::morton: {
+                const uint32_t mask = (1u << low_bits_) - 1u;
+                const uint64_t low = spread_bits(x & mask) | (spread_bits(y & mask) << 1);
+                const uint64_t high = x_is_wider_ ? (x >> low_bits_) : (y >> low_bits_);
+                return (high << (2 * low_bits_)) | low;
+            }
+        }
+        return 0;
+    }
     uint64_t texel_count() const { return count_; }  // padded size of the map
 
 private:
+    // Bits of v spread to the even positions.
+    static uint64_t spread_bits(uint32_t v) {
+        uint64_t x = v;
+        x = (x | (x << 16)) & 0x0000ffff0000ffffull;
+        x = (x | (x << 8)) & 0x00ff00ff00ff00ffull;
+        x = (x | (x << 4)) & 0x0f0f0f0f0f0f0f0full;
+        x = (x | (x << 2)) & 0x3333333333333333ull;
+        x = (x | (x << 1)) & 0x5555555555555555ull;
+        return x;
+    }
+
     texel_layout layout_ = texel_layout::linear;
     int width_ = 0, height_ = 0, tile_ = 1;
     int tiles_per_row_ = 0;
