@@ -317,6 +317,7 @@ uint32_t quantize_depth(double d) {
 
 namespace {
 bool covers_a_sample(const setup& s, int subpixel_bits);
+bool may_cover_block(const setup& s, int subpixel_bits, const raster_block& blk);
 }  // namespace
 
 raster_core::raster_core(const scene_data& scene, const raster_options& options)
@@ -365,6 +366,10 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
     std::vector<uint32_t> fill(bin_start_.begin(), bin_start_.end() - 1);
     for (uint32_t t = 0; t < setups_.size(); ++t)
         for_each_block(setups_[t], [&](int b) { bins_[fill[b]++] = t; });
+    bin_may_cover_.resize(bins_.size());
+    for (int b = 0; b < block_count(); ++b)
+        for (uint32_t k = bin_start_[b]; k < bin_start_[b + 1]; ++k)
+            bin_may_cover_[k] = may_cover_block(setups_[bins_[k]], options.subpixel_bits, block(b));
     winner_.resize(static_cast<size_t>(options.block_width) * options.block_height);
 }
 
@@ -427,6 +432,23 @@ bool may_cover(const setup& s, const int64_t (&e)[3], int columns, int rows) {
         inside &= greatest >= s.least_e[i];
     }
     return inside;
+}
+
+// The part of triangle s's bounding box in block blk.
+struct pixel_rectangle {
+    int xa, xb, ya, yb;  // inclusive
+};
+pixel_rectangle part_in(const setup& s, const raster_block& blk) {
+    return {std::max(s.x0, blk.x0), std::min(s.x1, blk.x0 + blk.width - 1), std::max(s.y0, blk.y0),
+            std::min(s.y1, blk.y0 + blk.height - 1)};
+}
+
+// may_cover over the part of triangle s's bounding box in block blk.
+bool may_cover_block(const setup& s, int subpixel_bits, const raster_block& blk) {
+    const pixel_rectangle p = part_in(s, blk);
+    int64_t e[3];
+    edges_at(s, subpixel_bits, p.xa, p.ya, e);
+    return may_cover(s, e, p.xb - p.xa, p.yb - p.ya);
 }
 
 // Whether triangle s covers a sample of its bounding box. Tested sample by sample (as the depth
@@ -522,18 +544,20 @@ block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_
     const bool hierarchical = options_.hierarchical_depth;
     uint32_t greatest = hierarchical ? greatest_word(depth, words) : depth_clear;
     for (uint32_t k = bin_start_[index]; k < bin_start_[index + 1]; ++k) {
+        // A pair that covers no sample has nothing to test; the hierarchical test still counts it.
+        const bool may_cover_a_sample = bin_may_cover_[k] != 0;
+        if (!may_cover_a_sample && !hierarchical) continue;
         const setup& s = setups_[bins_[k]];
-        const int xa = std::max(s.x0, blk.x0), xb = std::min(s.x1, blk.x0 + blk.width - 1);
-        const int ya = std::max(s.y0, blk.y0), yb = std::min(s.y1, blk.y0 + blk.height - 1);
+        const auto [xa, xb, ya, yb] = part_in(s, blk);
         if (hierarchical && wholly_behind(s, sp, xa, xb, ya, yb, greatest)) {
             ++counts.tiles_culled;
             counts.fragments_culled += covered_samples(s, sp, xa, xb, ya, yb);
             continue;
         }
+        if (!may_cover_a_sample) continue;
         const uint32_t updates_before = r.depth_updates;
         int64_t e_row[3];  // the edge functions at (xa, y), stepped in y and then in x (exact integers)
         edges_at(s, sp, xa, ya, e_row);
-        if (!may_cover(s, e_row, xb - xa, yb - ya)) continue;  // no sample covered: nothing to test
         for (int y = ya; y <= yb; ++y) {
             int64_t e_step[3] = {e_row[0], e_row[1], e_row[2]};
             for (int j = 0; j < 3; ++j) e_row[j] += s.step_y[j];
