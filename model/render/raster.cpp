@@ -318,6 +318,16 @@ uint32_t quantize_depth(double d) {
 namespace {
 bool covers_a_sample(const setup& s, int subpixel_bits);
 bool may_cover_block(const setup& s, int subpixel_bits, const raster_block& blk);
+
+// Block (bx, by) of the frame, clipped to the screen.
+raster_block block_at(int bx, int by, const raster_options& o, int width, int height) {
+    raster_block b;
+    b.x0 = bx * o.block_width;
+    b.y0 = by * o.block_height;
+    b.width = std::min(o.block_width, width - b.x0);
+    b.height = std::min(o.block_height, height - b.y0);
+    return b;
+}
 }  // namespace
 
 raster_core::raster_core(const scene_data& scene, const raster_options& options)
@@ -353,23 +363,25 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
             setups_.push_back(s);
         }
     }
-    // Bin the triangles to the blocks their bounding boxes touch (two passes: count, fill).
+    // Bin the triangles to the blocks their bounding boxes touch (two passes: count, fill), each
+    // entry with whether the triangle may cover a sample of the block (bin_may_cover_).
     bin_start_.assign(block_count() + 1, 0);
     auto for_each_block = [&](const setup& s, auto&& f) {
         for (int by = s.y0 / options.block_height; by <= s.y1 / options.block_height; ++by)
             for (int bx = s.x0 / options.block_width; bx <= s.x1 / options.block_width; ++bx)
-                f(by * blocks_x_ + bx);
+                f(by * blocks_x_ + bx, bx, by);
     };
-    for (const setup& s : setups_) for_each_block(s, [&](int b) { ++bin_start_[b + 1]; });
+    for (const setup& s : setups_) for_each_block(s, [&](int b, int, int) { ++bin_start_[b + 1]; });
     for (int b = 0; b < block_count(); ++b) bin_start_[b + 1] += bin_start_[b];
     bins_.resize(bin_start_.back());
     std::vector<uint32_t> fill(bin_start_.begin(), bin_start_.end() - 1);
-    for (uint32_t t = 0; t < setups_.size(); ++t)
-        for_each_block(setups_[t], [&](int b) { bins_[fill[b]++] = t; });
     bin_may_cover_.resize(bins_.size());
-    for (int b = 0; b < block_count(); ++b)
-        for (uint32_t k = bin_start_[b]; k < bin_start_[b + 1]; ++k)
-            bin_may_cover_[k] = may_cover_block(setups_[bins_[k]], options.subpixel_bits, block(b));
+    for (uint32_t t = 0; t < setups_.size(); ++t)
+        for_each_block(setups_[t], [&](int b, int bx, int by) {
+            bin_may_cover_[fill[b]] = may_cover_block(setups_[t], options.subpixel_bits,
+                                                      block_at(bx, by, options, width_, height_));
+            bins_[fill[b]++] = t;
+        });
     winner_.resize(static_cast<size_t>(options.block_width) * options.block_height);
 }
 
@@ -379,12 +391,7 @@ size_t raster_core::triangles_set_up() const { return setups_.size(); }
 size_t raster_core::triangles_with_attributes() const { return attributes_.size(); }
 
 raster_block raster_core::block(int index) const {
-    raster_block b;
-    b.x0 = (index % blocks_x_) * options_.block_width;
-    b.y0 = (index / blocks_x_) * options_.block_height;
-    b.width = std::min(options_.block_width, width_ - b.x0);
-    b.height = std::min(options_.block_height, height_ - b.y0);
-    return b;
+    return block_at(index % blocks_x_, index / blocks_x_, options_, width_, height_);
 }
 
 void raster_core::form_vectors(const triangle_attributes& s, const double (&p)[3], fragment& f) const {

@@ -10,6 +10,7 @@
 
 #include <systemc>
 
+#include <algorithm>
 #include <cmath>
 #undef CHECK
 #include <catch2/catch.hpp>
@@ -299,6 +300,35 @@ TEST_CASE("texel layouts: every texel has its own address inside the map", "[mod
     }
     CHECK(texel_addressing(texel_layout::morton, 4, 4, 1).index(1, 1) == 3);
     CHECK(texel_addressing(texel_layout::tiled, 8, 8, 4).index(4, 0) == 16);
+}
+
+TEST_CASE("texture sampling: the repeat by truncation (u in (0, 2^31)) names floor's texels and weights", "[module][layout]") {
+    const int w = 7, h = 5;
+    // floor's texel index and 8-bit weight along one axis of n texels (the definition)
+    const auto expect = [](double u, int n, int& nearest, int& first, uint32_t& weight) {
+        const double f = u - std::floor(u);
+        nearest = std::min(n - 1, static_cast<int>(f * n));
+        const double p = f * n - 0.5, p0 = std::floor(p);
+        first = (static_cast<int>(p0) % n + n) % n;
+        weight = static_cast<uint32_t>(std::floor((p - p0) * 256.0 + 0.5));
+    };
+    for (const double u : {5e-324, 1e-17, 0.5 / w, 1.0 / w, 0.999999999, std::nextafter(1.0, 0.0), 1.0, 1.5, 3.0, 1e9 + 0.25,
+                           std::nextafter(2147483648.0, 0.0), 2147483648.0, 2147483648.5, 1e15 + 0.5, 0.0, -0.0, -1e-17,
+                           -0.5, -3.25}) {
+        INFO("u = v = " << u);
+        int nx, ny, x0, y0;
+        uint32_t wx, wy;
+        expect(u, w, nx, x0, wx);
+        expect(u, h, ny, y0, wy);
+        const sample_taps nearest = taps_for(w, h, u, u, sampling_mode::nearest);
+        CHECK(nearest.x[0] == nx);
+        CHECK(nearest.y[0] == ny);
+        const sample_taps bilinear = taps_for(w, h, u, u, sampling_mode::bilinear);
+        CHECK(bilinear.x[0] == x0);
+        CHECK(bilinear.y[0] == y0);
+        CHECK(bilinear.weight[0] == (256 - wx) * (256 - wy));
+        CHECK(bilinear.weight[3] == wx * wy);
+    }
 }
 
 TEST_CASE("texture sampling: nearest reads the one texel taps_for names, as the filters would", "[module][layout]") {

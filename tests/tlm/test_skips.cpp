@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 
 using namespace bumpsim;
@@ -235,6 +236,42 @@ TEST_CASE("a triangle that covers no sample gets no attributes, and the fragment
             CHECK(kept[i].h[k].theta == all[i].h[k].theta);
         }
     }
+}
+
+TEST_CASE("the depth pass skips the triangle-block pairs that cover no sample: every block shape gives the same fragments", "[frame][skip]") {
+    // 24 x 24 quads on a 32 x 32 frame: most triangle-block pairs of a block touched by a
+    // triangle's bounding box cover no sample of it.
+    const scene_data dense = dense_quad(24, {32, 32, true, false, 0.3, 2});
+    const auto sorted_fragments = [&](int bw, int bh, bool hierarchical) {
+        raster_options options = test::small_config().frame.raster;
+        options.every_field = true;
+        options.block_width = bw;
+        options.block_height = bh;
+        options.hierarchical_depth = hierarchical;
+        std::vector<fragment> all = core_fragments(dense, options);
+        std::sort(all.begin(), all.end(), [](const fragment& a, const fragment& b) { return std::tie(a.y, a.x) < std::tie(b.y, b.x); });
+        return all;
+    };
+    const std::vector<fragment> one = sorted_fragments(1, 1, false);
+    REQUIRE(one.size() == 32u * 32u);  // watertight: every sample once
+    for (const auto& [bw, bh] : {std::pair{2, 2}, std::pair{8, 1}, std::pair{4, 4}, std::pair{16, 16}, std::pair{32, 32}})
+        for (const bool hierarchical : {false, true}) {
+            INFO(bw << " x " << bh << (hierarchical ? ", hierarchical depth" : ""));
+            const std::vector<fragment> got = sorted_fragments(bw, bh, hierarchical);
+            REQUIRE(got.size() == one.size());
+            for (size_t i = 0; i < got.size(); ++i) {
+                CHECK(got[i].x == one[i].x);
+                CHECK(got[i].y == one[i].y);
+                CHECK(got[i].depth == one[i].depth);
+                CHECK(got[i].u == one[i].u);
+                CHECK(got[i].v == one[i].v);
+                CHECK(got[i].twist == one[i].twist);
+                CHECK(got[i].n.phi == one[i].n.phi);
+                CHECK(got[i].n.theta == one[i].n.theta);
+                CHECK(got[i].l[1].phi == one[i].l[1].phi);
+                CHECK(got[i].h[1].theta == one[i].h[1].theta);
+            }
+        }
 }
 
 TEST_CASE("u, v and the twist are left out where nothing reads them, and the frame is the same", "[frame][skip]") {
