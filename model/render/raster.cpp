@@ -429,18 +429,6 @@ bool covers(const setup& s, const int64_t (&e)[3]) {
     return (e[0] >= s.least_e[0]) & (e[1] >= s.least_e[1]) & (e[2] >= s.least_e[2]);
 }
 
-// Whether a sample of the pixel rectangle with corner edge values e (at its first pixel) and
-// `columns` x `rows` steps beyond it may be inside triangle s: false when some edge function is
-// below its bound at every corner (each is affine, so its greatest value is at a corner).
-bool may_cover(const setup& s, const int64_t (&e)[3], int columns, int rows) {
-    bool inside = true;
-    for (int i = 0; i < 3; ++i) {
-        const int64_t greatest = e[i] + std::max<int64_t>(0, s.step_x[i]) * columns + std::max<int64_t>(0, s.step_y[i]) * rows;
-        inside &= greatest >= s.least_e[i];
-    }
-    return inside;
-}
-
 // The part of triangle s's bounding box in block blk.
 struct pixel_rectangle {
     int xa, xb, ya, yb;  // inclusive
@@ -450,12 +438,18 @@ pixel_rectangle part_in(const setup& s, const raster_block& blk) {
             std::min(s.y1, blk.y0 + blk.height - 1)};
 }
 
-// may_cover over the part of triangle s's bounding box in block blk.
+// Whether a sample of the part of triangle s's bounding box in block blk may be inside s: false
+// when some edge function is below its bound at every corner of the part (each is affine, so it
+// is greatest at the corner its gradient points to).
 bool may_cover_block(const setup& s, int subpixel_bits, const raster_block& blk) {
     const pixel_rectangle p = part_in(s, blk);
-    int64_t e[3];
-    edges_at(s, subpixel_bits, p.xa, p.ya, e);
-    return may_cover(s, e, p.xb - p.xa, p.yb - p.ya);
+    const int64_t half = int64_t{1} << (subpixel_bits - 1);
+    const int64_t xa = (int64_t{p.xa} << subpixel_bits) + half, xb = (int64_t{p.xb} << subpixel_bits) + half;
+    const int64_t ya = (int64_t{p.ya} << subpixel_bits) + half, yb = (int64_t{p.yb} << subpixel_bits) + half;
+    bool inside = true;
+    for (int i = 0; i < 3; ++i)
+        inside &= s.a[i] * (s.a[i] > 0 ? xb : xa) + s.b[i] * (s.b[i] > 0 ? yb : ya) + s.c[i] >= s.least_e[i];
+    return inside;
 }
 
 // Whether triangle s covers a sample of its bounding box. Tested sample by sample (as the depth
