@@ -265,6 +265,8 @@ auto sample_bilinear(const encoded_texture& t, double u, double v, Filter f) {
     return f(texels, taps);
 }
 
+// Bilinear bump vectors. Not inlined: sample_normal's nearest path (every fragment's, with the
+// paper's maps) then saves no registers for it.
 [[gnu::noinline]] polar sample_bilinear_normal(const encoded_texture& t, double u, double v) {
     return sample_bilinear(t, u, v, [&](const uint8_t* const* p, const sample_taps& s) {
         return filter_normal(t, p, s);
@@ -275,11 +277,10 @@ auto sample_bilinear(const encoded_texture& t, double u, double v, Filter f) {
 
 // Nearest sampling takes its one texel without forming taps: what filter_normal and
 // filter_color give for one tap of weight 65536 (the texel's vector; its bytes).
-// The polar texel read inline, the rest called (the per-fragment path of the paper's maps).
 polar sample_normal(const encoded_texture& t, double u, double v, sampling_mode mode) {
     if (mode == sampling_mode::nearest) {
         const uint8_t* texel = nearest_texel_bytes(t, u, v);
-        return t.format == texel_format::polar ? decode_polar(t, texel) : decode_normal(t, texel);
+        return t.format == texel_format::polar ? decode_polar(t, texel) : decode_cartesian(texel);
     }
     return sample_bilinear_normal(t, u, v);
 }
