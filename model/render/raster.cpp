@@ -317,17 +317,6 @@ uint32_t quantize_depth(double d) {
 
 namespace {
 bool covers_a_sample(const setup& s, int subpixel_bits);
-bool may_cover_block(const setup& s, int subpixel_bits, const raster_block& blk);
-
-// Block (bx, by) of the frame, clipped to the screen.
-raster_block block_at(int bx, int by, const raster_options& o, int width, int height) {
-    raster_block b;
-    b.x0 = bx * o.block_width;
-    b.y0 = by * o.block_height;
-    b.width = std::min(o.block_width, width - b.x0);
-    b.height = std::min(o.block_height, height - b.y0);
-    return b;
-}
 }  // namespace
 
 raster_core::raster_core(const scene_data& scene, const raster_options& options)
@@ -363,25 +352,19 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
             setups_.push_back(s);
         }
     }
-    // Bin the triangles to the blocks their bounding boxes touch (two passes: count, fill), each
-    // entry with whether the triangle may cover a sample of the block (bin_may_cover_).
+    // Bin the triangles to the blocks their bounding boxes touch (two passes: count, fill).
     bin_start_.assign(block_count() + 1, 0);
     auto for_each_block = [&](const setup& s, auto&& f) {
         for (int by = s.y0 / options.block_height; by <= s.y1 / options.block_height; ++by)
             for (int bx = s.x0 / options.block_width; bx <= s.x1 / options.block_width; ++bx)
-                f(by * blocks_x_ + bx, bx, by);
+                f(by * blocks_x_ + bx);
     };
-    for (const setup& s : setups_) for_each_block(s, [&](int b, int, int) { ++bin_start_[b + 1]; });
+    for (const setup& s : setups_) for_each_block(s, [&](int b) { ++bin_start_[b + 1]; });
     for (int b = 0; b < block_count(); ++b) bin_start_[b + 1] += bin_start_[b];
     bins_.resize(bin_start_.back());
     std::vector<uint32_t> fill(bin_start_.begin(), bin_start_.end() - 1);
-    bin_may_cover_.resize(bins_.size());
     for (uint32_t t = 0; t < setups_.size(); ++t)
-        for_each_block(setups_[t], [&](int b, int bx, int by) {
-            bin_may_cover_[fill[b]] = may_cover_block(setups_[t], options.subpixel_bits,
-                                                      block_at(bx, by, options, width_, height_));
-            bins_[fill[b]++] = t;
-        });
+        for_each_block(setups_[t], [&](int b) { bins_[fill[b]++] = t; });
     winner_.resize(static_cast<size_t>(options.block_width) * options.block_height);
 }
 
@@ -391,7 +374,12 @@ size_t raster_core::triangles_set_up() const { return setups_.size(); }
 size_t raster_core::triangles_with_attributes() const { return attributes_.size(); }
 
 raster_block raster_core::block(int index) const {
-    return block_at(index % blocks_x_, index / blocks_x_, options_, width_, height_);
+    raster_block b;
+    b.x0 = (index % blocks_x_) * options_.block_width;
+    b.y0 = (index / blocks_x_) * options_.block_height;
+    b.width = std::min(options_.block_width, width_ - b.x0);
+    b.height = std::min(options_.block_height, height_ - b.y0);
+    return b;
 }
 
 void raster_core::form_vectors(const triangle_attributes& s, const double (&p)[3], fragment& f) const {
@@ -429,26 +417,15 @@ bool covers(const setup& s, const int64_t (&e)[3]) {
     return (e[0] >= s.least_e[0]) & (e[1] >= s.least_e[1]) & (e[2] >= s.least_e[2]);
 }
 
-// The part of triangle s's bounding box in block blk.
-struct pixel_rectangle {
-    int xa, xb, ya, yb;  // inclusive
-};
-pixel_rectangle part_in(const setup& s, const raster_block& blk) {
-    return {std::max(s.x0, blk.x0), std::min(s.x1, blk.x0 + blk.width - 1), std::max(s.y0, blk.y0),
-            std::min(s.y1, blk.y0 + blk.height - 1)};
-}
-
-// Whether a sample of the part of triangle s's bounding box in block blk may be inside s: false
-// when some edge function is below its bound at every corner of the part (each is affine, so it
-// is greatest at the corner its gradient points to).
-bool may_cover_block(const setup& s, int subpixel_bits, const raster_block& blk) {
-    const pixel_rectangle p = part_in(s, blk);
-    const int64_t half = int64_t{1} << (subpixel_bits - 1);
-    const int64_t xa = (int64_t{p.xa} << subpixel_bits) + half, xb = (int64_t{p.xb} << subpixel_bits) + half;
-    const int64_t ya = (int64_t{p.ya} << subpixel_bits) + half, yb = (int64_t{p.yb} << subpixel_bits) + half;
+// Whether a sample of the pixel rectangle with corner edge values e (at its first pixel) and
+// `columns` x `rows` steps beyond it may be inside triangle s: false when some edge function is
+// below its bound at every corner (each is affine, so its greatest value is at a corner).
+bool may_cover(const setup& s, const int64_t (&e)[3], int columns, int rows) {
     bool inside = true;
-    for (int i = 0; i < 3; ++i)
-        inside &= s.a[i] * (s.a[i] > 0 ? xb : xa) + s.b[i] * (s.b[i] > 0 ? yb : ya) + s.c[i] >= s.least_e[i];
+    for (int i = 0; i < 3; ++i) {
+        const int64_t greatest = e[i] + std::max<int64_t>(0, s.step_x[i]) * columns + std::max<int64_t>(0, s.step_y[i]) * rows;
+        inside &= greatest >= s.least_e[i];
+    }
     return inside;
 }
 
@@ -545,20 +522,18 @@ block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_
     const bool hierarchical = options_.hierarchical_depth;
     uint32_t greatest = hierarchical ? greatest_word(depth, words) : depth_clear;
     for (uint32_t k = bin_start_[index]; k < bin_start_[index + 1]; ++k) {
-        // A pair that covers no sample has nothing to test; the hierarchical test still counts it.
-        const bool may_cover_a_sample = bin_may_cover_[k] != 0;
-        if (!may_cover_a_sample && !hierarchical) continue;
         const setup& s = setups_[bins_[k]];
-        const auto [xa, xb, ya, yb] = part_in(s, blk);
+        const int xa = std::max(s.x0, blk.x0), xb = std::min(s.x1, blk.x0 + blk.width - 1);
+        const int ya = std::max(s.y0, blk.y0), yb = std::min(s.y1, blk.y0 + blk.height - 1);
         if (hierarchical && wholly_behind(s, sp, xa, xb, ya, yb, greatest)) {
             ++counts.tiles_culled;
             counts.fragments_culled += covered_samples(s, sp, xa, xb, ya, yb);
             continue;
         }
-        if (!may_cover_a_sample) continue;
         const uint32_t updates_before = r.depth_updates;
         int64_t e_row[3];  // the edge functions at (xa, y), stepped in y and then in x (exact integers)
         edges_at(s, sp, xa, ya, e_row);
+        if (!may_cover(s, e_row, xb - xa, yb - ya)) continue;  // no sample covered: nothing to test
         for (int y = ya; y <= yb; ++y) {
             int64_t e_step[3] = {e_row[0], e_row[1], e_row[2]};
             for (int j = 0; j < 3; ++j) e_row[j] += s.step_y[j];

@@ -159,9 +159,6 @@ private:
     std::vector<double> channels_;  // their corners' values, u, v, the twist, N, L, H (triangle_attributes)
     std::vector<uint32_t> bin_start_;  // CSR: triangles of block b at bins_[bin_start_[b] ..)
     std::vector<uint32_t> bins_;
-    // Per bin entry: whether a sample of the triangle's part of the block may be covered (its edge
-    // functions at the part's corners; 0: none is, the depth pass skips the pair).
-    std::vector<uint8_t> bin_may_cover_;
     std::vector<int32_t> winner_;  // per block pixel: the visible triangle, scratch
     raster_counts counts_;
 };
