@@ -114,7 +114,15 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
 }
 
 void pipeline::start_sampling(const scene_data& scene, const pipeline_config& config) {
-    const auto total = [this](const char* path) { return [this, path] { return stats_.value(path).as_double(); }; };
+    // A frame total, read after every block: its entry is looked up once, at the first read (the
+    // statistics tree is complete by then), not by its path each time (which cost a sampled
+    // frame's simulation a quarter of its instructions).
+    const auto total = [this](const char* path) {
+        return [this, path, read = static_cast<const std::function<stat_value()>*>(nullptr)]() mutable {
+            if (!read) read = &stats_.at(path).value;
+            return (*read)().as_double();
+        };
+    };
     using known = frame_sampler::known;
     // Frame cycles follow the rasterizer's depth tests at its cycles per test where it is the
     // bottleneck (the difference estimator; elsewhere the difference y - b x carries the rest).

@@ -68,16 +68,16 @@ void stat_group::add_entry(entry e) {
     entries_.push_back(std::move(e));
 }
 
-stat_value stat_group::value(const std::string& path) const {
+const stat_group::entry& stat_group::at(const std::string& path) const {
     const auto dot = path.find('.');
     if (dot == std::string::npos) {
         for (const auto& e : entries_)
-            if (e.name == path) return e.value();
+            if (e.name == path) return e;
         throw std::out_of_range("no statistic '" + path + "'");
     }
     const stat_group* g = find_group(path.substr(0, dot));
     if (!g) throw std::out_of_range("no statistics group '" + path.substr(0, dot) + "'");
-    return g->value(path.substr(dot + 1));
+    return g->at(path.substr(dot + 1));
 }
 
 void stat_group::replace(const std::string& path, std::function<stat_value()> value) {

@@ -69,8 +69,11 @@ public:
     // throws std::out_of_range when absent.
     void replace(const std::string& path, std::function<stat_value()> value);
 
-    // Value of a dotted path, e.g. "frame.cycles"; throws std::out_of_range when absent.
-    stat_value value(const std::string& path) const;
+    // The entry at a dotted path, e.g. "frame.cycles"; throws std::out_of_range when absent.
+    // The reference stays valid while no entry is added to its group or replaced.
+    const entry& at(const std::string& path) const;
+    // Value of a dotted path (at(path).value()).
+    stat_value value(const std::string& path) const { return at(path).value(); }
 
     // Visit every entry with its dotted path, depth-first in registration order.
     void walk(const std::function<void(const std::string& path, const entry&)>& f,

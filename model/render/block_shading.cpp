@@ -16,7 +16,8 @@ double thread_cpu_seconds() {
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// Blocks per range: enough work per hand-over that the threads rarely meet at the lock (the
+// Blocks per range (blocks with triangles: a sampled frame's ranges are as full as a whole
+// frame's, so the workers run as far ahead): enough work per hand-over that the threads rarely meet at the lock (the
 // default block is 2 x 2 pixels), few enough that a range's fragments are still in the cache
 // when the consumer takes them (one thread through the ranges alone took 5-8 % less CPU than
 // with 512, README.md "Where the threads wait") and the first range is ready soon.
@@ -75,7 +76,9 @@ shading_ahead::shading_ahead(const scene_data& scene, const frame_options& optio
     if (threads < 1) throw model_bug("shading_ahead: fewer than one thread");
     shaders_.reserve(threads);
     for (int t = 0; t < threads; ++t) shaders_.emplace_back(scene, options);
-    range_count_ = (core_.block_count() + blocks_per_range - 1) / blocks_per_range;
+    for (int b = 0; b < core_.block_count(); ++b)
+        if (core_.block_has_triangles(b)) blocks_.push_back(b);
+    range_count_ = (static_cast<int64_t>(blocks_.size()) + blocks_per_range - 1) / blocks_per_range;
     slots_.resize(static_cast<size_t>(threads) * ranges_per_thread);
     workers_.reserve(threads - 1);
     for (int t = 0; t + 1 < threads; ++t) workers_.emplace_back([this, &shader = shaders_[t]] { work(shader); });
@@ -105,10 +108,10 @@ void shading_ahead::shade_range(block_shader& shader, thread_scratch& scratch, i
     r.depth.clear();
     r.timing.clear();
     r.counts = {};
-    const int begin = static_cast<int>(number * blocks_per_range);
-    const int end = static_cast<int>(std::min<int64_t>(begin + blocks_per_range, core_.block_count()));
-    for (int b = begin; b < end; ++b) {
-        if (!core_.block_has_triangles(b)) continue;
+    const size_t begin = static_cast<size_t>(number * blocks_per_range);
+    const size_t end = std::min(begin + static_cast<size_t>(blocks_per_range), blocks_.size());
+    for (size_t k = begin; k < end; ++k) {
+        const int b = blocks_[k];
         const raster_block blk = core_.block(b);
         block_out out{b, {}, static_cast<uint32_t>(r.depth.size()), static_cast<uint32_t>(r.timing.size()), 0};
         r.depth.resize(r.depth.size() + static_cast<size_t>(blk.width) * blk.height, depth_clear);

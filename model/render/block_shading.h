@@ -142,6 +142,7 @@ private:
     // reads per block or per fragment: what the shading threads only read; what the lock guards;
     // what the consumer alone writes.
     raster_core core_;
+    std::vector<int> blocks_;  // the blocks with triangles (kept), in order: range n is blocks_[n * blocks_per_range ..)
     frame_textures maps_;
     std::vector<block_shader> shaders_;  // one per worker, the last the consumer's
     bool timing_only_;
