@@ -53,12 +53,9 @@ tile_grid grid_of(const tile_sample_options& o, int height, const raster_options
 // block from a cleared depth buffer.
 using known_tiles = frame_sampler::known_tiles;
 
-known_tiles depth_pass_tiles(const scene_data& scene, const raster_options& raster, const tile_grid& grid) {
+known_tiles depth_pass_tiles(const raster_core& core, const tile_grid& grid) {
     const std::vector<double> zero(static_cast<size_t>(grid.count()), 0.0);
     known_tiles k{zero, zero, zero};
-    raster_options whole = raster;
-    whole.kept_blocks.reset();
-    const raster_core core(scene, whole);
     std::vector<uint32_t> depth;
     std::vector<int32_t> winner;
     raster_counts counts;
@@ -122,9 +119,12 @@ bool frame_sampler::simulated(int tile) const { return simulated_in(sample_, opt
 frame_sampler::sample_plan frame_sampler::plan(const tile_sample_options& o, const scene_data& scene,
                                                const raster_options& raster) {
     const tile_grid grid = grid_of(o, scene.height, raster);
-    known_tiles known = depth_pass_tiles(scene, raster, grid);
+    raster_options whole = raster;
+    whole.kept_blocks.reset();
+    raster_core core(scene, whole);
+    known_tiles known = depth_pass_tiles(core, grid);
     tile_sample sample = draw_tiles(o, grid, known.depth_tests);
-    return {grid, std::move(known), std::move(sample), o.warm_up};
+    return {grid, std::move(known), std::move(sample), o.warm_up, std::move(core)};
 }
 
 std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const sample_plan& p, int width, int height,

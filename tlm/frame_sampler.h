@@ -80,6 +80,9 @@ public:
         known_tiles known;
         tile_sample sample;
         int warm_up = 0;  // tile_sample_options::warm_up
+        // The whole frame's raster core the depth pass ran on, set up and binned once: the
+        // fragment source takes it (make_fragment_source, tlm/pipeline.h); empty once taken.
+        std::optional<raster_core> core;
     };
     // `raster`: the frame's raster options (the block shape; kept_blocks not set).
     static sample_plan plan(const tile_sample_options& o, const scene_data& scene, const raster_options& raster);

@@ -34,16 +34,24 @@ void place(const std::vector<encoded_texture>& maps, std::vector<uint8_t>& image
 }  // namespace
 
 std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config,
-                                                      const frame_sampler::sample_plan* plan,
+                                                      frame_sampler::sample_plan* plan,
                                                       std::optional<frame_textures> maps) {
     frame_options frame = config.frame;
+    std::optional<raster_core> core;  // a sampled frame's, set up and binned by its draw
     if (config.sample.enabled()) {  // a sampled frame: only the simulated tiles' blocks
         std::optional<frame_sampler::sample_plan> own;
         if (!plan) plan = &own.emplace(frame_sampler::plan(config.sample, scene, frame.raster));
         frame.raster.kept_blocks = frame_sampler::kept_blocks(*plan, scene.width, scene.height, frame.raster);
+        if (plan->core) {
+            core.emplace(std::move(*plan->core));
+            plan->core.reset();
+            core->keep_blocks(frame.raster.kept_blocks);
+        }
     }
-    if (config.threads <= 1) return std::make_unique<raster_core_source>(scene, frame.raster);
-    return std::make_unique<shading_ahead>(scene, frame, config.threads, std::move(maps));
+    if (config.threads <= 1)
+        return core ? std::make_unique<raster_core_source>(std::move(*core))
+                    : std::make_unique<raster_core_source>(scene, frame.raster);
+    return std::make_unique<shading_ahead>(scene, frame, config.threads, std::move(maps), std::move(core));
 }
 
 pipeline::memory_images pipeline::lay_out(const scene_data& scene, const texture_options& options) {

@@ -168,10 +168,11 @@ private:
 
 // The fragment source of a pipeline given none: the raster core, or with config.threads > 1 the
 // threads that rasterize and shade ahead (model/render/block_shading.h). A sampled frame keeps
-// the blocks of `plan`'s tiles (null: the draw is made here). `maps`: the scene's maps encoded
-// already for config.frame.texture (none: encoded here when the threads need them).
+// the blocks of `plan`'s tiles (null: the draw is made here) and takes its raster core (made by
+// frame_sampler::plan with config.frame.raster: the scene set up and binned once). `maps`: the
+// scene's maps encoded already for config.frame.texture (none: encoded here when the threads need them).
 std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config,
-                                                      const frame_sampler::sample_plan* plan = nullptr,
+                                                      frame_sampler::sample_plan* plan = nullptr,
                                                       std::optional<frame_textures> maps = std::nullopt);
 
 // Run the simulation until every pipeline built so far has finished its frame.

@@ -68,8 +68,8 @@ void block_shader::shade(const frame_textures& maps, std::vector<fragment>& batc
 }
 
 shading_ahead::shading_ahead(const scene_data& scene, const frame_options& options, int threads,
-                             std::optional<frame_textures> maps)
-    : core_(scene, options.raster),
+                             std::optional<frame_textures> maps, std::optional<raster_core> core)
+    : core_(core ? std::move(*core) : raster_core(scene, options.raster)),
       maps_(maps ? std::move(*maps) : encode_textures(scene, options.texture)),
       timing_only_(!options.raster.every_field && !reads_light_maps(options.shading.illumination)),
       counts_(core_.counts()) {

@@ -78,9 +78,10 @@ private:
 // then whole fragments (process_block).
 class shading_ahead final : public fragment_source {
 public:
-    // `maps`: the scene's maps encoded for options.texture (none: encoded here).
+    // `maps`: the scene's maps encoded for options.texture (none: encoded here). `core`: the
+    // scene's raster core set up for options.raster already (none: set up here).
     shading_ahead(const scene_data& scene, const frame_options& options, int threads,
-                  std::optional<frame_textures> maps = std::nullopt);
+                  std::optional<frame_textures> maps = std::nullopt, std::optional<raster_core> core = std::nullopt);
     ~shading_ahead() override;
     shading_ahead(const shading_ahead&) = delete;
     shading_ahead& operator=(const shading_ahead&) = delete;

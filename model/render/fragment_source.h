@@ -67,6 +67,7 @@ inline block_result fragment_source::process_block_timing(int, uint32_t*, std::v
 class raster_core_source : public fragment_source {
 public:
     raster_core_source(const scene_data& scene, const raster_options& options) : core_(scene, options) {}
+    explicit raster_core_source(raster_core core) : core_(std::move(core)) {}  // set up already
 
     bool next_block(int& index, raster_block& region) override {
         while (++next_ < core_.block_count())

@@ -312,9 +312,7 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
         throw model_bug("raster_core: bad options");
     blocks_x_ = (width_ + options.block_width - 1) / options.block_width;
     blocks_y_ = (height_ + options.block_height - 1) / options.block_height;
-    if (options.kept_blocks && options.kept_blocks->size() != static_cast<size_t>(block_count()))
-        throw model_bug("raster_core: kept_blocks has " + std::to_string(options.kept_blocks->size()) +
-                        " flags for " + std::to_string(block_count()) + " blocks");
+    keep_blocks(options.kept_blocks);
 
     counts_.triangles = scene.triangles.size();
     setups_.reserve(scene.triangles.size());
@@ -352,6 +350,14 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
 }
 
 raster_core::~raster_core() = default;
+raster_core::raster_core(raster_core&&) = default;
+
+void raster_core::keep_blocks(std::shared_ptr<const std::vector<bool>> kept) {
+    if (kept && kept->size() != static_cast<size_t>(block_count()))
+        throw model_bug("raster_core: kept_blocks has " + std::to_string(kept->size()) + " flags for " +
+                        std::to_string(block_count()) + " blocks");
+    options_.kept_blocks = std::move(kept);
+}
 
 size_t raster_core::triangles_set_up() const { return setups_.size(); }
 size_t raster_core::triangles_with_attributes() const { return attributes_.size(); }

@@ -101,6 +101,12 @@ public:
     ~raster_core();
     raster_core(const raster_core&) = delete;
     raster_core& operator=(const raster_core&) = delete;
+    raster_core(raster_core&&);  // handed from a sampled frame's draw to the fragment source
+
+    // A sampled frame's blocks (raster_options::kept_blocks; null: every block), set once the
+    // draw has been made on this core's depth pass, so that the scene is set up and binned once
+    // (tlm/frame_sampler.h). Throws model_bug when it has not one flag per block.
+    void keep_blocks(std::shared_ptr<const std::vector<bool>> kept);
 
     const raster_options& options() const { return options_; }
     int width() const { return width_; }
