@@ -49,13 +49,30 @@ tile_grid grid_of(const tile_sample_options& o, int height, const raster_options
 }
 
 // Each tile's depth tests and visible fragments in the whole frame: the raster core's depth pass
-// over every block (raster_core::depth_pass: no fragment formed, nothing shaded or timed), each
-// block from a cleared depth buffer.
+// over every block (no fragment formed, nothing shaded or timed), each block from a cleared
+// depth buffer; the figures of raster_core::coverage, or with the hierarchical depth test (which
+// coverage cannot tell) of raster_core::depth_pass block by block.
 using known_tiles = frame_sampler::known_tiles;
 
 known_tiles depth_pass_tiles(const raster_core& core, const tile_grid& grid) {
     const std::vector<double> zero(static_cast<size_t>(grid.count()), 0.0);
     known_tiles k{zero, zero, zero};
+    if (!core.options().hierarchical_depth) {
+        const raster_core::frame_coverage c = core.coverage();
+        const int rows = core.options().block_height;
+        for (int y = 0; y < core.height(); ++y) {  // a block's rows go to the tile of its top row
+            const size_t tile = static_cast<size_t>(grid.tile_at(y / rows * rows));
+            k.depth_tests[tile] += c.depth_tests[static_cast<size_t>(y)];
+            k.visible[tile] += c.visible[static_cast<size_t>(y)];
+        }
+        for (int b = 0; b < core.block_count(); ++b) {
+            if (!core.block_has_triangles(b)) continue;
+            const raster_block blk = core.block(b);
+            k.depth_bytes[static_cast<size_t>(grid.tile_at(blk.y0))] +=
+                static_cast<double>(rasterizer::depth_transfer_bytes(blk)) * (c.block_visible[static_cast<size_t>(b)] ? 2 : 1);
+        }
+        return k;
+    }
     std::vector<uint32_t> depth;
     std::vector<int32_t> winner;
     raster_counts counts;

@@ -424,26 +424,32 @@ bool covers_a_sample(const setup& s, int subpixel_bits) {
 int64_t floor_div(int64_t n, int64_t d) { return n / d - ((n % d != 0) && (n < 0) ? 1 : 0); }
 int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }
 
-// The samples of triangle s in the pixel rectangle [xa, xb] x [ya, yb], the same as covers()
-// would find, counted row by row from the edge functions (no per-sample work): on row y edge i
-// is A x + K with A = a_i 2^bits, and a sample is in when A x + K >= (owns_i ? 0 : 1).
-uint64_t covered_samples(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb) {
+// The samples of triangle s on pixel row y between xa and xb, the same as covers() would find,
+// from the edge functions (no per-sample work): the pixels [lo, hi] (none when lo > hi). On row
+// y edge i is A x + K with A = a_i 2^bits, and a sample is in when A x + K >= (owns_i ? 0 : 1).
+void covered_span(const setup& s, int subpixel_bits, int xa, int xb, int y, int64_t& lo, int64_t& hi) {
     const int64_t half = int64_t{1} << (subpixel_bits - 1);
     const int64_t step = int64_t{1} << subpixel_bits;
+    const int64_t Y = int64_t{y} * step + half;
+    lo = xa, hi = xb;
+    for (int i = 0; i < 3 && lo <= hi; ++i) {
+        const int64_t A = s.a[i] * step, K = s.a[i] * half + s.b[i] * Y + s.c[i];
+        const int64_t need = (s.owns[i] ? 0 : 1) - K;  // A x >= need
+        if (A > 0)
+            lo = std::max(lo, ceil_div(need, A));
+        else if (A < 0)
+            hi = std::min(hi, floor_div(-need, -A));
+        else if (need > 0)
+            hi = lo - 1;
+    }
+}
+
+// The samples of triangle s in the pixel rectangle [xa, xb] x [ya, yb], counted row by row.
+uint64_t covered_samples(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb) {
     uint64_t n = 0;
     for (int y = ya; y <= yb; ++y) {
-        const int64_t Y = int64_t{y} * step + half;
-        int64_t lo = xa, hi = xb;
-        for (int i = 0; i < 3 && lo <= hi; ++i) {
-            const int64_t A = s.a[i] * step, K = s.a[i] * half + s.b[i] * Y + s.c[i];
-            const int64_t need = (s.owns[i] ? 0 : 1) - K;  // A x >= need
-            if (A > 0)
-                lo = std::max(lo, ceil_div(need, A));
-            else if (A < 0)
-                hi = std::min(hi, floor_div(-need, -A));
-            else if (need > 0)
-                hi = lo - 1;
-        }
+        int64_t lo, hi;
+        covered_span(s, subpixel_bits, xa, xb, y, lo, hi);
         if (lo <= hi) n += static_cast<uint64_t>(hi - lo + 1);
     }
     return n;
@@ -528,6 +534,51 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
         if (hierarchical && r.depth_updates != updates_before) greatest = greatest_word(depth, words);
     }
     return r;
+}
+
+raster_core::frame_coverage raster_core::coverage() const {
+    if (options_.hierarchical_depth) throw model_bug("raster_core::coverage: not with the hierarchical depth test");
+    const int sp = options_.subpixel_bits;
+    const size_t row_words = (static_cast<size_t>(width_) + 63) / 64;
+    std::vector<uint64_t> visible(row_words * static_cast<size_t>(height_), 0);  // one bit per pixel
+    const auto mark = [&](int y, int64_t x) {
+        visible[static_cast<size_t>(y) * row_words + static_cast<size_t>(x / 64)] |= uint64_t{1} << (x % 64);
+    };
+    frame_coverage c;
+    c.depth_tests.assign(static_cast<size_t>(height_), 0);
+    for (const setup& s : setups_) {
+        constexpr double deepest_passing = 1.0 - 1e-9;  // well below depth_clear's 1 - 1.2e-10
+        bool passes_all = true;
+        for (const double d : s.depth) passes_all = passes_all && d >= 0.0 && d <= deepest_passing;
+        for (int y = s.y0; y <= s.y1; ++y) {
+            int64_t lo, hi;
+            covered_span(s, sp, s.x0, s.x1, y, lo, hi);
+            if (passes_all && lo <= hi) c.depth_tests[static_cast<size_t>(y)] += static_cast<uint32_t>(hi - lo + 1);
+            for (int64_t x = lo; x <= hi; ++x) {
+                if (!passes_all) {  // as depth_pass tests the sample
+                    int64_t e[3];
+                    edges_at(s, sp, static_cast<int>(x), y, e);
+                    double w[3];
+                    s.screen_weights(e, w);
+                    const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
+                    if (!(d >= 0.0 && d <= 1.0)) continue;
+                    ++c.depth_tests[static_cast<size_t>(y)];
+                    if (quantize_depth(d) == depth_clear) continue;
+                }
+                mark(y, x);
+            }
+        }
+    }
+    c.visible.assign(static_cast<size_t>(height_), 0);
+    c.block_visible.assign(static_cast<size_t>(block_count()), 0);
+    for (int y = 0; y < height_; ++y)
+        for (size_t k = 0; k < row_words; ++k)
+            for (uint64_t bits = visible[static_cast<size_t>(y) * row_words + k]; bits != 0; bits &= bits - 1) {
+                const int x = static_cast<int>(k * 64) + __builtin_ctzll(bits);
+                ++c.visible[static_cast<size_t>(y)];
+                c.block_visible[static_cast<size_t>((y / options_.block_height) * blocks_x_ + x / options_.block_width)] = 1;
+            }
+    return c;
 }
 
 block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out,

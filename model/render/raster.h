@@ -139,6 +139,20 @@ public:
     // Also what a sampled frame learns of every tile beforehand (tlm/frame_sampler.h).
     block_result depth_pass(int index, uint32_t* depth, std::vector<int32_t>& winner, raster_counts& counts) const;
 
+    // What a sampled frame learns of the whole frame before it draws (tlm/frame_sampler.h): the
+    // figures of depth_pass over every block from a cleared depth buffer, without the buffer.
+    // Which triangle wins a pixel is not needed: a pixel is visible when a test there passes,
+    // and the first test whose word is below depth_clear does. A triangle whose vertex depths
+    // are all in [0, 1 - 1e-9] passes every test it makes (its samples' depths are weighted
+    // means of them), so its samples are counted span by span, row by row, with no per-sample
+    // work; the others sample by sample. Not with raster_options::hierarchical_depth (which skips
+    // tests by the order of depth; model_bug).
+    struct frame_coverage {
+        std::vector<uint32_t> depth_tests, visible;  // per pixel row: covered samples in the depth range; visible pixels
+        std::vector<uint8_t> block_visible;          // per block: a pixel visible (depth_pass updates a word)
+    };
+    frame_coverage coverage() const;
+
     const raster_counts& counts() const { return counts_; }
 
     struct triangle_setup;       // defined in raster.cpp

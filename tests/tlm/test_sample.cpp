@@ -673,3 +673,66 @@ TEST_CASE("bad sim.sample values are refused naming the key, exit 2, no output",
     CHECK(r.err.find("sim.sample") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(c.dir / "bad/report.json"));
 }
+
+namespace {
+
+// raster_core::coverage against depth_pass over every block from a cleared buffer: per row of
+// blocks the depth tests and the visible pixels, per block whether a word is updated.
+void check_coverage_is_the_depth_pass(const scene_data& scene, const raster_options& options) {
+    const raster_core core(scene, options);
+    const raster_core::frame_coverage c = core.coverage();
+    const int rows = options.block_height, block_rows = (scene.height + rows - 1) / rows;
+    std::vector<uint64_t> tests(static_cast<size_t>(block_rows)), visible(static_cast<size_t>(block_rows));
+    for (int y = 0; y < scene.height; ++y) {
+        tests[static_cast<size_t>(y / rows)] += c.depth_tests[static_cast<size_t>(y)];
+        visible[static_cast<size_t>(y / rows)] += c.visible[static_cast<size_t>(y)];
+    }
+    std::vector<uint64_t> pass_tests(tests.size()), pass_visible(tests.size());
+    std::vector<uint32_t> depth;
+    std::vector<int32_t> winner;
+    raster_counts counts;
+    uint64_t all_tests = 0;
+    for (int b = 0; b < core.block_count(); ++b) {
+        const raster_block blk = core.block(b);
+        uint8_t updated = 0;
+        if (core.block_has_triangles(b)) {
+            depth.assign(static_cast<size_t>(blk.width) * blk.height, depth_clear);
+            const block_result r = core.depth_pass(b, depth.data(), winner, counts);
+            pass_tests[static_cast<size_t>(blk.y0 / rows)] += r.depth_tests;
+            pass_visible[static_cast<size_t>(blk.y0 / rows)] +=
+                static_cast<uint64_t>(std::count_if(winner.begin(), winner.end(), [](int32_t w) { return w >= 0; }));
+            updated = r.depth_updates > 0;
+            all_tests += r.depth_tests;
+        }
+        INFO("block " << b);
+        REQUIRE(c.block_visible[static_cast<size_t>(b)] == updated);
+    }
+    CHECK(tests == pass_tests);
+    CHECK(visible == pass_visible);
+    CHECK(all_tests > 0);
+}
+
+}  // namespace
+
+TEST_CASE("the coverage pass gives the depth pass's figures without the depth buffer", "[sample]") {
+    // Occluded, partly beyond the far plane (tested sample by sample, some clipped) and at the
+    // near plane's depth 0, in each batch shape; tests that fail on a sample counted twice, a
+    // clipped sample counted, or a pixel taken as visible where no test passed.
+    scene_data quad = test::full_screen_quad({64, 48});
+    test::add_occluder(quad);
+    scene_data far = quad;
+    far.vertices[0].clip.z = 1.6;  // depth 1.3 at a corner of the far quad: beyond the far plane there
+    scene_data near = quad;
+    for (scene_vertex& v : near.vertices) v.clip.z = -v.clip.w;  // depth 0 everywhere
+    for (const auto& shape : {std::pair{2, 2}, std::pair{8, 1}, std::pair{16, 16}, std::pair{5, 3}})
+        for (const scene_data* s : {&quad, &far, &near}) {
+            raster_options o;
+            o.block_width = shape.first;
+            o.block_height = shape.second;
+            INFO("block " << shape.first << " x " << shape.second);
+            check_coverage_is_the_depth_pass(*s, o);
+        }
+    raster_options hierarchical;
+    hierarchical.hierarchical_depth = true;
+    CHECK_THROWS_AS(raster_core(quad, hierarchical).coverage(), model_bug);
+}
