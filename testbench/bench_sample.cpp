@@ -6,7 +6,9 @@
 //     whole frame's figure: the error in percent and whether the 95 % interval holds it;
 //   - speed: `bumpsim run` of the whole frame and of the sampled frame of seed 1, each its
 //     own process (default host.threads): the simulation's host time (host.seconds) and with
-//     the elaboration (host.elaboration_seconds, which the sampled frame's depth pass adds to).
+//     the elaboration (host.elaboration_seconds, which the sampled frame's depth pass adds to);
+//     and the simulation's speed-up again with host.threads = 1 (no thread shades ahead: the
+//     work's own ratio, beside what the threads make of it).
 // Prints a table per figure; `--json FILE` writes every seed's figures. With --scene, `--tiles`
 // also writes every tile's figures: the whole frame's (from a run with every tile drawn, checked
 // to be the whole frame) and each seed's drawn tiles', to take the error apart band by band.
@@ -175,7 +177,7 @@ int run_sample_bench(const sample_bench_options& o) {
                 "tiles), %d seeds per scene, against the whole frame\n\n", 100 * o.fraction, o.rows, o.warm_up, o.seeds);
     std::printf("| scene | whole frame s | sampled s | speed-up | with elaboration | frame.cycles | mean error %% "
                 "| max error %% | interval holds it | mean half-width %% | bytes: max error %%, held | "
-                "table accesses: max error %%, held |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "table accesses: max error %%, held | speed-up, 1 thread |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& scene : scene_names()) {
         if (scene.rfind("fig", 0) != 0) continue;  // the seven figures (plane and sphere are aliases)
         const fs::path child_json = dir / (scene + ".json");
@@ -188,6 +190,10 @@ int run_sample_bench(const sample_bench_options& o) {
         std::vector<std::string> sampled_sets = base_sets(o);
         sampled_sets.push_back("sim.sample_seed=1");
         const auto sampled = run_seconds(scene, sampled_sets, dir, scene + "_sampled");
+        sampled_sets.push_back("host.threads=1");
+        const auto whole_one = run_seconds(scene, {"host.threads=1"}, dir, scene + "_whole_1");
+        const auto sampled_one = run_seconds(scene, sampled_sets, dir, scene + "_sampled_1");
+        const double one_thread = sampled_one.first > 0 ? whole_one.first / sampled_one.first : 0.0;
 
         struct figure {
             double mean_error = 0, max_error = 0, mean_half = 0;
@@ -208,18 +214,20 @@ int run_sample_bench(const sample_bench_options& o) {
         };
         const figure cycles = summarise("frame_cycles"), bytes = summarise("total_bytes"),
                      tables = summarise("table_accesses");
-        std::printf("| %s | %.3f | %.3f | %.1fx | %.1fx | %.0f | %.2f | %.2f | %d / %d | %.2f | %.2f, %d | %.2f, %d |\n",
+        std::printf("| %s | %.3f | %.3f | %.1fx | %.1fx | %.0f | %.2f | %.2f | %d / %d | %.2f | %.2f, %d | %.2f, %d | %.1fx |\n",
                     scene.c_str(), whole.first, sampled.first, sampled.first > 0 ? whole.first / sampled.first : 0.0,
                     whole.first + whole.second > 0 && sampled.first + sampled.second > 0
                         ? (whole.first + whole.second) / (sampled.first + sampled.second) : 0.0,
                     j["truth"]["frame_cycles"].get<double>(), cycles.mean_error, cycles.max_error, cycles.held,
-                    o.seeds, cycles.mean_half, bytes.max_error, bytes.held, tables.max_error, tables.held);
+                    o.seeds, cycles.mean_half, bytes.max_error, bytes.held, tables.max_error, tables.held, one_thread);
         std::fflush(stdout);
         nlohmann::ordered_json& s = all["scenes"][scene];
         s["whole_seconds"] = whole.first;
         s["whole_elaboration_seconds"] = whole.second;
         s["sampled_seconds"] = sampled.first;
         s["sampled_elaboration_seconds"] = sampled.second;
+        s["whole_seconds_one_thread"] = whole_one.first;
+        s["sampled_seconds_one_thread"] = sampled_one.first;
         s["accuracy"] = j;
     }
     std::printf("\nbench sample: %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
