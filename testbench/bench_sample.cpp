@@ -8,7 +8,8 @@
 //     own process (default host.threads): the simulation's host time (host.seconds) and with
 //     the elaboration (host.elaboration_seconds, which the sampled frame's depth pass adds to);
 //     and the simulation's speed-up again with host.threads = 1 (no thread shades ahead: the
-//     work's own ratio, beside what the threads make of it).
+//     work's own ratio, beside what the threads make of it). Each time is the median of --runs
+//     runs, the four kinds taken in turn, so that a load that comes and goes meets all alike.
 // Prints a table per figure; `--json FILE` writes every seed's figures. With --scene, `--tiles`
 // also writes every tile's figures: the whole frame's (from a run with every tile drawn, checked
 // to be the whole frame) and each seed's drawn tiles', to take the error apart band by band.
@@ -44,6 +45,7 @@ struct sample_bench_options {
     double fraction = 0.1;
     int rows = 0;  // sim.sample_rows; 0 = the batch's height
     int warm_up = 0;  // sim.sample_warm_up
+    int runs = 5;  // runs of each speed measurement (the median is taken)
     std::string scene;  // one scene's accuracy in this process (the children); "" = all, as children
     std::string json;
     bool tiles = false;  // also each tile's figures (the whole frame's and each seed's drawn tiles)
@@ -174,7 +176,8 @@ int run_sample_bench(const sample_bench_options& o) {
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::ordered_json all;
     std::printf("Sampled frames: %.0f %% of the tiles (bands of %d pixel rows; 0 = one row of batches; %d warm-up "
-                "tiles), %d seeds per scene, against the whole frame\n\n", 100 * o.fraction, o.rows, o.warm_up, o.seeds);
+                "tiles), %d seeds per scene, against the whole frame; host seconds the median of %d runs\n\n",
+                100 * o.fraction, o.rows, o.warm_up, o.seeds, o.runs);
     std::printf("| scene | whole frame s | sampled s | speed-up | with elaboration | frame.cycles | mean error %% "
                 "| max error %% | interval holds it | mean half-width %% | bytes: max error %%, held | "
                 "table accesses: max error %%, held | speed-up, 1 thread |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -186,14 +189,26 @@ int run_sample_bench(const sample_bench_options& o) {
                    "--json", child_json.string()},
                   dir, scene);
         const nlohmann::json j = read_json(child_json);
-        const auto whole = run_seconds(scene, {}, dir, scene + "_whole");
         std::vector<std::string> sampled_sets = base_sets(o);
         sampled_sets.push_back("sim.sample_seed=1");
-        const auto sampled = run_seconds(scene, sampled_sets, dir, scene + "_sampled");
-        sampled_sets.push_back("host.threads=1");
-        const auto whole_one = run_seconds(scene, {"host.threads=1"}, dir, scene + "_whole_1");
-        const auto sampled_one = run_seconds(scene, sampled_sets, dir, scene + "_sampled_1");
-        const double one_thread = sampled_one.first > 0 ? whole_one.first / sampled_one.first : 0.0;
+        std::vector<std::string> sampled_one_sets = sampled_sets;
+        sampled_one_sets.push_back("host.threads=1");
+        const std::vector<std::string> kinds[] = {{}, sampled_sets, {"host.threads=1"}, sampled_one_sets};
+        std::vector<double> seconds[4], elaboration[4];
+        for (int r = 0; r < o.runs; ++r)
+            for (int k = 0; k < 4; ++k) {
+                const auto t = run_seconds(scene, kinds[k], dir, scene + "_" + std::to_string(k));
+                seconds[k].push_back(t.first);
+                elaboration[k].push_back(t.second);
+            }
+        const auto median_of = [](std::vector<double> v) {
+            std::sort(v.begin(), v.end());
+            return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+        };
+        const std::pair<double, double> whole{median_of(seconds[0]), median_of(elaboration[0])},
+            sampled{median_of(seconds[1]), median_of(elaboration[1])};
+        const double whole_one = median_of(seconds[2]), sampled_one = median_of(seconds[3]);
+        const double one_thread = sampled_one > 0 ? whole_one / sampled_one : 0.0;
 
         struct figure {
             double mean_error = 0, max_error = 0, mean_half = 0;
@@ -226,8 +241,10 @@ int run_sample_bench(const sample_bench_options& o) {
         s["whole_elaboration_seconds"] = whole.second;
         s["sampled_seconds"] = sampled.first;
         s["sampled_elaboration_seconds"] = sampled.second;
-        s["whole_seconds_one_thread"] = whole_one.first;
-        s["sampled_seconds_one_thread"] = sampled_one.first;
+        s["whole_seconds_one_thread"] = whole_one;
+        s["sampled_seconds_one_thread"] = sampled_one;
+        s["runs"] = {{"whole_seconds", seconds[0]}, {"sampled_seconds", seconds[1]},
+                     {"whole_seconds_one_thread", seconds[2]}, {"sampled_seconds_one_thread", seconds[3]}};
         s["accuracy"] = j;
     }
     std::printf("\nbench sample: %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -249,6 +266,7 @@ void add_bench_sample_command(CLI::App& bench, command_runner& run) {
     cmd->add_option("--fraction", o->fraction, "sim.sample: the fraction of tiles")->check(CLI::Range(1e-6, 1.0))->capture_default_str();
     cmd->add_option("--rows", o->rows, "sim.sample_rows: pixel rows per tile (0: the batch's height)")->check(CLI::Range(0, 4096))->capture_default_str();
     cmd->add_option("--warm-up", o->warm_up, "sim.sample_warm_up: warm-up tiles before each drawn tile")->check(CLI::Range(0, 16))->capture_default_str();
+    cmd->add_option("--runs", o->runs, "runs of each speed measurement, the median taken")->check(CLI::Range(1, 100))->capture_default_str();
     cmd->add_option("--scene", o->scene, "one scene's accuracy only, written to --json (what each child runs)");
     cmd->add_flag("--tiles", o->tiles, "with --scene: also each tile's figures, the whole frame's and each seed's drawn tiles");
     cmd->add_option("--json", o->json, "also write every figure as JSON to FILE")->type_name("FILE");

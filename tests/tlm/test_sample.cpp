@@ -736,3 +736,39 @@ TEST_CASE("the coverage pass gives the depth pass's figures without the depth bu
     hierarchical.hierarchical_depth = true;
     CHECK_THROWS_AS(raster_core(quad, hierarchical).coverage(), model_bug);
 }
+
+TEST_CASE("a sampled frame is the same with threads that shade ahead in ranges of its kept blocks only", "[sample][frame]") {
+    // The threads take the raster core the draw was made on and range over the blocks kept with
+    // triangles: every figure and the image as with one thread, and as many ranges as those
+    // blocks fill (tests that fail on a range of the screen's blocks or a core without the draw).
+    scene_data quad = test::full_screen_quad({256, 64});
+    test::add_occluder(quad);
+    std::vector<std::unique_ptr<pipeline>> runs;
+    for (int threads : {1, 2, 3}) {
+        pipeline_config c = test::small_config();
+        c.sample = {0.25, 5, 4};  // 16 bands of 4 rows, 128 blocks of 2 x 2 each
+        c.threads = threads;
+        runs.push_back(std::make_unique<pipeline>(("threads" + std::to_string(threads)).c_str(), quad, c));
+    }
+    simulate();
+    std::vector<std::pair<std::string, double>> one;
+    runs[0]->stats().walk([&](const std::string& path, const stat_group::entry& e) { one.emplace_back(path, e.value().as_double()); });
+    const frame_sampler& s = *runs[0]->sampler();
+    int kept_tiles = 0;
+    for (int t = 0; t < s.sample().tile_count(); ++t) kept_tiles += s.simulated(t) ? 1 : 0;
+    for (size_t k = 0; k < runs.size(); ++k) {
+        const pipeline& p = *runs[k];
+        REQUIRE(p.finished());
+        std::vector<std::pair<std::string, double>> figures;
+        p.stats().walk([&](const std::string& path, const stat_group::entry& e) { figures.emplace_back(path, e.value().as_double()); });
+        INFO(k + 1 << " threads");
+        CHECK(figures == one);
+        CHECK(p.image() == runs[0]->image());
+        if (k == 0) continue;
+        const thread_waits w = p.raster.source_waits();
+        // each band of the quad: 2 rows of 128 blocks, all with triangles, so 2 ranges of 128 (the
+        // screen's 4,096 blocks would be 32)
+        CHECK(w.consumer_ranges + w.worker_ranges == static_cast<uint64_t>(kept_tiles * 2));
+        CHECK(kept_tiles < 16);
+    }
+}
