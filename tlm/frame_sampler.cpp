@@ -49,16 +49,30 @@ tile_grid grid_of(const tile_sample_options& o, int height, const raster_options
 }
 
 // Each tile's depth tests and visible fragments in the whole frame: the raster core's depth pass
-// over every block (raster_core::depth_pass: no fragment formed, nothing shaded or timed), each
-// block from a cleared depth buffer.
+// over every block (no fragment formed, nothing shaded or timed), each block from a cleared
+// depth buffer; the figures of raster_core::coverage, or with the hierarchical depth test (which
+// coverage cannot tell) of raster_core::depth_pass block by block.
 using known_tiles = frame_sampler::known_tiles;
 
-known_tiles depth_pass_tiles(const scene_data& scene, const raster_options& raster, const tile_grid& grid) {
+known_tiles depth_pass_tiles(const raster_core& core, const tile_grid& grid) {
     const std::vector<double> zero(static_cast<size_t>(grid.count()), 0.0);
     known_tiles k{zero, zero, zero};
-    raster_options whole = raster;
-    whole.kept_blocks.reset();
-    const raster_core core(scene, whole);
+    if (!core.options().hierarchical_depth) {
+        const raster_core::frame_coverage c = core.coverage();
+        const int rows = core.options().block_height;
+        for (int y = 0; y < core.height(); ++y) {  // a block's rows go to the tile of its top row
+            const size_t tile = static_cast<size_t>(grid.tile_at(y / rows * rows));
+            k.depth_tests[tile] += c.depth_tests[static_cast<size_t>(y)];
+            k.visible[tile] += c.visible[static_cast<size_t>(y)];
+        }
+        for (int b = 0; b < core.block_count(); ++b) {
+            if (!core.block_has_triangles(b)) continue;
+            const raster_block blk = core.block(b);
+            k.depth_bytes[static_cast<size_t>(grid.tile_at(blk.y0))] +=
+                static_cast<double>(rasterizer::depth_transfer_bytes(blk)) * (c.block_visible[static_cast<size_t>(b)] ? 2 : 1);
+        }
+        return k;
+    }
     std::vector<uint32_t> depth;
     std::vector<int32_t> winner;
     raster_counts counts;
@@ -122,9 +136,12 @@ bool frame_sampler::simulated(int tile) const { return simulated_in(sample_, opt
 frame_sampler::sample_plan frame_sampler::plan(const tile_sample_options& o, const scene_data& scene,
                                                const raster_options& raster) {
     const tile_grid grid = grid_of(o, scene.height, raster);
-    known_tiles known = depth_pass_tiles(scene, raster, grid);
+    raster_options whole = raster;
+    whole.kept_blocks.reset();
+    raster_core core(scene, whole);
+    known_tiles known = depth_pass_tiles(core, grid);
     tile_sample sample = draw_tiles(o, grid, known.depth_tests);
-    return {grid, std::move(known), std::move(sample), o.warm_up};
+    return {grid, std::move(known), std::move(sample), o.warm_up, std::move(core)};
 }
 
 std::shared_ptr<const std::vector<bool>> frame_sampler::kept_blocks(const sample_plan& p, int width, int height,

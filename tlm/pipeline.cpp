@@ -34,16 +34,24 @@ void place(const std::vector<encoded_texture>& maps, std::vector<uint8_t>& image
 }  // namespace
 
 std::unique_ptr<fragment_source> make_fragment_source(const scene_data& scene, const pipeline_config& config,
-                                                      const frame_sampler::sample_plan* plan,
+                                                      frame_sampler::sample_plan* plan,
                                                       std::optional<frame_textures> maps) {
     frame_options frame = config.frame;
+    std::optional<raster_core> core;  // a sampled frame's, set up and binned by its draw
     if (config.sample.enabled()) {  // a sampled frame: only the simulated tiles' blocks
         std::optional<frame_sampler::sample_plan> own;
         if (!plan) plan = &own.emplace(frame_sampler::plan(config.sample, scene, frame.raster));
         frame.raster.kept_blocks = frame_sampler::kept_blocks(*plan, scene.width, scene.height, frame.raster);
+        if (plan->core) {
+            core.emplace(std::move(*plan->core));
+            plan->core.reset();
+            core->keep_blocks(frame.raster.kept_blocks);
+        }
     }
-    if (config.threads <= 1) return std::make_unique<raster_core_source>(scene, frame.raster);
-    return std::make_unique<shading_ahead>(scene, frame, config.threads, std::move(maps));
+    if (config.threads <= 1)
+        return core ? std::make_unique<raster_core_source>(std::move(*core))
+                    : std::make_unique<raster_core_source>(scene, frame.raster);
+    return std::make_unique<shading_ahead>(scene, frame, config.threads, std::move(maps), std::move(core));
 }
 
 pipeline::memory_images pipeline::lay_out(const scene_data& scene, const texture_options& options) {
@@ -114,7 +122,15 @@ pipeline::pipeline(sc_core::sc_module_name name, const scene_data& scene, const 
 }
 
 void pipeline::start_sampling(const scene_data& scene, const pipeline_config& config) {
-    const auto total = [this](const char* path) { return [this, path] { return stats_.value(path).as_double(); }; };
+    // A frame total, read after every block: its entry is looked up once, at the first read (the
+    // statistics tree is complete by then), not by its path each time (which cost a sampled
+    // frame's simulation a quarter of its instructions).
+    const auto total = [this](const char* path) {
+        return [this, path, read = static_cast<const std::function<stat_value()>*>(nullptr)]() mutable {
+            if (!read) read = &stats_.at(path).value;
+            return (*read)().as_double();
+        };
+    };
     using known = frame_sampler::known;
     // Frame cycles follow the rasterizer's depth tests at its cycles per test where it is the
     // bottleneck (the difference estimator; elsewhere the difference y - b x carries the rest).

@@ -78,9 +78,10 @@ private:
 // then whole fragments (process_block).
 class shading_ahead final : public fragment_source {
 public:
-    // `maps`: the scene's maps encoded for options.texture (none: encoded here).
+    // `maps`: the scene's maps encoded for options.texture (none: encoded here). `core`: the
+    // scene's raster core set up for options.raster already (none: set up here).
     shading_ahead(const scene_data& scene, const frame_options& options, int threads,
-                  std::optional<frame_textures> maps = std::nullopt);
+                  std::optional<frame_textures> maps = std::nullopt, std::optional<raster_core> core = std::nullopt);
     ~shading_ahead() override;
     shading_ahead(const shading_ahead&) = delete;
     shading_ahead& operator=(const shading_ahead&) = delete;
@@ -142,6 +143,7 @@ private:
     // reads per block or per fragment: what the shading threads only read; what the lock guards;
     // what the consumer alone writes.
     raster_core core_;
+    std::vector<int> blocks_;  // the blocks with triangles (kept), in order: range n is blocks_[n * blocks_per_range ..)
     frame_textures maps_;
     std::vector<block_shader> shaders_;  // one per worker, the last the consumer's
     bool timing_only_;

@@ -99,6 +99,12 @@ public:
     ~raster_core();
     raster_core(const raster_core&) = delete;
     raster_core& operator=(const raster_core&) = delete;
+    raster_core(raster_core&&);  // handed from a sampled frame's draw to the fragment source
+
+    // A sampled frame's blocks (raster_options::kept_blocks; null: every block), set once the
+    // draw has been made on this core's depth pass, so that the scene is set up and binned once
+    // (tlm/frame_sampler.h). Throws model_bug when it has not one flag per block.
+    void keep_blocks(std::shared_ptr<const std::vector<bool>> kept);
 
     const raster_options& options() const { return options_; }
     int width() const { return width_; }
@@ -130,6 +136,20 @@ public:
     // `winner` (one word per block pixel) the visible triangle or -1; no fragment is formed.
     // Also what a sampled frame learns of every tile beforehand (tlm/frame_sampler.h).
     block_result depth_pass(int index, uint32_t* depth, std::vector<int32_t>& winner, raster_counts& counts) const;
+
+    // What a sampled frame learns of the whole frame before it draws (tlm/frame_sampler.h): the
+    // figures of depth_pass over every block from a cleared depth buffer, without the buffer.
+    // Which triangle wins a pixel is not needed: a pixel is visible when a test there passes,
+    // and the first test whose word is below depth_clear does. A triangle whose vertex depths
+    // are all in [0, 1 - 1e-9] passes every test it makes (its samples' depths are weighted
+    // means of them), so its samples are counted span by span, row by row, with no per-sample
+    // work; the others sample by sample. Not with raster_options::hierarchical_depth (which skips
+    // tests by the order of depth; model_bug).
+    struct frame_coverage {
+        std::vector<uint32_t> depth_tests, visible;  // per pixel row: covered samples in the depth range; visible pixels
+        std::vector<uint8_t> block_visible;          // per block: a pixel visible (depth_pass updates a word)
+    };
+    frame_coverage coverage() const;
 
     const raster_counts& counts() const { return counts_; }
 
