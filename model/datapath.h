@@ -17,8 +17,10 @@
 #pragma once
 
 #include "model/numeric/fixed_point.h"
+#include "model/numeric/polar.h"
 #include "tables/table_set.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -86,6 +88,7 @@ struct datapath_formats {
 struct float_arith {
     using value = double;
     static value input(double x, const fixed_format&) { return x; }
+    static value input_in_unit(double x, const fixed_format&) { return x; }
     static value constant(double c, const fixed_format&) { return c; }
     static value exactly(double x) { return x; }
     static value add(value a, value b, const fixed_format&) { return a + b; }
@@ -108,6 +111,7 @@ struct fixed_arith {
     using value = fixed_word;
     static constexpr bool constant_formats = false;
     static value input(double x, const fixed_format& f) { return to_word(x, f); }
+    [[gnu::always_inline]] static value input_in_unit(double x, const fixed_format& f) { return to_word_in_unit(x, f); }
     static value constant(double c, const fixed_format& f) { return to_word(c, f); }
     static value exactly(double x) { return exact_word(x); }
     [[gnu::always_inline]] static value add(value a, value b, const fixed_format& f) { return word_add(a, b, f); }
@@ -186,6 +190,8 @@ public:
 
     // A value entering the unit (an input register): quantised, not counted.
     value input(double x, const fixed_format& f) const { return Arith::input(x, f); }
+    // input(x, f) for x in [0, 1] (not NaN), in fewer operations.
+    [[gnu::always_inline]] value input_in_unit(double x, const fixed_format& f) const { return Arith::input_in_unit(x, f); }
     // A constant operand (e.g. 90 degrees), as a word of f. Not counted: wiring.
     value constant(double c, const fixed_format& f) const { return Arith::constant(c, f); }
     // An earlier result of this datapath, kept as a double between calls, as a value again
@@ -230,6 +236,24 @@ auto with_datapath(const table_set& tables, op_counts* each, F&& algorithm) {
     if (fixed_arith_paper_formats::fits(tables))
         return algorithm(basic_datapath<fixed_arith_paper_formats>(tables));
     return algorithm(basic_datapath<fixed_arith>(tables));
+}
+
+// A direction's angles as words of the angle format, in turns (the input registers of the
+// angular units): phi wrapped into [0, 2 pi), theta clamped to [0, pi]. Inline, so that the
+// words' binary points stay constants where the formats are. An angle already in range (every
+// unit's output, nearly every input) takes input_in_unit: its turns lie in [0, 1].
+template <class V>
+struct polar_words {
+    V phi, theta;  // turns
+};
+template <class Dp>
+[[gnu::always_inline]] inline polar_words<typename Dp::value> input_angles(const Dp& dp, const polar& p) {
+    const fixed_format& f = dp.formats().angle;
+    const bool phi_in_range = p.phi >= 0.0 && p.phi < two_pi;  // wrap_phi's own test
+    const bool theta_in_range = p.theta >= 0.0 && p.theta <= pi;
+    return {phi_in_range ? dp.input_in_unit(radians_to_turns(p.phi), f) : dp.input(radians_to_turns(wrap_phi(p.phi)), f),
+            theta_in_range ? dp.input_in_unit(radians_to_turns(p.theta), f)
+                           : dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f)};
 }
 
 // Wiring, not arithmetic, so not counted, for both number types: a shift by one, a

@@ -14,19 +14,6 @@ namespace bumpsim {
 
 namespace {
 
-template <class V>
-struct polar_turns {
-    V phi, theta;
-};
-
-// Inline, so that the words' binary points stay constants where the formats are.
-template <class Dp>
-[[gnu::always_inline]] inline polar_turns<typename Dp::value> read_angles(const Dp& dp, const polar& p) {
-    const fixed_format& f = dp.formats().angle;
-    return {dp.input(radians_to_turns(wrap_phi(p.phi)), f),
-            dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f)};
-}
-
 // Common shell: two dot products (the second optional), the light tables, one final adder.
 // `Unit` supplies the dot product (a template over the datapath, `dot_path` its counts).
 template <class Unit>
@@ -47,7 +34,7 @@ public:
 
     // N'.H' (the specular table's address): the same dot product unless a unit says otherwise.
     template <class Dp, class V = typename Dp::value>
-    [[gnu::always_inline]] V dot_h(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot_h(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {
         return static_cast<const Unit&>(*this).dot(dp, a, n);
     }
 
@@ -61,14 +48,14 @@ protected:
     shade_result compute_shade(const polar& l, const polar* h, const polar& n, op_counts* each) override {
         return with_datapath(tables_, each, [&](auto dp) {
             const Unit& unit = static_cast<const Unit&>(*this);
-            const auto nt = read_angles(dp, n);
+            const auto nt = input_angles(dp, n);
             shade_result r;
-            const auto n_dot_l = unit.dot(dp, read_angles(dp, l), nt);
+            const auto n_dot_l = unit.dot(dp, input_angles(dp, l), nt);
             const auto diffuse = dp.read(table_id::diffuse, n_dot_l);
             r.n_dot_l = value_of(n_dot_l);
             r.diffuse = value_of(diffuse);
             if (h) {
-                const auto n_dot_h = unit.dot_h(dp, read_angles(dp, *h), nt);
+                const auto n_dot_h = unit.dot_h(dp, input_angles(dp, *h), nt);
                 const auto specular = dp.read(table_id::specular, n_dot_h);
                 r.n_dot_h = value_of(n_dot_h);
                 r.specular = value_of(specular);
@@ -100,7 +87,7 @@ public:
     const char* name() const override { return "paper"; }
 
     template <class Dp, class V = typename Dp::value>
-    [[gnu::always_inline]] V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {
         const auto& f = dp.formats();
         const V sum = dp.add(a.theta, n.theta, f.angle);
         const V diff = dp.sub(a.theta, n.theta, f.angle);
@@ -128,7 +115,7 @@ public:
     const char* name() const override { return "kim"; }
 
     template <class Dp, class V = typename Dp::value>
-    [[gnu::always_inline]] V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {
         const auto& f = dp.formats();
         const V dphi = dp.sub(a.phi, n.phi, f.angle);
         const auto [cos_a, sin_a] = dp.read_pair(table_id::cos, table_id::sin, a.theta);
@@ -142,13 +129,13 @@ public:
 // A Cartesian dot product: the vectors arrive as Cartesian table-format words (the conversion
 // from polar is outside the unit). 3 multiplies, 2 adds.
 template <class Dp, class V = typename Dp::value>
-[[gnu::always_inline]] inline V cartesian_dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n, int entry_bits) {
+[[gnu::always_inline]] inline V cartesian_dot(Dp& dp, const polar_words<V>& a, const polar_words<V>& n, int entry_bits) {
     const fixed_format& v = dp.formats().value;
     const fixed_format component = fixed_format::for_range(entry_bits, 1.0, true);
     struct vec {
         V x, y, z;
     };
-    auto word = [&](const polar_turns<V>& p) {
+    auto word = [&](const polar_words<V>& p) {
         const glm::dvec3 c = to_cartesian({turns_to_radians(value_of(p.phi)), turns_to_radians(value_of(p.theta))});
         return vec{dp.input(c.x, component), dp.input(c.y, component), dp.input(c.z, component)};
     };
@@ -168,7 +155,7 @@ public:
     }
 
     template <class Dp, class V = typename Dp::value>
-    [[gnu::always_inline]] V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {
         return cartesian_dot(dp, a, n, tables_.config().entry_bits);
     }
 
@@ -203,9 +190,9 @@ protected:
         return with_datapath(tables_, each, [&](auto dp) {
             const fixed_format& v = dp.formats().value;
             const int entry_bits = tables_.config().entry_bits;
-            const auto nt = read_angles(dp, n);
+            const auto nt = input_angles(dp, n);
             shade_result r;
-            const auto n_dot_l = cartesian_dot(dp, read_angles(dp, l), nt, entry_bits);
+            const auto n_dot_l = cartesian_dot(dp, input_angles(dp, l), nt, entry_bits);
             const auto lit = is_negative(n_dot_l) ? dp.constant(0.0, v) : n_dot_l;  // sign-bit select
             const auto diffuse = dp.add(dp.constant(phong_.ambient_intensity * phong_.ka, v),
                                         dp.mul(dp.constant(phong_.light_intensity * phong_.kd, v), lit, v), v);
@@ -213,7 +200,7 @@ protected:
             r.diffuse = value_of(diffuse);
             r.intensity = r.diffuse;
             if (h) {
-                const auto n_dot_h = cartesian_dot(dp, read_angles(dp, *h), nt, entry_bits);
+                const auto n_dot_h = cartesian_dot(dp, input_angles(dp, *h), nt, entry_bits);
                 const auto specular = dp.read(table_id::specular, n_dot_h);
                 r.n_dot_h = value_of(n_dot_h);
                 r.specular = value_of(specular);
@@ -244,7 +231,7 @@ public:
     const char* name() const override { return "truga001"; }
 
     template <class Dp, class V = typename Dp::value>
-    [[gnu::always_inline]] V dot(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {
         const auto& f = dp.formats();
         const V dtheta = dp.sub(a.theta, n.theta, f.angle);
         const V dphi = dp.sub(a.phi, n.phi, f.angle);
@@ -254,10 +241,10 @@ public:
         return dp.sub(cos_dtheta, dp.mul(sin_sin, one_minus, f.value), f.value);
     }
     template <class Dp, class V = typename Dp::value>
-    [[gnu::always_inline]] V dot_h(Dp& dp, const polar_turns<V>& a, const polar_turns<V>& n) const {
+    [[gnu::always_inline]] V dot_h(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {
         const fixed_format& v = dp.formats().value;
-        auto plane_x = [&](const polar_turns<V>& p) { return dp.mul(p.theta, dp.read(table_id::cos, p.phi), v); };
-        auto plane_y = [&](const polar_turns<V>& p) { return dp.mul(p.theta, dp.read(table_id::sin, p.phi), v); };
+        auto plane_x = [&](const polar_words<V>& p) { return dp.mul(p.theta, dp.read(table_id::cos, p.phi), v); };
+        auto plane_y = [&](const polar_words<V>& p) { return dp.mul(p.theta, dp.read(table_id::sin, p.phi), v); };
         const V dx2 = twice(dp.sub(plane_x(a), plane_x(n), v));  // 2 dx, 2 dy (turns)
         const V dy2 = twice(dp.sub(plane_y(a), plane_y(n), v));
         const V four_alpha2 = dp.add(dp.mul(dx2, dx2, v), dp.mul(dy2, dy2, v), v);

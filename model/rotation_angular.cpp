@@ -14,31 +14,21 @@ namespace {
 constexpr double quarter = 0.25;  // the paper's "90" (degrees)
 
 template <class V>
-struct angle_words {
-    V phi, theta;  // turns
-};
-
-template <class V>
 struct angular_inputs {
     V phi_a, theta_a, phi_n, theta_n;
 };
 
-// Inline, as every helper below, so that the words' binary points stay constants where the
-// formats are (a word passed to a function compiled apart carries its point at run time).
-template <class Dp>
-[[gnu::always_inline]] inline angle_words<typename Dp::value> read_angles(const Dp& dp, const polar& p) {
-    const fixed_format& f = dp.formats().angle;
-    return {dp.input(radians_to_turns(wrap_phi(p.phi)), f), dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f)};
-}
-
+// Inline, as every helper below (and input_angles, model/datapath.h), so that the words' binary
+// points stay constants where the formats are (a word passed to a function compiled apart
+// carries its point at run time).
 template <class V>
-[[gnu::always_inline]] inline angular_inputs<V> inputs_of(const angle_words<V>& a, const angle_words<V>& n) {
+[[gnu::always_inline]] inline angular_inputs<V> inputs_of(const polar_words<V>& a, const polar_words<V>& n) {
     return {a.phi, a.theta, n.phi, n.theta};
 }
 
 template <class Dp>
 [[gnu::always_inline]] inline angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const polar& a, const polar& n) {
-    return inputs_of(read_angles(dp, a), read_angles(dp, n));
+    return inputs_of(input_angles(dp, a), input_angles(dp, n));
 }
 
 }  // namespace
@@ -66,8 +56,8 @@ polar paper_rotation::compute(const polar& a, const polar& n, const polar*, op_c
 
 std::pair<polar, polar> paper_rotation::compute_pair(const polar& a, const polar& b, const polar& n) {
     return with_datapath(tables_, nullptr, [&](auto dp) {
-        const auto nw = read_angles(dp, n);
-        const auto in_a = inputs_of(read_angles(dp, a), nw), in_b = inputs_of(read_angles(dp, b), nw);
+        const auto nw = input_angles(dp, n);
+        const auto in_a = inputs_of(input_angles(dp, a), nw), in_b = inputs_of(input_angles(dp, b), nw);
         if (printed_e1_halves_) {
             const polar ra = run<true>(dp, in_a);
             return std::pair<polar, polar>{ra, run<true>(dp, in_b)};
@@ -223,9 +213,9 @@ polar exact_angular_rotation::compute(const polar& a, const polar& n, const pola
 
 std::pair<polar, polar> exact_angular_rotation::compute_pair(const polar& a, const polar& b, const polar& n) {
     return with_datapath(tables_, nullptr, [&](auto dp) {
-        const auto nw = read_angles(dp, n);
-        const polar ra = run(dp, inputs_of(read_angles(dp, a), nw));
-        return std::pair<polar, polar>{ra, run(dp, inputs_of(read_angles(dp, b), nw))};
+        const auto nw = input_angles(dp, n);
+        const polar ra = run(dp, inputs_of(input_angles(dp, a), nw));
+        return std::pair<polar, polar>{ra, run(dp, inputs_of(input_angles(dp, b), nw))};
     });
 }
 

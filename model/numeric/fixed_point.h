@@ -111,6 +111,17 @@ inline fixed_word to_word(double x, const fixed_format& f) {
     return {r, f.frac};
 }
 
+// to_word(x, f) for x in [0, 1] (the caller's range test, which also excludes NaN), in fewer
+// operations where f holds 1 without saturating (every angle format: 3 integer bits): no NaN or
+// saturation test, and the floor of a non-negative value is its truncation. The same word as
+// to_word (tests/core/test_fixed_point.cpp, "inputs in [0, 1]"); other formats take to_word.
+[[gnu::always_inline]] inline fixed_word to_word_in_unit(double x, const fixed_format& f) {
+    if (f.frac < 0 || f.frac > 61 || f.max_raw() < (int64_t{1} << f.frac)) return to_word(x, f);
+    const double scaled = x * pow2(f.frac);               // in [0, 2^frac]: below f's maximum
+    const int64_t whole = static_cast<int64_t>(scaled);  // floor(scaled), scaled >= 0
+    return {whole + (scaled - static_cast<double>(whole) >= 0.5 ? 1 : 0), f.frac};
+}
+
 // The general forms of word_add and word_mul (128-bit sums and products), out of line. Their
 // result is a word of f (as round_to's): the inline callers restate its binary point as f.frac,
 // so that where f is a constant the compiler keeps the point a constant after the call too.

@@ -8,10 +8,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <utility>
+#include <vector>
 
 using namespace bumpsim;
 
@@ -209,6 +211,51 @@ TEST_CASE("wiring on words equals wiring on their values", "[datapath]") {
             CHECK(value_of(words.shifted) == values.shifted);
         }
     }
+}
+
+TEST_CASE("input_angles: the words of wrap, clamp and to_word, in range or not", "[datapath]") {
+    // the general form every angle took before the in-range one (fixed_arith, the datapath of
+    // constant formats, and float mode)
+    numeric_config c;
+    const table_set tables(c);
+    numeric_config fc;
+    fc.float_mode = true;
+    const table_set float_tables(fc);
+    basic_datapath<fixed_arith> runtime(tables);
+    basic_datapath<fixed_arith_paper_formats> constant(tables);
+    basic_datapath<float_arith> exact(float_tables);
+    const fixed_format& f = runtime.formats().angle;
+    auto general = [&](const polar& p) {
+        return std::pair<fixed_word, fixed_word>{to_word(radians_to_turns(wrap_phi(p.phi)), f),
+                                                 to_word(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f)};
+    };
+    testing::sample_generator g(31);
+    std::vector<polar> ps{{0.0, 0.0}, {-0.0, -0.0}, {testing::phi_just_below_two_pi(), pi}, {two_pi, pi + 1e-15},
+                          {-1e-300, -1e-300}, {7.0, 4.0}, {-7.0, -4.0}, {1e-320, 1e-320}};
+    for (int i = 0; i < 100000; ++i) {
+        const polar q = g.sphere_point();
+        ps.push_back(q);
+        ps.push_back({g.uniform(-20.0, 20.0), g.uniform(-1.0, 4.5)});  // out of range too
+        // a unit's output: a word's turns times 2 pi
+        const fixed_word w{static_cast<int64_t>(g.next_u64() % (uint64_t{1} << f.frac)), f.frac};
+        ps.push_back({turns_to_radians(value_of(w)), turns_to_radians(value_of(w)) / 2.0});
+    }
+    int wrong = 0;
+    for (const polar& p : ps) {
+        const auto [phi, theta] = general(p);
+        const polar_words<fixed_word> a = input_angles(runtime, p), b = input_angles(constant, p);
+        wrong += a.phi.raw != phi.raw || a.phi.frac != phi.frac || a.theta.raw != theta.raw || a.theta.frac != theta.frac;
+        wrong += b.phi.raw != phi.raw || b.phi.frac != phi.frac || b.theta.raw != theta.raw || b.theta.frac != theta.frac;
+        const polar_words<double> e = input_angles(exact, p);
+        const double phi_turns = radians_to_turns(wrap_phi(p.phi)), theta_turns = radians_to_turns(std::clamp(p.theta, 0.0, pi));
+        wrong += std::memcmp(&e.phi, &phi_turns, sizeof phi_turns) != 0 || std::memcmp(&e.theta, &theta_turns, sizeof theta_turns) != 0;
+    }
+    CHECK(ps.size() > 300000);
+    CHECK(wrong == 0);
+    // a NaN reaching the datapath is a model bug, in range test or not
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_AS(input_angles(runtime, polar{nan, 0.5}), model_bug);
+    CHECK_THROWS_AS(input_angles(constant, polar{0.5, nan}), model_bug);
 }
 
 TEST_CASE("turn wrapping", "[datapath]") {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 using namespace bumpsim;
 
@@ -219,4 +220,38 @@ TEST_CASE("to_raw and to_bits give the two's-complement code", "[fixed_point]") 
     CHECK(to_bits(-1, f) == 0xffffu);
     CHECK(to_bits(to_raw(-2.0, f), f) == 0x8000u);
     CHECK(to_bits(to_raw(f.max_value(), f), f) == 0x7fffu);
+}
+
+TEST_CASE("to_word_in_unit: the words of to_word for inputs in [0, 1]", "[fixed_point]") {
+    // the angle formats of every datapath width (the fast form), and formats that cannot hold 1
+    // (u16.16, s32.40) or have no fraction bits to speak of (the general form)
+    std::vector<fixed_format> formats;
+    for (int bits = 16; bits <= 32; ++bits) formats.push_back({bits, bits - 3, true});
+    formats.push_back({16, 16, false});
+    formats.push_back({16, 15, false});
+    formats.push_back({32, 40, true});
+    formats.push_back({1, 0, false});
+    testing::sample_generator g(29);
+    int checked = 0, wrong = 0;
+    for (const fixed_format& f : formats) {
+        std::vector<double> xs{0.0, -0.0, 1.0, std::nextafter(1.0, 0.0), 0.5, 0.25, 1e-300, 4.9e-324};
+        for (int i = 0; i < 20000; ++i) {
+            xs.push_back(g.uniform01());
+            xs.push_back(std::ldexp(g.uniform01(), -static_cast<int>(g.next_u64() % 60)));  // small values
+            const double k = static_cast<double>(g.next_u64() % (uint64_t{1} << std::min(f.frac, 40)));
+            const double tie = std::ldexp(k + 0.5, -f.frac);  // a tie: rounds up
+            if (tie <= 1.0) {
+                xs.push_back(tie);
+                xs.push_back(std::nextafter(tie, 0.0));
+                xs.push_back(std::nextafter(tie, 2.0));
+            }
+        }
+        for (double x : xs) {
+            const fixed_word a = to_word_in_unit(x, f), b = to_word(x, f);
+            wrong += a.raw != b.raw || a.frac != b.frac;
+            ++checked;
+        }
+    }
+    CHECK(checked > 1000000);
+    CHECK(wrong == 0);
 }
