@@ -110,16 +110,16 @@ struct float_arith {
 struct fixed_arith {
     using value = fixed_word;
     static constexpr bool constant_formats = false;
-    static value input(double x, const fixed_format& f) { return to_word(x, f); }
+    [[gnu::always_inline]] static value input(double x, const fixed_format& f) { return known_word_of(to_word(x, f), f); }
     [[gnu::always_inline]] static value input_in_unit(double x, const fixed_format& f) { return to_word_in_unit(x, f); }
-    static value constant(double c, const fixed_format& f) { return to_word(c, f); }
+    [[gnu::always_inline]] static value constant(double c, const fixed_format& f) { return known_word_of(to_word(c, f), f); }
     static value exactly(double x) { return exact_word(x); }
     [[gnu::always_inline]] static value add(value a, value b, const fixed_format& f) { return word_add(a, b, f); }
     [[gnu::always_inline]] static value sub(value a, value b, const fixed_format& f) { return word_sub(a, b, f); }
     [[gnu::always_inline]] static value mul(value a, value b, const fixed_format& f) { return word_mul(a, b, f); }
-    // Words of f (the binary point restated, a constant where f is: see word_add_wide).
-    static value div(value a, value b, const fixed_format& f) { return {word_div(a, b, f).raw, f.frac}; }
-    static value sqrt(value a, const fixed_format& f) { return {word_sqrt(a, f).raw, f.frac}; }
+    // Words of f (restated, a constant binary point where f is: see word_add_wide).
+    static value div(value a, value b, const fixed_format& f) { return known_word_of(word_div(a, b, f), f); }
+    static value sqrt(value a, const fixed_format& f) { return known_word_of(word_sqrt(a, f), f); }
     [[gnu::always_inline]] static value read(const lookup_table& t, table_id, value x) { return t.read_word(x); }
     static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
         return {read(t[a], a, x), read(t[b], b, x)};
@@ -146,12 +146,14 @@ struct fixed_arith_paper_formats : fixed_arith {
     [[gnu::always_inline]] static value read(const lookup_table& t, table_id id, value x) {
         const int frac = entry_frac_at_16_bits(id) >= 0 ? entry_frac_at_16_bits(id) : light_entry_frac;
         switch (index_kind_of(id)) {  // a constant where the algorithm names its table
-            case index_map::kind::periodic: return {t.code_at_kind<index_map::kind::periodic>(x), frac};
-            case index_map::kind::linear: return {t.code_at_kind<index_map::kind::linear>(x), frac};
-            case index_map::kind::minifloat: return {t.code_at_kind<index_map::kind::minifloat>(x), frac};
+            case index_map::kind::periodic: return {entry_code(t.code_at_kind<index_map::kind::periodic>(x)), frac};
+            case index_map::kind::linear: return {entry_code(t.code_at_kind<index_map::kind::linear>(x)), frac};
+            case index_map::kind::minifloat: return {entry_code(t.code_at_kind<index_map::kind::minifloat>(x)), frac};
         }
         return t.read_word(x);  // not reached: every kind is a case
     }
+    // A ROM code of a 16-bit entry, signed or not (fits() holds: every entry has 16 bits).
+    [[gnu::always_inline]] static int64_t entry_code(int64_t code) { return known_within(code, -(int64_t{1} << 15), (int64_t{1} << 16) - 1); }
     [[gnu::always_inline]] static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
         return {read(t[a], a, x), read(t[b], b, x)};
     }

@@ -93,6 +93,18 @@ inline double floor_exact(double x) {
     return __builtin_copysign(t, x);  // floor keeps the sign of x (floor(-0) = -0)
 }
 
+// raw, which the caller knows to lie in [lo, hi] (a word rounded and saturated into a format, a
+// ROM code of its entry format), said to the compiler: where the bounds are constants it drops
+// the range tests and saturations of word_add and word_mul that cannot fire. Not a test.
+[[gnu::always_inline]] inline int64_t known_within(int64_t raw, int64_t lo, int64_t hi) {
+    if (raw < lo || raw > hi) __builtin_unreachable();
+    return raw;
+}
+// A word of f: its code within f's range.
+[[gnu::always_inline]] inline fixed_word known_word_of(fixed_word w, const fixed_format& f) {
+    return {known_within(w.raw, f.min_raw(), f.max_raw()), f.frac};
+}
+
 [[noreturn]] void throw_nan_word(const fixed_format& f);
 
 // A double entering the datapath (an input register): rounded and saturated into f, exactly
@@ -119,12 +131,13 @@ inline fixed_word to_word(double x, const fixed_format& f) {
     if (f.frac < 0 || f.frac > 61 || f.max_raw() < (int64_t{1} << f.frac)) return to_word(x, f);
     const double scaled = x * pow2(f.frac);               // in [0, 2^frac]: below f's maximum
     const int64_t whole = static_cast<int64_t>(scaled);  // floor(scaled), scaled >= 0
-    return {whole + (scaled - static_cast<double>(whole) >= 0.5 ? 1 : 0), f.frac};
+    return {known_within(whole + (scaled - static_cast<double>(whole) >= 0.5 ? 1 : 0), 0, int64_t{1} << f.frac), f.frac};
 }
 
 // The general forms of word_add and word_mul (128-bit sums and products), out of line. Their
-// result is a word of f (as round_to's): the inline callers restate its binary point as f.frac,
-// so that where f is a constant the compiler keeps the point a constant after the call too.
+// result is a word of f (as round_to's): the inline callers restate it as a word of f
+// (known_word_of), so that where f is a constant the compiler keeps the point a constant after
+// the call too, and knows the code's range.
 fixed_word word_add_wide(fixed_word a, fixed_word b, const fixed_format& f);
 fixed_word word_mul_wide(fixed_word a, fixed_word b, const fixed_format& f);
 
@@ -158,7 +171,7 @@ inline bool below_pow2(int64_t raw, int k) {
     const int sa = point - a.frac, sb = point - b.frac, s = point - f.frac;
     if (sa < 28 && sb < 28 && s > -62 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31))
         return round_to_64(a.raw * (int64_t{1} << sa) + b.raw * (int64_t{1} << sb), s, f);
-    return {word_add_wide(a, b, f).raw, f.frac};
+    return known_word_of(word_add_wide(a, b, f), f);
 }
 [[gnu::always_inline]] inline fixed_word word_sub(fixed_word a, fixed_word b, const fixed_format& f) {
     return word_add(a, {-b.raw, b.frac}, f);
@@ -167,7 +180,7 @@ inline bool below_pow2(int64_t raw, int k) {
     const int s = a.frac + b.frac - f.frac;
     if (s > -62 && s < 62 && below_pow2(a.raw, 31) && below_pow2(b.raw, 31))
         return round_to_64(a.raw * b.raw, s, f);
-    return {word_mul_wide(a, b, f).raw, f.frac};
+    return known_word_of(word_mul_wide(a, b, f), f);
 }
 // A divider saturates on a zero divisor: +-max (0 for 0 / 0). The quotient is rounded once,
 // from the exact ratio.
