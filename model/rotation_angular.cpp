@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace bumpsim {
 
@@ -21,14 +22,21 @@ struct angular_inputs {
 // Inline, as every helper below (and input_angles, model/datapath.h), so that the words' binary
 // points stay constants where the formats are (a word passed to a function compiled apart
 // carries its point at run time).
-template <class V>
-[[gnu::always_inline]] inline angular_inputs<V> inputs_of(const polar_words<V>& a, const polar_words<V>& n) {
-    return {a.phi, a.theta, n.phi, n.theta};
+// An input word (of the angle format) restated as a word of that format: after the copies of
+// the normal's words into both rotations of a pair, the compiler keeps the binary point and
+// the range a constant only when told again.
+inline double angle_word(double x, const fixed_format&) { return x; }
+inline fixed_word angle_word(fixed_word w, const fixed_format& f) { return known_word_of(w, f); }
+
+template <class Dp, class V = typename Dp::value>
+[[gnu::always_inline]] inline angular_inputs<V> inputs_of(const Dp& dp, const polar_words<V>& a, const polar_words<V>& n) {
+    const fixed_format& f = dp.formats().angle;
+    return {angle_word(a.phi, f), angle_word(a.theta, f), angle_word(n.phi, f), angle_word(n.theta, f)};
 }
 
 template <class Dp>
 [[gnu::always_inline]] inline angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const polar& a, const polar& n) {
-    return inputs_of(input_angles(dp, a), input_angles(dp, n));
+    return inputs_of(dp, input_angles(dp, a), input_angles(dp, n));
 }
 
 }  // namespace
@@ -55,16 +63,17 @@ polar paper_rotation::compute(const polar& a, const polar& n, const polar*, op_c
 }
 
 std::pair<polar, polar> paper_rotation::compute_pair(const polar& a, const polar& b, const polar& n) {
-    return with_datapath(tables_, nullptr, [&](auto dp) {
-        const auto nw = input_angles(dp, n);
-        const auto in_a = inputs_of(input_angles(dp, a), nw), in_b = inputs_of(input_angles(dp, b), nw);
-        if (printed_e1_halves_) {
-            const polar ra = run<true>(dp, in_a);
-            return std::pair<polar, polar>{ra, run<true>(dp, in_b)};
-        }
-        const polar ra = run<false>(dp, in_a);
-        return std::pair<polar, polar>{ra, run<false>(dp, in_b)};
-    });
+    // One datapath call per form of eq. 6, so that the compiler cannot merge the two forms'
+    // code (which left X and Y with a binary point known only at run time).
+    auto pair = [&](auto printed_e1_halves) {
+        return with_datapath(tables_, nullptr, [&](auto dp) {
+            const auto nw = input_angles(dp, n);
+            const auto in_a = inputs_of(dp, input_angles(dp, a), nw), in_b = inputs_of(dp, input_angles(dp, b), nw);
+            const polar ra = run<printed_e1_halves>(dp, in_a);
+            return std::pair<polar, polar>{ra, run<printed_e1_halves>(dp, in_b)};
+        });
+    };
+    return printed_e1_halves_ ? pair(std::true_type{}) : pair(std::false_type{});
 }
 
 template <bool PrintedE1Halves, class Dp, class In>
@@ -214,8 +223,8 @@ polar exact_angular_rotation::compute(const polar& a, const polar& n, const pola
 std::pair<polar, polar> exact_angular_rotation::compute_pair(const polar& a, const polar& b, const polar& n) {
     return with_datapath(tables_, nullptr, [&](auto dp) {
         const auto nw = input_angles(dp, n);
-        const polar ra = run(dp, inputs_of(input_angles(dp, a), nw));
-        return std::pair<polar, polar>{ra, run(dp, inputs_of(input_angles(dp, b), nw))};
+        const polar ra = run(dp, inputs_of(dp, input_angles(dp, a), nw));
+        return std::pair<polar, polar>{ra, run(dp, inputs_of(dp, input_angles(dp, b), nw))};
     });
 }
 
