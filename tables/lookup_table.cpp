@@ -27,6 +27,7 @@ index_map index_map::linear(int bits, double lo, double hi) {
     const double fr = std::frexp(hi - lo, &e);
     m.range_log2 = fr == 0.5 ? e - 1 : 0;  // checked by lookup_table: hi - lo = 2^range_log2
     m.lo_integer = static_cast<int64_t>(lo);  // checked by lookup_table: lo is an integer
+    m.small_range = m.lo_integer >= -1 && m.lo_integer <= 1 && m.range_log2 >= 0 && m.range_log2 <= 21;
     return m;
 }
 

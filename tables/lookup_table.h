@@ -27,6 +27,9 @@ struct index_map {
     int emin = -8;              // minifloat: values below 2^emin are subnormal (linear)
     int range_log2 = 0;         // linear: log2(hi - lo) when that is an integer (see linear())
     int64_t lo_integer = 0;     // linear: lo, an integer (checked by lookup_table)
+    // linear: |lo| <= 1 and range_log2 in [0, 21], decided once by linear(): the address of a
+    // word below 2^40 with 1 to 39 fraction bits is then formed in 64 bits (address_of_kind)
+    bool small_range = false;
 
     static index_map periodic(int bits);
     static index_map linear(int bits, double lo, double hi);
@@ -42,7 +45,9 @@ struct index_map {
     // to address_of(value_of(w)) for every word (tests/core/test_tables.cpp).
     uint32_t address_of(fixed_word w) const;
     // address_of(w) for a map of kind K (the caller knows the kind: one branch less per read).
-    template <kind K>
+    // BitsChecked: `bits` is known to lie in [1, 20] (lookup_table checks its map), so that the
+    // range tests of the periodic address's shift fold away where w's point is a constant.
+    template <kind K, bool BitsChecked = false>
     uint32_t address_of_kind(fixed_word w) const;
     double grid_value(uint32_t address) const;  // the input value an entry stands for
     std::string describe() const;
@@ -63,20 +68,20 @@ inline int64_t round_shift_nearest_64(int64_t x, int s) {
 }
 
 // Inline: every table read of the bit-accurate datapath forms an address.
-template <index_map::kind K>
+template <index_map::kind K, bool BitsChecked>
 [[gnu::always_inline]] inline uint32_t index_map::address_of_kind(fixed_word w) const {
-    const uint32_t n = size();
+    const int address_bits = BitsChecked ? static_cast<int>(known_within(bits, 1, 20)) : bits;
+    const uint32_t n = 1u << address_bits;
     if constexpr (K == kind::periodic) {  // the bits below one turn, rounded at the address's LSB
-        const int s = w.frac - bits;
+        const int s = w.frac - address_bits;
         // (raw + 2^(s-1)) >> s, as ((raw >> (s-1)) + 1) >> 1: the same floor, and no overflow
         if (s > 0 && s < 64) return static_cast<uint32_t>(((w.raw >> (s - 1)) + 1) >> 1) & (n - 1);
         return static_cast<uint32_t>(static_cast<uint64_t>(round_shift_nearest(w.raw, s))) & (n - 1);
     } else if constexpr (K == kind::linear) {
         const int s = w.frac + range_log2;
-        if (w.frac >= 0 && w.frac < 40 && s > 0 && s < 62 && below_pow2(w.raw, 40) && lo_integer >= -1 &&
-            lo_integer <= 1) {
-            // the same in 64 bits: |lo| <= 1 makes |offset| <= 2^41, and n <= 2^20, so the sum
-            // stays below 2^62
+        if (w.frac >= 1 && w.frac < 40 && small_range && below_pow2(w.raw, 40)) {
+            // the same in 64 bits: s in [1, 60], |lo| <= 1 makes |offset| <= 2^41, and
+            // n <= 2^20, so the sum stays below 2^62
             const int64_t offset = w.raw - lo_integer * (int64_t{1} << w.frac);
             const int64_t k = (offset * (n - 1) + (int64_t{1} << (s - 1))) >> s;
             return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
@@ -85,7 +90,7 @@ template <index_map::kind K>
         const __int128 k = round_shift_nearest(offset * (n - 1), w.frac + range_log2);
         return static_cast<uint32_t>(k < 0 ? 0 : (k > n - 1 ? n - 1 : k));
     } else {
-        const int mant_bits = bits - exp_bits;
+        const int mant_bits = address_bits - exp_bits;
         const uint64_t m = static_cast<uint64_t>(w.raw < 0 ? -w.raw : w.raw);
         if (m == 0) return 0;
         const int lead = 63 - __builtin_clzll(m);  // leading-one detector
@@ -141,7 +146,7 @@ public:
     [[gnu::always_inline]] int64_t code_at(fixed_word x) const { return codes_[index_.address_of(x)]; }
     // code_at(x) for a table whose index map is of kind K.
     template <index_map::kind K>
-    [[gnu::always_inline]] int64_t code_at_kind(fixed_word x) const { return codes_[index_.address_of_kind<K>(x)]; }
+    [[gnu::always_inline]] int64_t code_at_kind(fixed_word x) const { return codes_[index_.address_of_kind<K, true>(x)]; }
 
     // The entry at the address of x (the specification's address map, in double).
     double read(double x) const { return entries_[index_.address_of(x)]; }
