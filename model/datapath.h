@@ -248,14 +248,23 @@ template <class V>
 struct polar_words {
     V phi, theta;  // turns
 };
+// A word of input_angles (of the angle format f, in [0, 1] turn) restated as such, e.g. after
+// a copy: where f is a constant, so are its binary point and range for the compiler, which then
+// drops the saturation of a sum or difference of two angles that cannot fire. Not a test.
+inline double angle_input_word(double x, const fixed_format&) { return x; }
+[[gnu::always_inline]] inline fixed_word angle_input_word(fixed_word w, const fixed_format& f) {
+    if (f.frac < 0 || f.frac > 61) return w;
+    return {known_within(w.raw, 0, int64_t{1} << f.frac), f.frac};
+}
 template <class Dp>
 [[gnu::always_inline]] inline polar_words<typename Dp::value> input_angles(const Dp& dp, const polar& p) {
     const fixed_format& f = dp.formats().angle;
     const bool phi_in_range = p.phi >= 0.0 && p.phi < two_pi;  // wrap_phi's own test
     const bool theta_in_range = p.theta >= 0.0 && p.theta <= pi;
-    return {phi_in_range ? dp.input_in_unit(radians_to_turns(p.phi), f) : dp.input(radians_to_turns(wrap_phi(p.phi)), f),
-            theta_in_range ? dp.input_in_unit(radians_to_turns(p.theta), f)
-                           : dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f)};
+    const auto phi = phi_in_range ? dp.input_in_unit(radians_to_turns(p.phi), f) : dp.input(radians_to_turns(wrap_phi(p.phi)), f);
+    const auto theta = theta_in_range ? dp.input_in_unit(radians_to_turns(p.theta), f)
+                                      : dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f);
+    return {angle_input_word(phi, f), angle_input_word(theta, f)};
 }
 
 // Wiring, not arithmetic, so not counted, for both number types: a shift by one, a

@@ -22,16 +22,14 @@ struct angular_inputs {
 // Inline, as every helper below (and input_angles, model/datapath.h), so that the words' binary
 // points stay constants where the formats are (a word passed to a function compiled apart
 // carries its point at run time).
-// An input word (of the angle format) restated as a word of that format: after the copies of
-// the normal's words into both rotations of a pair, the compiler keeps the binary point and
-// the range a constant only when told again.
-inline double angle_word(double x, const fixed_format&) { return x; }
-inline fixed_word angle_word(fixed_word w, const fixed_format& f) { return known_word_of(w, f); }
-
+// The input words restated (angle_input_word, model/datapath.h): after the copies of the
+// normal's words into both rotations of a pair, the compiler keeps the binary point and the
+// range a constant only when told again.
 template <class Dp, class V = typename Dp::value>
 [[gnu::always_inline]] inline angular_inputs<V> inputs_of(const Dp& dp, const polar_words<V>& a, const polar_words<V>& n) {
     const fixed_format& f = dp.formats().angle;
-    return {angle_word(a.phi, f), angle_word(a.theta, f), angle_word(n.phi, f), angle_word(n.theta, f)};
+    return {angle_input_word(a.phi, f), angle_input_word(a.theta, f), angle_input_word(n.phi, f),
+            angle_input_word(n.theta, f)};
 }
 
 template <class Dp>
