@@ -19,7 +19,7 @@ struct angular_inputs {
     V phi_a, theta_a, phi_n, theta_n;
 };
 
-// Inline, as every helper below (and input_angles, model/datapath.h), so that the words' binary
+// Inline, as every function below (and input_angles, model/datapath.h), so that the words' binary
 // points stay constants where the formats are (a word passed to a function compiled apart
 // carries its point at run time).
 // The input words restated (angle_input_word, model/datapath.h): after the copies of the
