@@ -17,8 +17,10 @@
 #pragma once
 
 #include "model/numeric/fixed_point.h"
+#include "model/numeric/polar.h"
 #include "tables/table_set.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -86,6 +88,7 @@ struct datapath_formats {
 struct float_arith {
     using value = double;
     static value input(double x, const fixed_format&) { return x; }
+    static value input_in_unit(double x, const fixed_format&) { return x; }
     static value constant(double c, const fixed_format&) { return c; }
     static value exactly(double x) { return x; }
     static value add(value a, value b, const fixed_format&) { return a + b; }
@@ -107,15 +110,16 @@ struct float_arith {
 struct fixed_arith {
     using value = fixed_word;
     static constexpr bool constant_formats = false;
-    static value input(double x, const fixed_format& f) { return to_word(x, f); }
-    static value constant(double c, const fixed_format& f) { return to_word(c, f); }
+    [[gnu::always_inline]] static value input(double x, const fixed_format& f) { return known_word_of(to_word(x, f), f); }
+    [[gnu::always_inline]] static value input_in_unit(double x, const fixed_format& f) { return to_word_in_unit(x, f); }
+    [[gnu::always_inline]] static value constant(double c, const fixed_format& f) { return known_word_of(to_word(c, f), f); }
     static value exactly(double x) { return exact_word(x); }
     [[gnu::always_inline]] static value add(value a, value b, const fixed_format& f) { return word_add(a, b, f); }
     [[gnu::always_inline]] static value sub(value a, value b, const fixed_format& f) { return word_sub(a, b, f); }
     [[gnu::always_inline]] static value mul(value a, value b, const fixed_format& f) { return word_mul(a, b, f); }
-    // Words of f (the binary point restated, a constant where f is: see word_add_wide).
-    static value div(value a, value b, const fixed_format& f) { return {word_div(a, b, f).raw, f.frac}; }
-    static value sqrt(value a, const fixed_format& f) { return {word_sqrt(a, f).raw, f.frac}; }
+    // Words of f (restated, a constant binary point where f is: see word_add_wide).
+    static value div(value a, value b, const fixed_format& f) { return known_word_of(word_div(a, b, f), f); }
+    static value sqrt(value a, const fixed_format& f) { return known_word_of(word_sqrt(a, f), f); }
     [[gnu::always_inline]] static value read(const lookup_table& t, table_id, value x) { return t.read_word(x); }
     static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
         return {read(t[a], a, x), read(t[b], b, x)};
@@ -142,12 +146,14 @@ struct fixed_arith_paper_formats : fixed_arith {
     [[gnu::always_inline]] static value read(const lookup_table& t, table_id id, value x) {
         const int frac = entry_frac_at_16_bits(id) >= 0 ? entry_frac_at_16_bits(id) : light_entry_frac;
         switch (index_kind_of(id)) {  // a constant where the algorithm names its table
-            case index_map::kind::periodic: return {t.code_at_kind<index_map::kind::periodic>(x), frac};
-            case index_map::kind::linear: return {t.code_at_kind<index_map::kind::linear>(x), frac};
-            case index_map::kind::minifloat: return {t.code_at_kind<index_map::kind::minifloat>(x), frac};
+            case index_map::kind::periodic: return {entry_code(t.code_at_kind<index_map::kind::periodic>(x)), frac};
+            case index_map::kind::linear: return {entry_code(t.code_at_kind<index_map::kind::linear>(x)), frac};
+            case index_map::kind::minifloat: return {entry_code(t.code_at_kind<index_map::kind::minifloat>(x)), frac};
         }
         return t.read_word(x);  // not reached: every kind is a case
     }
+    // A ROM code of a 16-bit entry, signed or not (fits() holds: every entry has 16 bits).
+    [[gnu::always_inline]] static int64_t entry_code(int64_t code) { return known_within(code, -(int64_t{1} << 15), (int64_t{1} << 16) - 1); }
     [[gnu::always_inline]] static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, value x) {
         return {read(t[a], a, x), read(t[b], b, x)};
     }
@@ -186,6 +192,8 @@ public:
 
     // A value entering the unit (an input register): quantised, not counted.
     value input(double x, const fixed_format& f) const { return Arith::input(x, f); }
+    // input(x, f) for x in [0, 1] (not NaN), in fewer operations.
+    [[gnu::always_inline]] value input_in_unit(double x, const fixed_format& f) const { return Arith::input_in_unit(x, f); }
     // A constant operand (e.g. 90 degrees), as a word of f. Not counted: wiring.
     value constant(double c, const fixed_format& f) const { return Arith::constant(c, f); }
     // An earlier result of this datapath, kept as a double between calls, as a value again
@@ -230,6 +238,33 @@ auto with_datapath(const table_set& tables, op_counts* each, F&& algorithm) {
     if (fixed_arith_paper_formats::fits(tables))
         return algorithm(basic_datapath<fixed_arith_paper_formats>(tables));
     return algorithm(basic_datapath<fixed_arith>(tables));
+}
+
+// A direction's angles as words of the angle format, in turns (the input registers of the
+// angular units): phi wrapped into [0, 2 pi), theta clamped to [0, pi]. Inline, so that the
+// words' binary points stay constants where the formats are. An angle already in range (every
+// unit's output, nearly every input) takes input_in_unit: its turns lie in [0, 1].
+template <class V>
+struct polar_words {
+    V phi, theta;  // turns
+};
+// A word of input_angles (of the angle format f, in [0, 1] turn) restated as such, e.g. after
+// a copy: where f is a constant, so are its binary point and range for the compiler, which then
+// drops the saturation of a sum or difference of two angles that cannot fire. Not a test.
+inline double angle_input_word(double x, const fixed_format&) { return x; }
+[[gnu::always_inline]] inline fixed_word angle_input_word(fixed_word w, const fixed_format& f) {
+    if (f.frac < 0 || f.frac > 61) return w;
+    return {known_within(w.raw, 0, int64_t{1} << f.frac), f.frac};
+}
+template <class Dp>
+[[gnu::always_inline]] inline polar_words<typename Dp::value> input_angles(const Dp& dp, const polar& p) {
+    const fixed_format& f = dp.formats().angle;
+    const bool phi_in_range = p.phi >= 0.0 && p.phi < two_pi;  // wrap_phi's own test
+    const bool theta_in_range = p.theta >= 0.0 && p.theta <= pi;
+    const auto phi = phi_in_range ? dp.input_in_unit(radians_to_turns(p.phi), f) : dp.input(radians_to_turns(wrap_phi(p.phi)), f);
+    const auto theta = theta_in_range ? dp.input_in_unit(radians_to_turns(p.theta), f)
+                                      : dp.input(radians_to_turns(std::clamp(p.theta, 0.0, pi)), f);
+    return {angle_input_word(phi, f), angle_input_word(theta, f)};
 }
 
 // Wiring, not arithmetic, so not counted, for both number types: a shift by one, a
