@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
+#include <tuple>
 
 namespace bumpsim {
 
@@ -88,8 +89,9 @@ std::shared_ptr<const lookup_table> shared_table(const table_set::table_key& key
 }  // namespace
 
 bool table_set::table_key::operator<(const table_key& o) const {
-    return std::tie(id, index_bits, entry_bits, light, positive_domain) <
-           std::tie(o.id, o.index_bits, o.entry_bits, o.light, o.positive_domain);
+    return std::tie(id, index_kind, index_bits, exp_bits, emin, lo, hi, entry_bits, entry_frac, entry_signed, parameters) <
+           std::tie(o.id, o.index_kind, o.index_bits, o.exp_bits, o.emin, o.lo, o.hi, o.entry_bits, o.entry_frac,
+                    o.entry_signed, o.parameters);
 }
 
 table_set::table_set(const numeric_config& config, const phong_params& phong, light_table_range light_range)
@@ -101,21 +103,24 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
     const double rlim = reciprocal_limit(e);
     using fmt = fixed_format;
     const bool positive = light_range == light_table_range::positive;
-    // The key names everything a recipe's entries depend on (table sets with equal keys share the
-    // table): a new parameter of a table's function or format goes into table_key too.
+    // The key (table_key) is formed from what makes a recipe: its index map and entry format
+    // whole, and `parameters`, the doubles its function closes over (table sets with equal keys
+    // share the table).
     auto put = [&](table_id id, std::string function, std::function<double(double)> f,
                    index_map idx, fixed_format entry, std::string domain,
-                   std::function<double(double)> exact = nullptr) {
+                   std::function<double(double)> exact = nullptr, std::array<double, 3> parameters = {}) {
         table_key& key = keys_[static_cast<int>(id)];
         key.id = static_cast<int>(id);
+        key.index_kind = static_cast<int>(idx.type);
         key.index_bits = idx.bits;
+        key.exp_bits = idx.exp_bits;
+        key.emin = idx.emin;
+        key.lo = bits_of(idx.lo);
+        key.hi = bits_of(idx.hi);
         key.entry_bits = entry.bits;
-        if (id == table_id::diffuse)  // Ia ka + Ii kd max(0, x)
-            key.light = {bits_of(phong.ambient_intensity), bits_of(phong.ka), bits_of(phong.light_intensity),
-                         bits_of(phong.kd)};
-        if (id == table_id::specular)  // Ii ks max(0, x)^n
-            key.light = {bits_of(phong.light_intensity), bits_of(phong.ks), bits_of(phong.shininess)};
-        key.positive_domain = positive && (id == table_id::diffuse || id == table_id::specular);
+        key.entry_frac = entry.frac;
+        key.entry_signed = entry.is_signed;
+        for (size_t i = 0; i < parameters.size(); ++i) key.parameters[i] = bits_of(parameters[i]);
         entry_formats_[static_cast<int>(id)] = entry;
         recipes_[static_cast<int>(id)] = [=] {
             return std::make_unique<lookup_table>(table_name(id), function, f, idx, entry, domain, exact);
@@ -134,11 +139,11 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
     put(table_id::rsin, "1 / sin(2 pi x), saturated",
         [=](double x) { return saturated_reciprocal(sin_of_turns(x), rlim); },
         index_map::periodic(n), fmt::for_range(e, rlim, true), "x in turns, one period",
-        [](double x) { return saturated_reciprocal(sin_of_turns(x), float_limit); });
+        [](double x) { return saturated_reciprocal(sin_of_turns(x), float_limit); }, {rlim});
     put(table_id::rcos, "1 / cos(2 pi x), saturated",
         [=](double x) { return saturated_reciprocal(cos_of_turns(x), rlim); },
         index_map::periodic(n), fmt::for_range(e, rlim, true), "x in turns, one period",
-        [](double x) { return saturated_reciprocal(cos_of_turns(x), float_limit); });
+        [](double x) { return saturated_reciprocal(cos_of_turns(x), float_limit); }, {rlim});
     put(table_id::tprop, "1 - acos(|y|) / 90 deg (eq. 30)",
         [](double y) { return 1.0 - std::acos(std::clamp(std::fabs(y), 0.0, 1.0)) / (pi / 2); },
         index_map::linear(n, 0.0, 1.0), fmt::for_range(e, 1.0, false), "|y| in [0, 1]");
@@ -161,11 +166,11 @@ table_set::table_set(const numeric_config& config, const phong_params& phong, li
     put(table_id::diffuse, "Ia ka + Ii kd max(0, x)",
         [=](double x) { return ambient + ii * kd * std::max(0.0, x); },
         index_map::linear(nl, light_lo, 1.0), fmt::for_range(e, std::max(dmax, 1.0), false),
-        positive ? "x = N'.L' in [0, 1] (below 0: the entry at 0)" : "x = N'.L' in [-1, 1]");
+        positive ? "x = N'.L' in [0, 1] (below 0: the entry at 0)" : "x = N'.L' in [-1, 1]", nullptr, {ambient, ii, kd});
     put(table_id::specular, "Ii ks max(0, x)^n",
         [=](double x) { return ii * ks * std::pow(std::max(0.0, x), sh); },
         index_map::linear(nl, light_lo, 1.0), fmt::for_range(e, std::max(smax, 1.0), false),
-        positive ? "x = N'.H' in [0, 1] (below 0: the entry at 0)" : "x = N'.H' in [-1, 1]");
+        positive ? "x = N'.H' in [0, 1] (below 0: the entry at 0)" : "x = N'.H' in [-1, 1]", nullptr, {ii, ks, sh});
     paper_formats_ = config_.datapath_bits == 32 && config_.entry_bits == 16 &&
                      entry_format(table_id::diffuse).frac == light_entry_frac_at_16_bits &&
                      entry_format(table_id::specular).frac == light_entry_frac_at_16_bits;

@@ -155,11 +155,15 @@ public:
     uint64_t accesses(table_id id) const { return accesses_[static_cast<int>(id)]; }
     void reset_accesses() { accesses_ = {}; }
 
-    // What a table's entries depend on, the key under which table sets share it.
+    // What a table's entries depend on, the key under which table sets share it: the table, its
+    // index map and entry format whole, and the bits of the doubles its function closes over.
     struct table_key {
-        int id = 0, index_bits = 0, entry_bits = 0;
-        std::array<uint64_t, 4> light{};  // the light tables: the bits of the material's doubles they use
-        bool positive_domain = false;      // the light tables: light_table_range::positive
+        int id = 0;
+        int index_kind = 0, index_bits = 0, exp_bits = 0, emin = 0;
+        uint64_t lo = 0, hi = 0;  // the index map's range, as bits
+        int entry_bits = 0, entry_frac = 0;
+        bool entry_signed = false;
+        std::array<uint64_t, 3> parameters{};
         bool operator<(const table_key& o) const;
     };
 

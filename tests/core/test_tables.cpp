@@ -281,8 +281,12 @@ TEST_CASE("table sets share the tables whose entries are the same, and only thos
     float_mode.float_mode = true;
     phong_params shinier = test_phong;
     shinier.shininess = 40.0;
+    // Ia ka is what the diffuse table depends on, not Ia and ka apart: swapped, the same product
+    phong_params swapped = test_phong;
+    std::swap(swapped.ambient_intensity, swapped.ka);
     const table_set a(c10, test_phong), b(c10, test_phong), wider(c12, test_phong), f(float_mode, test_phong),
-        other_material(c10, shinier), positive(c10, test_phong, light_table_range::positive);
+        other_material(c10, shinier), positive(c10, test_phong, light_table_range::positive),
+        narrower_entries(table_config(10, 12), test_phong), same_product(c10, swapped);
     for (int i = 0; i < table_count; ++i) {
         const table_id id = static_cast<table_id>(i);
         INFO(table_name(id));
@@ -294,6 +298,8 @@ TEST_CASE("table sets share the tables whose entries are the same, and only thos
         CHECK((&a[id] == &positive[id]) == !light);
         // the diffuse table does not depend on the shininess; the specular one does
         CHECK((&a[id] == &other_material[id]) == (id != table_id::specular));
+        CHECK(&a[id] != &narrower_entries[id]);  // the entry format is part of the key
+        CHECK(&a[id] == &same_product[id]);
     }
     CHECK(other_material[table_id::specular].codes() != a[table_id::specular].codes());
 }
