@@ -17,10 +17,11 @@ double thread_cpu_seconds() {
 }
 
 // Blocks per range (blocks with triangles: a sampled frame's ranges are as full as a whole
-// frame's, so the workers run as far ahead): enough work per hand-over that the threads rarely meet at the lock (the
-// default block is 2 x 2 pixels), few enough that a range's fragments are still in the cache
-// when the consumer takes them (one thread through the ranges alone took 5-8 % less CPU than
-// with 512, README.md "Where the threads wait") and the first range is ready soon.
+// frame's, so the workers run as far ahead): enough work per hand-over that the threads rarely
+// meet at the lock (the default block is 2 x 2 pixels), few enough that a range's fragments are
+// still in the cache when the consumer takes them (one thread through the ranges alone took
+// 5-8 % less CPU than with 512, docs/performance.md "Where the threads wait") and the first
+// range is ready soon.
 constexpr int64_t blocks_per_range = 128;
 // Ranges in flight per thread (the consumer's included): how far ahead the threads may run.
 constexpr int ranges_per_thread = 8;
