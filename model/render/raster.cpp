@@ -119,6 +119,8 @@ struct raster_core::triangle_setup {
     void screen_weights(const int64_t (&e)[3], double (&w)[3]) const {
         for (int i = 0; i < 3; ++i) w[i] = static_cast<double>(e[i]) * inv_area2;
     }
+    // The depth at weights w (screen-space: depth is affine on the screen).
+    double depth_at(const double (&w)[3]) const { return w[0] * depth[0] + w[1] * depth[1] + w[2] * depth[2]; }
 };
 
 // What a visible fragment of a triangle interpolates: its channels, in channels_ from
@@ -499,7 +501,7 @@ double least_depth(const setup& s, int subpixel_bits, int xa, int xb, int ya, in
             edges_at(s, subpixel_bits, x, y, e);
             double w[3];
             s.screen_weights(e, w);
-            const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
+            const double d = s.depth_at(w);
             const double terms = std::abs(w[0] * s.depth[0]) + std::abs(w[1] * s.depth[1]) + std::abs(w[2] * s.depth[2]);
             corners = std::min(corners, d - rounding * (size + terms));
         }
@@ -555,7 +557,7 @@ block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_
                 if (!covers(s, e)) continue;
                 double w[3];
                 s.screen_weights(e, w);
-                const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
+                const double d = s.depth_at(w);
                 if (!(d >= 0.0 && d <= 1.0)) { ++counts.depth_clipped; continue; }
                 ++r.depth_tests;
                 const uint32_t q = quantize_depth(d);
@@ -596,7 +598,7 @@ raster_core::frame_coverage raster_core::coverage() const {
                     edges_at(s, sp, static_cast<int>(x), y, e);
                     double w[3];
                     s.screen_weights(e, w);
-                    const double d = w[0] * s.depth[0] + w[1] * s.depth[1] + w[2] * s.depth[2];
+                    const double d = s.depth_at(w);
                     if (!(d >= 0.0 && d <= 1.0)) continue;
                     ++c.depth_tests[static_cast<size_t>(y)];
                     if (quantize_depth(d) == depth_clear) continue;
