@@ -119,41 +119,24 @@ memory_port::memory_port() { payload_.set_extension(&acceptance_); }
 // The extension is the port's own member: take it off before the payload's destructor would free it.
 memory_port::~memory_port() { payload_.clear_extension(&acceptance_); }
 
-cycle_count memory_port::read(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
-                              uint64_t address, uint8_t* data, uint32_t length, cycle_count at) {
-    return access(target, clock, tlm::TLM_READ_COMMAND, address, data, length, at);
-}
-
-cycle_count memory_port::write(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
-                               uint64_t address, const uint8_t* data, uint32_t length, cycle_count at) {
-    return access(target, clock, tlm::TLM_WRITE_COMMAND, address, const_cast<uint8_t*>(data), length, at);
-}
-
-memory* memory_port::direct(tlm::tlm_initiator_socket<>& target) {
-    if (probed_ != &target) {
-        probed_ = &target;
-        timed_access t;
-        tlm::tlm_generic_payload request;
-        request.set_extension(&t);
-        request.set_command(tlm::TLM_READ_COMMAND);
-        tlm::tlm_dmi dmi;
-        direct_ = target->get_direct_mem_ptr(request, dmi) ? t.target : nullptr;
-        request.clear_extension(&t);
-    }
+memory* memory_port::probe(tlm::tlm_initiator_socket<>& target) {
+    probed_ = &target;
+    timed_access t;
+    tlm::tlm_generic_payload request;
+    request.set_extension(&t);
+    request.set_command(tlm::TLM_READ_COMMAND);
+    tlm::tlm_dmi dmi;
+    direct_ = target->get_direct_mem_ptr(request, dmi) ? t.target : nullptr;
+    request.clear_extension(&t);
     return direct_;
 }
 
-cycle_count memory_port::access(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
-                                tlm::tlm_command command, uint64_t address, uint8_t* data,
-                                uint32_t length, cycle_count at) {
-    if (memory* m = direct(target)) {
-        if (!m->in_range(address, length))
-            SC_REPORT_FATAL("bumpsim/memory", ("memory access out of range at address " + std::to_string(address)).c_str());
-        return m->serve(command == tlm::TLM_WRITE_COMMAND, address, data, length, clock.not_before_now(at),
-                        acceptance_.accepted);
-    }
+cycle_count memory_port::transport(tlm::tlm_initiator_socket<>& target, const clock_domain& clock, bool write,
+                                   uint64_t address, uint8_t* data, uint32_t length, cycle_count at) {
+    if (direct_)  // granted, but the range is not the memory's
+        SC_REPORT_FATAL("bumpsim/memory", ("memory access out of range at address " + std::to_string(address)).c_str());
     if (!data) SC_REPORT_FATAL("bumpsim/memory", "a timing-only read needs a memory with timed direct access");
-    payload_.set_command(command);
+    payload_.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
     payload_.set_address(address);
     payload_.set_data_ptr(data);
     payload_.set_data_length(length);

@@ -126,18 +126,31 @@ public:
     // (timing only; direct access only: a b_transport read needs a buffer). A response other
     // than OK, or an address out of range, is a model bug (SC_REPORT_FATAL).
     cycle_count read(tlm::tlm_initiator_socket<>& target, const clock_domain& clock, uint64_t address,
-                     uint8_t* data, uint32_t length, cycle_count at);
+                     uint8_t* data, uint32_t length, cycle_count at) {
+        return access(target, clock, false, address, data, length, at);
+    }
     // The cycle the memory's request queue took the last access (>= its issue cycle).
     cycle_count accepted() const { return acceptance_.accepted; }
     cycle_count write(tlm::tlm_initiator_socket<>& target, const clock_domain& clock, uint64_t address,
-                      const uint8_t* data, uint32_t length, cycle_count at);
+                      const uint8_t* data, uint32_t length, cycle_count at) {
+        return access(target, clock, true, address, const_cast<uint8_t*>(data), length, at);
+    }
 
 private:
-    cycle_count access(tlm::tlm_initiator_socket<>& target, const clock_domain& clock,
-                       tlm::tlm_command command, uint64_t address, uint8_t* data, uint32_t length,
-                       cycle_count at);
-    // The memory behind `target` if it grants timed direct access, else null (asked once per socket).
-    memory* direct(tlm::tlm_initiator_socket<>& target);
+    // The direct access inline (one pointer compare for the probe, one range check); the
+    // transport, the first probe and an access out of range out of line.
+    cycle_count access(tlm::tlm_initiator_socket<>& target, const clock_domain& clock, bool write,
+                       uint64_t address, uint8_t* data, uint32_t length, cycle_count at) {
+        memory* m = probed_ == &target ? direct_ : probe(target);
+        if (m && m->in_range(address, length))
+            return m->serve(write, address, data, length, clock.not_before_now(at), acceptance_.accepted);
+        return transport(target, clock, write, address, data, length, at);
+    }
+    // Asks `target` once for timed direct access: the memory behind it, or null.
+    memory* probe(tlm::tlm_initiator_socket<>& target);
+    // The access by b_transport of the reusable payload (a direct access out of range is fatal).
+    cycle_count transport(tlm::tlm_initiator_socket<>& target, const clock_domain& clock, bool write,
+                          uint64_t address, uint8_t* data, uint32_t length, cycle_count at);
     tlm::tlm_generic_payload payload_;
     memory_acceptance acceptance_;
     const void* probed_ = nullptr;  // the socket `direct_` was asked of

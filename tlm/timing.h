@@ -54,32 +54,30 @@ struct unit_timing {
     uint32_t lanes = 1;
 };
 
-// The one clock: conversion between cycles and SystemC time.
+// The one clock: conversion between cycles and SystemC time. The shell keeps its times in
+// integer cycles and converts only at a socket (a b_transport's delay); the current time is
+// read inline (the simulation context's time stamp, what sc_time_stamp() returns, without the
+// library call).
 class clock_domain {
 public:
     explicit clock_domain(double mhz)
         : mhz_(mhz), period_ps_(static_cast<uint64_t>(1e6 / mhz + 0.5)) {}
     double mhz() const { return mhz_; }
-    sc_core::sc_time period() const { return sc_core::sc_time::from_value(period_ps_ * ps_units()); }
+    sc_core::sc_time period() const { return sc_core::sc_time::from_value(unit()); }
     // Absolute cycle of the time `delay` after now.
-    cycle_count at(const sc_core::sc_time& delay) const {
-        return (sc_core::sc_time_stamp() + delay).value() / (period_ps_ * ps_units());
-    }
+    cycle_count at(const sc_core::sc_time& delay) const { return (now_value() + delay.value()) / unit(); }
     // The delay from now until absolute cycle c (never negative).
     sc_core::sc_time delay_until(cycle_count c) const {
-        const sc_core::sc_time t = sc_core::sc_time::from_value(c * period_ps_ * ps_units());
-        const sc_core::sc_time now = sc_core::sc_time_stamp();
-        return t > now ? t - now : sc_core::SC_ZERO_TIME;
+        const uint64_t t = c * unit(), now = now_value();
+        return t > now ? sc_core::sc_time::from_value(t - now) : sc_core::SC_ZERO_TIME;
     }
     // Cycle c, or the current cycle if c is already past: at(delay_until(c)) without the
     // conversions (one multiplication when c is not past).
     cycle_count not_before_now(cycle_count c) const {
-        const uint64_t now = sc_core::sc_time_stamp().value(), unit = period_ps_ * ps_units();
-        return c * unit >= now ? c : now / unit;
+        const uint64_t now = now_value(), u = unit();
+        return c * u >= now ? c : now / u;
     }
-    sc_core::sc_time duration(cycle_count c) const {
-        return sc_core::sc_time::from_value(c * period_ps_ * ps_units());
-    }
+    sc_core::sc_time duration(cycle_count c) const { return sc_core::sc_time::from_value(c * unit()); }
     double nanoseconds(cycle_count c) const { return c * 1e3 / mhz_; }
 
 private:
@@ -88,6 +86,10 @@ private:
         static const uint64_t u = sc_core::sc_time(1, sc_core::SC_PS).value();
         return u;
     }
+    // SystemC time units per cycle.
+    uint64_t unit() const { return period_ps_ * ps_units(); }
+    // sc_time_stamp().value(), inline.
+    static uint64_t now_value() { return sc_core::sc_get_curr_simcontext()->time_stamp().value(); }
     double mhz_;
     uint64_t period_ps_;
 };
