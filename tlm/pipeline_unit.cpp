@@ -31,7 +31,7 @@ void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_t
     int64_t leaving = 0;  // fragments leaving the FIFO at cycle `left` (traced as one change)
     cycle_count left = 0;
     for (uint64_t j = 0; j < n; ++j) {  // fragment j enters the stage with item j x items / n
-        const cycle_count c = stage_.issue(slot, n ? j * items / n : 0);
+        const cycle_count c = stage_.issue(slot, j * items / n);
         fifo_.started(c);
         if (tap_) {
             if (leaving && c != left) {

@@ -21,28 +21,36 @@ using byte_count = uint64_t;
 class cycle_queue {
 public:
     void push(cycle_count c) {
-        if (size_ == ring_.size()) grow();
-        ring_[(head_ + size_) & (ring_.size() - 1)] = c;
+        if (size_ == capacity_) grow();
+        ring_[(head_ + size_) & (capacity_ - 1)] = c;
         ++size_;
     }
-    // Drop the cycles at or before c; returns how many are left.
+    // Drop the cycles at or before c; returns how many are left. (Head and size are kept in
+    // locals: a store to the ring's words could otherwise alias them at every step.)
     size_t drop_through(cycle_count c) {
-        while (size_ && ring_[head_] <= c) {
-            head_ = (head_ + 1) & (ring_.size() - 1);
-            --size_;
+        size_t head = head_, size = size_;
+        const size_t mask = capacity_ - 1;
+        const cycle_count* ring = ring_.data();
+        while (size && ring[head] <= c) {
+            head = (head + 1) & mask;
+            --size;
         }
-        return size_;
+        head_ = head;
+        size_ = size;
+        return size;
     }
     size_t size() const { return size_; }
 
 private:
     void grow() {
-        std::vector<cycle_count> r(ring_.empty() ? 64 : ring_.size() * 2);  // a power of two
-        for (size_t i = 0; i < size_; ++i) r[i] = ring_[(head_ + i) & (ring_.size() - 1)];
+        std::vector<cycle_count> r(capacity_ ? capacity_ * 2 : 64);  // a power of two
+        for (size_t i = 0; i < size_; ++i) r[i] = ring_[(head_ + i) & (capacity_ - 1)];
         ring_.swap(r);
+        capacity_ = ring_.size();
         head_ = 0;
     }
     std::vector<cycle_count> ring_;
+    size_t capacity_ = 0;  // ring_.size()
     size_t head_ = 0, size_ = 0;
 };
 
