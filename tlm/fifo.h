@@ -40,16 +40,26 @@ public:
         accepted_at_ = accepted;
         return accepted;
     }
-    // The next fragment of the batch just accepted leaves the FIFO (enters the stage) at cycle c;
-    // called once per fragment, in order.
-    void started(cycle_count c) {
-        if (depth_) {
-            starts_[start_slot_] = c;
-            if (++start_slot_ == depth_) start_slot_ = 0;
+    // The `n` fragments of the batch just accepted leave the FIFO (enter the unit's stage):
+    // fragment j at cycle entry(j), in order. The counters are kept in locals over the batch
+    // (a store to a ring's word could otherwise alias each of them at every fragment).
+    template <class Entry>
+    void started(uint64_t n, const Entry& entry) {
+        const cycle_count accepted = accepted_at_;
+        uint64_t residency = residency_;
+        uint32_t slot = start_slot_;
+        for (uint64_t j = 0; j < n; ++j) {
+            const cycle_count c = entry(j);
+            if (depth_) {
+                starts_[slot] = c;
+                if (++slot == depth_) slot = 0;
+            }
+            pending_.push(c);
+            residency += c > accepted ? c - accepted : 0;
         }
-        pending_.push(c);
-        residency_ += c > accepted_at_ ? c - accepted_at_ : 0;
-        ++fragments_;
+        residency_ = residency;
+        start_slot_ = slot;
+        fragments_ += n;
     }
 
     uint32_t depth() const { return depth_; }

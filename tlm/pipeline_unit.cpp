@@ -27,13 +27,14 @@ void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_t
     stage_.occupy(slot, accepted, items);
     const cycle_count ready = process(batch, slot);
     const uint32_t lanes = stage_.timing().lanes;
-    if (tap_) tap_->on_fifo({tap_id_, accepted, static_cast<int64_t>(n)});
-    int64_t leaving = 0;  // fragments leaving the FIFO at cycle `left` (traced as one change)
-    cycle_count left = 0;
-    for (uint64_t j = 0; j < n; ++j) {  // fragment j enters the stage with item j x items / n
-        const cycle_count c = stage_.issue(slot, j * items / n);
-        fifo_.started(c);
-        if (tap_) {
+    const auto entry = [&](uint64_t j) { return stage_.issue(slot, j * items / n); };  // with item j x items / n
+    fifo_.started(n, entry);
+    if (tap_) {  // trace tap (docs/traces.md): the batch in, its fragments out (one change per cycle)
+        tap_->on_fifo({tap_id_, accepted, static_cast<int64_t>(n)});
+        int64_t leaving = 0;  // fragments leaving the FIFO at cycle `left`
+        cycle_count left = 0;
+        for (uint64_t j = 0; j < n; ++j) {
+            const cycle_count c = entry(j);
             if (leaving && c != left) {
                 tap_->on_fifo({tap_id_, left, -leaving});
                 leaving = 0;
@@ -41,8 +42,8 @@ void pipeline_unit::b_transport(tlm::tlm_generic_payload& payload, sc_core::sc_t
             left = c;
             ++leaving;
         }
+        if (leaving) tap_->on_fifo({tap_id_, left, -leaving});
     }
-    if (tap_ && leaving) tap_->on_fifo({tap_id_, left, -leaving});
     const cycle_count leave = std::max(slot.finish, ready) + stage_.timing().latency;
     const stall_account::gap idle = stalls_.batch(slot.start_ticks, slot.end_ticks, ready, slot.stalled_ticks());
     ++batches_;

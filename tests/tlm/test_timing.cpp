@@ -3,6 +3,7 @@
 // a fast stage and a slow one; the stall breakdown adding up to the frame's cycles.
 #include "harness.h"
 #include "test_scenes.h"
+#include "tlm/fifo.h"
 #include "tlm/memory.h"
 #include "tlm/pipeline.h"
 
@@ -10,6 +11,7 @@
 #undef CHECK
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <iterator>
 #include <memory>
 #include <string>
@@ -357,6 +359,45 @@ TEST_CASE("fifo: a stage of II 2 behind one of II 1 blocks it once the FIFO of d
             CHECK(real_stat(p, g + "busy") == Approx(real_stat(p, std::string("units.") + unit + ".busy_cycles")));
         }
     }
+}
+
+TEST_CASE("cycle_queue: past its first 64 entries it grows, wraps and drops in order", "[timing][fifo]") {
+    // Pushes outrun the drops (three in, one out) over 200 cycles, so the ring wraps while
+    // full and doubles twice; what is left after each drop is what a plain deque holds.
+    cycle_queue q;
+    std::vector<cycle_count> model;  // the queue's cycles, oldest first
+    size_t dropped = 0;
+    for (cycle_count c = 1; c <= 200; ++c) {
+        for (int k = 0; k < 3; ++k) {
+            q.push(3 * c + k);
+            model.push_back(3 * c + k);
+        }
+        const cycle_count through = c;  // drops 3 c - 3 .. c: one per step on average
+        while (dropped < model.size() && model[dropped] <= through) ++dropped;
+        REQUIRE(q.drop_through(through) == model.size() - dropped);
+    }
+    CHECK(q.size() == model.size() - dropped);
+    CHECK(q.size() > 256);  // it grew past 64, 128 and 256 while wrapped
+    CHECK(q.drop_through(601) == 1);  // 602, the last pushed
+    CHECK(q.drop_through(602) == 0);
+}
+
+TEST_CASE("fifo: a batch's fragments leave at their stage entries; residency, occupancy and acceptance follow", "[timing][fifo]") {
+    // Depth 4, batches of 2: batch k offered at cycle k; its fragments enter the stage at
+    // 10 k + j (a slow stage). From k = 2 on batch k is accepted once fragment 2 k - 3 (the
+    // last one of batch k - 2) has left, at 10 (k - 2) + 1, or at k if that is later.
+    batch_fifo f(4);
+    uint64_t residency = 0;
+    for (cycle_count k = 0; k < 6; ++k) {
+        const cycle_count accepted = f.accept(k, 2);
+        CHECK(accepted == std::max<cycle_count>(k, k < 2 ? 0 : 10 * (k - 2) + 1));
+        f.started(2, [k](uint64_t j) { return 10 * k + j; });
+        for (uint64_t j = 0; j < 2; ++j) residency += 10 * k + j - accepted;
+    }
+    CHECK(f.residency_cycles() == residency);
+    CHECK(f.max_occupancy() == 4);  // the FIFO full: the batch ahead waits, its own just in
+    CHECK(f.histogram()[2] == 2);   // the first two batches found only themselves
+    CHECK(f.histogram()[4] == 4);
 }
 
 namespace {
