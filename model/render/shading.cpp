@@ -63,9 +63,15 @@ void illumination_bank::reset_counts() {
 }
 
 rgba8 modulate(const rgba8& color, double intensity) {
+    const auto channel = [intensity](uint8_t c) { return static_cast<uint8_t>(to_8bit(intensity * (c / 255.0))); };
     rgba8 out = color;
-    for (int c = 0; c < 3; ++c)
-        out[c] = static_cast<uint8_t>(to_8bit(intensity * (color[c] / 255.0)));
+    out[0] = channel(color[0]);
+    if (color[1] == color[0] && color[2] == color[0]) {  // a grey (white too): one product for the three
+        out[1] = out[2] = out[0];
+    } else {
+        out[1] = channel(color[1]);
+        out[2] = channel(color[2]);
+    }
     return out;
 }
 

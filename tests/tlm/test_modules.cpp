@@ -7,11 +7,14 @@
 #include "tlm/illumination_unit.h"
 #include "tlm/memory.h"
 #include "tlm/vector_rotation_unit.h"
+#include "model/render/shading.h"
 
 #include <systemc>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 #undef CHECK
 #include <catch2/catch.hpp>
 
@@ -268,6 +271,27 @@ TEST_CASE("bvf: texel reads through the memory socket: no reads for an object wi
         CHECK(r->sink.fragments[2].n_perturbed.theta == 0.0);
         CHECK(int(r->sink.fragments[2].base_color[2]) == 30);
     }
+}
+
+TEST_CASE("modulate: a grey's one product is what each channel's own gives", "[module][shading]") {
+    // The general form: every channel its own product, round(clamp(I * c / 255) * 255).
+    const auto per_channel = [](const rgba8& color, double intensity) {
+        rgba8 out = color;
+        for (int c = 0; c < 3; ++c) out[c] = static_cast<uint8_t>(to_8bit(intensity * (color[c] / 255.0)));
+        return out;
+    };
+    std::vector<double> intensities = {0.0, -0.0, -0.5, 1.0, 1.5, 1.0 / 255, 0.5 / 255, 254.5 / 255,
+                                       std::nan(""), std::numeric_limits<double>::infinity()};
+    for (int i = 0; i <= 4096; ++i) intensities.push_back(i / 4000.0);
+    for (const double intensity : intensities) {
+        for (int c = 0; c < 256; ++c) {
+            const uint8_t g = static_cast<uint8_t>(c);
+            const rgba8 grey{g, g, g, 77}, other{g, static_cast<uint8_t>(255 - c), static_cast<uint8_t>(c / 2), 9};
+            REQUIRE(modulate(grey, intensity) == per_channel(grey, intensity));
+            REQUIRE(modulate(other, intensity) == per_channel(other, intensity));
+        }
+    }
+    CHECK(modulate({255, 255, 255, 255}, 0.5)[1] == 128);
 }
 
 TEST_CASE("texel cache: hits misses and LRU eviction", "[module][cache]") {
