@@ -148,10 +148,10 @@ constexpr int light_map_address_bits = 10;
 constexpr uint32_t light_map_entries = uint32_t{1} << (2 * light_map_address_bits);
 
 // An intensity as an 8-bit output level: round(clamp(I, 0, 1) * 255). Inline: three calls per
-// fragment (floor_exact is std::floor, bit for bit).
+// fragment. The rounded value lies in (0.5, 255.5], so truncation is its floor.
 inline int to_8bit(double intensity) {
     if (!(intensity > 0.0)) return 0;  // also NaN
-    return static_cast<int>(floor_exact((intensity < 1.0 ? intensity : 1.0) * 255.0 + 0.5));
+    return static_cast<int>((intensity < 1.0 ? intensity : 1.0) * 255.0 + 0.5);
 }
 
 }  // namespace bumpsim

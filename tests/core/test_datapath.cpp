@@ -295,6 +295,23 @@ TEST_CASE("to_8bit rounds and clamps", "[illumination]") {
     CHECK(to_8bit(1.0 / 255.0 * 0.51) == 1);
 }
 
+TEST_CASE("to_8bit is floor(clamp(I, 0, 1) * 255 + 0.5), at every level's tie and its neighbours", "[illumination]") {
+    const auto by_floor = [](double intensity) {
+        if (!(intensity > 0.0)) return 0;
+        return static_cast<int>(std::floor((intensity < 1.0 ? intensity : 1.0) * 255.0 + 0.5));
+    };
+    std::vector<double> inputs = {std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
+                                  std::numeric_limits<double>::infinity(), 1e300};
+    for (int k = 0; k <= 256; ++k) {
+        double x = (k - 0.5) / 255.0;  // a tie
+        for (int step = 0; step < 4; ++step) x = std::nextafter(x, 0.0);
+        for (int step = 0; step < 9; ++step, x = std::nextafter(x, 2.0)) inputs.push_back(x);
+        inputs.push_back(k / 255.0);
+    }
+    for (int i = 0; i <= 100000; ++i) inputs.push_back(i / 100000.0);
+    for (const double x : inputs) REQUIRE(to_8bit(x) == by_floor(x));
+}
+
 TEST_CASE("factories know their names and reject others", "[datapath]") {
     const numeric_config c;
     CHECK(rotation_algorithm_names() ==
