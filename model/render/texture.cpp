@@ -108,6 +108,10 @@ encoded_texture empty_texture(const std::string& name, int w, int h, texel_forma
     t.format = format;
     t.encoding.phi_bits = o.phi_bits;
     t.encoding.theta_bits = o.theta_bits;
+    t.phi_mask = (uint64_t{1} << t.encoding.phi_bits) - 1;
+    t.theta_mask = (uint64_t{1} << t.encoding.theta_bits) - 1;
+    t.phi_step = t.encoding.phi_step();
+    t.theta_step = t.encoding.theta_step();
     t.texel_bytes = texel_bytes_of(format, t.encoding);
     t.addressing = texel_addressing(o.layout, w, h, o.tile_size);
     t.bytes.assign(t.addressing.texel_count() * t.texel_bytes, 0);
@@ -208,13 +212,13 @@ sample_taps taps_for(int width, int height, double u, double v, sampling_mode mo
 
 namespace {
 
-// A polar texel's vector: phi's code in the low bits of the little-endian word, theta's above.
-polar decode_polar(const encoded_texture& t, const uint8_t* texel) {
+// A polar texel's vector: phi's code in the low bits of the little-endian word, theta's above;
+// t.encoding.decode of the codes, with the steps formed once (encoded_texture::phi_step).
+inline polar decode_polar(const encoded_texture& t, const uint8_t* texel) {
     const uint64_t raw = get_le(texel, t.texel_bytes);
-    polar_encoding::code c;
-    c.phi = static_cast<uint32_t>(raw & ((uint64_t{1} << t.encoding.phi_bits) - 1));
-    c.theta = static_cast<uint32_t>((raw >> t.encoding.phi_bits) & ((uint64_t{1} << t.encoding.theta_bits) - 1));
-    return t.encoding.decode(c);
+    const uint32_t phi = static_cast<uint32_t>(raw & t.phi_mask);
+    const uint32_t theta = static_cast<uint32_t>((raw >> t.encoding.phi_bits) & t.theta_mask);
+    return {phi * t.phi_step, theta * t.theta_step};
 }
 
 polar decode_cartesian(const uint8_t* texel) {

@@ -94,6 +94,10 @@ struct encoded_texture {
     int width = 0, height = 0;
     texel_format format = texel_format::polar;
     polar_encoding encoding;  // polar texels
+    // The encoding's code masks and radians per LSB, formed once for every texel's decode (the
+    // same doubles as polar_encoding::decode's).
+    uint64_t phi_mask = 0, theta_mask = 0;
+    double phi_step = 0.0, theta_step = 0.0;
     int texel_bytes = 2;
     texel_addressing addressing;
     std::vector<uint8_t> bytes;

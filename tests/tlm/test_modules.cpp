@@ -273,6 +273,26 @@ TEST_CASE("bvf: texel reads through the memory socket: no reads for an object wi
     }
 }
 
+TEST_CASE("texture decode: a polar texel's vector is its encoding's decode of its codes, every code", "[module][layout]") {
+    const normal_map one{"n", 1, 1, {polar{0.3, 1.1}}};
+    for (const auto& [phi_bits, theta_bits] : std::vector<std::pair<int, int>>{{8, 8}, {6, 10}, {3, 5}, {9, 7}, {12, 12}}) {
+        texture_options o;
+        o.phi_bits = phi_bits;
+        o.theta_bits = theta_bits;
+        const encoded_texture t = encode_normal_map(one, o);
+        const uint32_t phi_step = phi_bits > 8 ? 7 : 1, theta_step = theta_bits > 8 ? 5 : 1;  // about 2^16 codes each
+        for (uint32_t phi = 0; phi < (1u << phi_bits); phi += phi_step)
+            for (uint32_t theta = 0; theta < (1u << theta_bits); theta += theta_step) {
+                const uint64_t raw = phi | (uint64_t{theta} << phi_bits);
+                uint8_t bytes[8] = {};
+                for (int i = 0; i < t.texel_bytes; ++i) bytes[i] = static_cast<uint8_t>(raw >> (8 * i));
+                const polar got = decode_normal(t, bytes), want = t.encoding.decode({phi, theta});
+                REQUIRE(got.phi == want.phi);
+                REQUIRE(got.theta == want.theta);
+            }
+    }
+}
+
 TEST_CASE("modulate: a grey's one product is what each channel's own gives", "[module][shading]") {
     // The general form: every channel its own product, round(clamp(I * c / 255) * 255).
     const auto per_channel = [](const rgba8& color, double intensity) {
