@@ -106,6 +106,7 @@ struct raster_core::triangle_setup {
     int64_t least_e[3];        // a sample is inside edge i when E_i >= least_e[i] (owns: 0, else 1)
     int64_t step_x[3];         // E_i's change from one pixel to the next in x: a[i] 2^subpixel_bits
     int64_t step_y[3];         // and in y: b[i] 2^subpixel_bits
+    int64_t rise_x[3], rise_y[3];  // max(0, step_x[i]), max(0, step_y[i]): E_i's greatest gain per pixel step
     double inv_area2 = 0.0;    // 1 / (twice the signed area), sub-pixel units
     double inv_w[3], depth[3];
     int x0, y0, x1, y1;  // pixel bounding box, inclusive, clipped to the screen
@@ -183,6 +184,8 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
         s.least_e[i] = s.owns[i] ? 0 : 1;
         s.step_x[i] = s.a[i] * (int64_t{1} << o.subpixel_bits);
         s.step_y[i] = s.b[i] * (int64_t{1} << o.subpixel_bits);
+        s.rise_x[i] = std::max<int64_t>(0, s.step_x[i]);
+        s.rise_y[i] = std::max<int64_t>(0, s.step_y[i]);
     }
     s.inv_area2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
     for (int i = 0; i < 3; ++i) {
@@ -431,7 +434,7 @@ bool covers(const setup& s, const int64_t (&e)[3]) {
 bool may_cover(const setup& s, const int64_t (&e)[3], int columns, int rows) {
     bool inside = true;
     for (int i = 0; i < 3; ++i) {
-        const int64_t greatest = e[i] + std::max<int64_t>(0, s.step_x[i]) * columns + std::max<int64_t>(0, s.step_y[i]) * rows;
+        const int64_t greatest = e[i] + s.rise_x[i] * columns + s.rise_y[i] * rows;
         inside &= greatest >= s.least_e[i];
     }
     return inside;
@@ -627,6 +630,7 @@ void raster_core::emit_fragments(const raster_block& blk, const uint32_t* depth,
     const int sp = options_.subpixel_bits;
     const bool per_fragment_vectors = options_.per_fragment_vectors;
     const int32_t* const won = winner.data();
+    uint64_t l_interpolations = 0, h_interpolations = 0;  // added to counts once per block
     for (int row = 0, i = 0; row < blk.height; ++row)
         for (int column = 0; column < blk.width; ++column, ++i) {
             if (won[i] < 0) continue;
@@ -671,11 +675,13 @@ void raster_core::emit_fragments(const raster_block& blk, const uint32_t* depth,
                     f.l[k] = vector_of_channels<mode>(vectors + per_vector * (1 + k));
                     if (s.specular) f.h[k] = vector_of_channels<mode>(vectors + per_vector * (1 + s.light_count + k));
                 }
-            counts.l_interpolations += s.light_count;
-            if (s.specular) counts.h_interpolations += s.light_count;
+            l_interpolations += s.light_count;
+            if (s.specular) h_interpolations += s.light_count;
             f.handedness = s.handedness;
             ++r.shaded;
         }
+    counts.l_interpolations += l_interpolations;
+    counts.h_interpolations += h_interpolations;
 }
 
 block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out,

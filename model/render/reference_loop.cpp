@@ -30,11 +30,11 @@ reference_result reference_renderer::render() {
     r.rgba = cleared_framebuffer(scene);
     r.raster = setup_counts_;
     // Each block is processed once per frame and the blocks do not overlap, so a block's depth
-    // words start cleared and are not needed after it: no frame-sized depth buffer.
+    // words start cleared and are not needed after it: no frame-sized depth buffer. The words of
+    // a whole block, cleared for each (a block clipped by the frame's edge uses the first).
+    block_depth_.resize(static_cast<size_t>(raster_.options().block_width) * raster_.options().block_height);
     for (int b = 0; b < raster_.block_count(); ++b) {
         if (!raster_.block_has_triangles(b)) continue;
-        const raster_block blk = raster_.block(b);
-        block_depth_.resize(static_cast<size_t>(blk.width) * blk.height);
         std::fill(block_depth_.begin(), block_depth_.end(), depth_clear);
         batch_.clear();
         raster_.process_block(b, block_depth_.data(), batch_, winner_, r.raster);
