@@ -630,7 +630,6 @@ void raster_core::emit_fragments(const raster_block& blk, const uint32_t* depth,
     const int sp = options_.subpixel_bits;
     const bool per_fragment_vectors = options_.per_fragment_vectors;
     const int32_t* const won = winner.data();
-    uint64_t l_interpolations = 0, h_interpolations = 0;  // added to counts once per block
     for (int row = 0, i = 0; row < blk.height; ++row)
         for (int column = 0; column < blk.width; ++column, ++i) {
             if (won[i] < 0) continue;
@@ -675,13 +674,11 @@ void raster_core::emit_fragments(const raster_block& blk, const uint32_t* depth,
                     f.l[k] = vector_of_channels<mode>(vectors + per_vector * (1 + k));
                     if (s.specular) f.h[k] = vector_of_channels<mode>(vectors + per_vector * (1 + s.light_count + k));
                 }
-            l_interpolations += s.light_count;
-            if (s.specular) h_interpolations += s.light_count;
+            counts.l_interpolations += s.light_count;
+            if (s.specular) counts.h_interpolations += s.light_count;
             f.handedness = s.handedness;
             ++r.shaded;
         }
-    counts.l_interpolations += l_interpolations;
-    counts.h_interpolations += h_interpolations;
 }
 
 block_result raster_core::process_block(int index, uint32_t* depth, std::vector<fragment>& out,
