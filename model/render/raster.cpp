@@ -551,10 +551,14 @@ block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_
         int64_t e_row[3];  // the edge functions at (xa, y), stepped in y and then in x (exact integers)
         edges_at(s, sp, xa, ya, e_row);
         if (!may_cover(s, e_row, xb - xa, yb - ya)) continue;  // no sample covered: nothing to test
+        const int32_t triangle = static_cast<int32_t>(bins_[k]);
         for (int y = ya; y <= yb; ++y) {
             int64_t e_step[3] = {e_row[0], e_row[1], e_row[2]};
             for (int j = 0; j < 3; ++j) e_row[j] += s.step_y[j];
-            for (int x = xa; x <= xb; ++x) {
+            // the block words of the row's pixels xa .. xb
+            uint32_t* const depth_row = depth + ((y - blk.y0) * blk.width + (xa - blk.x0));
+            int32_t* const winner_row = winner.data() + (depth_row - depth);
+            for (int i = 0; i <= xb - xa; ++i) {
                 const int64_t e[3] = {e_step[0], e_step[1], e_step[2]};
                 for (int j = 0; j < 3; ++j) e_step[j] += s.step_x[j];
                 if (!covers(s, e)) continue;
@@ -564,10 +568,9 @@ block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_
                 if (!(d >= 0.0 && d <= 1.0)) { ++counts.depth_clipped; continue; }
                 ++r.depth_tests;
                 const uint32_t q = quantize_depth(d);
-                const int i = (y - blk.y0) * blk.width + (x - blk.x0);
-                if (q < depth[i]) {
-                    depth[i] = q;
-                    winner[i] = static_cast<int32_t>(bins_[k]);
+                if (q < depth_row[i]) {
+                    depth_row[i] = q;
+                    winner_row[i] = triangle;
                     ++r.depth_updates;
                 }
             }

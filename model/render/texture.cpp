@@ -227,17 +227,20 @@ polar decode_cartesian(const uint8_t* texel) {
     return to_polar(v);
 }
 
-}  // namespace
-
-polar decode_normal(const encoded_texture& t, const uint8_t* texel) {
+// decode_normal, inline: every fetch's.
+inline polar decode_texel(const encoded_texture& t, const uint8_t* texel) {
     return t.format == texel_format::polar ? decode_polar(t, texel) : decode_cartesian(texel);
 }
 
+}  // namespace
+
+polar decode_normal(const encoded_texture& t, const uint8_t* texel) { return decode_texel(t, texel); }
+
 polar filter_normal(const encoded_texture& t, const uint8_t* const* texels, const sample_taps& taps) {
-    if (taps.count == 1) return decode_normal(t, texels[0]);
+    if (taps.count == 1) return decode_texel(t, texels[0]);
     glm::dvec3 sum{0.0};
     for (int i = 0; i < taps.count; ++i)
-        sum += static_cast<double>(taps.weight[i]) * to_cartesian(decode_normal(t, texels[i]));
+        sum += static_cast<double>(taps.weight[i]) * to_cartesian(decode_texel(t, texels[i]));
     return to_polar(sum);
 }
 
@@ -283,8 +286,7 @@ auto sample_bilinear(const encoded_texture& t, double u, double v, Filter f) {
 // filter_color give for one tap of weight 65536 (the texel's vector; its bytes).
 polar sample_normal(const encoded_texture& t, double u, double v, sampling_mode mode) {
     if (mode == sampling_mode::nearest) {
-        const uint8_t* texel = nearest_texel_bytes(t, u, v);
-        return t.format == texel_format::polar ? decode_polar(t, texel) : decode_cartesian(texel);
+        return decode_texel(t, nearest_texel_bytes(t, u, v));
     }
     return sample_bilinear_normal(t, u, v);
 }
