@@ -107,6 +107,7 @@ struct raster_core::triangle_setup {
     int64_t step_x[3];         // E_i's change from one pixel to the next in x: a[i] 2^subpixel_bits
     int64_t step_y[3];         // and in y: b[i] 2^subpixel_bits
     int64_t rise_x[3], rise_y[3];  // max(0, step_x[i]), max(0, step_y[i]): E_i's greatest gain per pixel step
+    int64_t e_origin[3];       // E_i at the centre of pixel (0, 0): E_i there is e_origin + step_x x + step_y y
     double inv_area2 = 0.0;    // 1 / (twice the signed area), sub-pixel units
     double inv_w[3], depth[3];
     int x0, y0, x1, y1;  // pixel bounding box, inclusive, clipped to the screen
@@ -186,6 +187,8 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
         s.step_y[i] = s.b[i] * (int64_t{1} << o.subpixel_bits);
         s.rise_x[i] = std::max<int64_t>(0, s.step_x[i]);
         s.rise_y[i] = std::max<int64_t>(0, s.step_y[i]);
+        const int64_t half = int64_t{1} << (o.subpixel_bits - 1);
+        s.e_origin[i] = s.a[i] * half + s.b[i] * half + s.c[i];
     }
     s.inv_area2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
     for (int i = 0; i < 3; ++i) {
@@ -321,7 +324,7 @@ uint32_t quantize_depth(double d) {
 }  // namespace
 
 namespace {
-bool covers_a_sample(const setup& s, int subpixel_bits);
+bool covers_a_sample(const setup& s);
 }  // namespace
 
 raster_core::raster_core(const scene_data& scene, const raster_options& options)
@@ -348,7 +351,7 @@ raster_core::raster_core(const scene_data& scene, const raster_options& options)
             setup s;
             int order[3];
             if (!set_up(scene, parts[i], t.object, options, s, order, counts_)) continue;
-            if (covers_a_sample(s, options.subpixel_bits)) {
+            if (covers_a_sample(s)) {
                 s.attributes = static_cast<uint32_t>(attributes_.size());
                 attributes_.push_back(set_up_attributes(scene, parts[i], t.object, options, order, channels_));
             }
@@ -416,11 +419,10 @@ block_result raster_core::process_block(int index, uint32_t* depth, std::vector<
 
 namespace {
 
-// The edge functions of triangle s at the centre of pixel (x, y).
-void edges_at(const setup& s, int subpixel_bits, int x, int y, int64_t (&e)[3]) {
-    const int64_t half = int64_t{1} << (subpixel_bits - 1);
-    const int64_t X = (int64_t{x} << subpixel_bits) + half, Y = (int64_t{y} << subpixel_bits) + half;
-    for (int i = 0; i < 3; ++i) e[i] = s.a[i] * X + s.b[i] * Y + s.c[i];
+// The edge functions of triangle s at the centre of pixel (x, y): a X + b Y + c at X = x 2^bits +
+// half, Y = y 2^bits + half, the same integers from the centre of pixel (0, 0).
+void edges_at(const setup& s, int x, int y, int64_t (&e)[3]) {
+    for (int i = 0; i < 3; ++i) e[i] = s.e_origin[i] + s.step_x[i] * x + s.step_y[i] * y;
 }
 
 // Whether a sample with edge functions e is inside triangle s (top-left rule).
@@ -442,13 +444,13 @@ bool may_cover(const setup& s, const int64_t (&e)[3], int columns, int rows) {
 
 // Whether triangle s covers a sample of its bounding box. Tested sample by sample (as the depth
 // pass does) only where the box is small; a larger triangle is taken to cover one.
-bool covers_a_sample(const setup& s, int subpixel_bits) {
+bool covers_a_sample(const setup& s) {
     constexpr int64_t tested_pixels = 64;
     if (int64_t{s.x1 - s.x0 + 1} * (s.y1 - s.y0 + 1) > tested_pixels) return true;
     for (int y = s.y0; y <= s.y1; ++y)
         for (int x = s.x0; x <= s.x1; ++x) {
             int64_t e[3];
-            edges_at(s, subpixel_bits, x, y, e);
+            edges_at(s, x, y, e);
             if (covers(s, e)) return true;
         }
     return false;
@@ -493,7 +495,7 @@ uint64_t covered_samples(const setup& s, int subpixel_bits, int xa, int xb, int 
 // rectangle [xa, xb] x [ya, yb]: the depth is affine in the sample position, so it is least at a
 // corner of the rectangle, and never less than the least vertex depth; each bound is lowered by
 // more than the rounding of the double arithmetic can move it (about 1e-15 of the terms' size).
-double least_depth(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb) {
+double least_depth(const setup& s, int xa, int xb, int ya, int yb) {
     constexpr double rounding = 1e-13;
     const double size = 1.0 + std::max({std::abs(s.depth[0]), std::abs(s.depth[1]), std::abs(s.depth[2])});
     const double vertices = std::min({s.depth[0], s.depth[1], s.depth[2]}) - rounding * size;
@@ -501,7 +503,7 @@ double least_depth(const setup& s, int subpixel_bits, int xa, int xb, int ya, in
     for (const int x : {xa, xb})
         for (const int y : {ya, yb}) {
             int64_t e[3];
-            edges_at(s, subpixel_bits, x, y, e);
+            edges_at(s, x, y, e);
             double w[3];
             s.screen_weights(e, w);
             const double d = s.depth_at(w);
@@ -512,8 +514,8 @@ double least_depth(const setup& s, int subpixel_bits, int xa, int xb, int ya, in
 }
 
 // Whether no sample of s in the rectangle can pass the depth test against words <= `greatest`.
-bool wholly_behind(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb, uint32_t greatest) {
-    const double d = least_depth(s, subpixel_bits, xa, xb, ya, yb);
+bool wholly_behind(const setup& s, int xa, int xb, int ya, int yb, uint32_t greatest) {
+    const double d = least_depth(s, xa, xb, ya, yb);
     if (!(d >= 0.0)) return false;  // in front of the near plane's depth, or NaN: test every sample
     return quantize_depth(std::min(d, 1.0)) >= greatest;
 }
@@ -542,14 +544,14 @@ block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_
         const setup& s = setups_[bins_[k]];
         const int xa = std::max(s.x0, blk.x0), xb = std::min(s.x1, blk.x0 + blk.width - 1);
         const int ya = std::max(s.y0, blk.y0), yb = std::min(s.y1, blk.y0 + blk.height - 1);
-        if (hierarchical && wholly_behind(s, sp, xa, xb, ya, yb, greatest)) {
+        if (hierarchical && wholly_behind(s, xa, xb, ya, yb, greatest)) {
             ++counts.tiles_culled;
             counts.fragments_culled += covered_samples(s, sp, xa, xb, ya, yb);
             continue;
         }
         const uint32_t updates_before = r.depth_updates;
         int64_t e_row[3];  // the edge functions at (xa, y), stepped in y and then in x (exact integers)
-        edges_at(s, sp, xa, ya, e_row);
+        edges_at(s, xa, ya, e_row);
         if (!may_cover(s, e_row, xb - xa, yb - ya)) continue;  // no sample covered: nothing to test
         const int32_t triangle = static_cast<int32_t>(bins_[k]);
         for (int y = ya; y <= yb; ++y) {
@@ -601,7 +603,7 @@ raster_core::frame_coverage raster_core::coverage() const {
             for (int64_t x = lo; x <= hi; ++x) {
                 if (!passes_all) {  // as depth_pass tests the sample
                     int64_t e[3];
-                    edges_at(s, sp, static_cast<int>(x), y, e);
+                    edges_at(s, static_cast<int>(x), y, e);
                     double w[3];
                     s.screen_weights(e, w);
                     const double d = s.depth_at(w);
@@ -630,7 +632,6 @@ void raster_core::emit_fragments(const raster_block& blk, const uint32_t* depth,
                                  std::vector<fragment>& out, block_result& r, raster_counts& counts) const {
     using attributes = triangle_attributes;
     constexpr size_t per_vector = channels_per_vector(mode);
-    const int sp = options_.subpixel_bits;
     const bool per_fragment_vectors = options_.per_fragment_vectors;
     const int32_t* const won = winner.data();
     for (int row = 0, i = 0; row < blk.height; ++row)
@@ -641,7 +642,7 @@ void raster_core::emit_fragments(const raster_block& blk, const uint32_t* depth,
             if (g.attributes == no_attributes) throw model_bug("raster_core: a triangle covering no sample won one");
             const attributes& s = attributes_[g.attributes];
             int64_t e[3];
-            edges_at(g, sp, x, y, e);
+            edges_at(g, x, y, e);
             double w[3];
             g.screen_weights(e, w);
             double p[3];
