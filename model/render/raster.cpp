@@ -529,8 +529,10 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
     return depth_pass(block(index), index, depth, winner, counts);
 }
 
-block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_t* depth, std::vector<int32_t>& winner,
-                                     raster_counts& counts) const {
+// Inline in process_block: one call per block (2 x 2 pixels by default) less.
+[[gnu::always_inline]] inline block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_t* depth,
+                                                                  std::vector<int32_t>& winner,
+                                                                  raster_counts& counts) const {
     const int sp = options_.subpixel_bits;
     const size_t words = static_cast<size_t>(blk.width) * blk.height;
     winner.resize(words);  // no reallocation once the scratch has held a whole block
