@@ -7,11 +7,14 @@
 #include "tlm/illumination_unit.h"
 #include "tlm/memory.h"
 #include "tlm/vector_rotation_unit.h"
+#include "model/render/shading.h"
 
 #include <systemc>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 #undef CHECK
 #include <catch2/catch.hpp>
 
@@ -268,6 +271,47 @@ TEST_CASE("bvf: texel reads through the memory socket: no reads for an object wi
         CHECK(r->sink.fragments[2].n_perturbed.theta == 0.0);
         CHECK(int(r->sink.fragments[2].base_color[2]) == 30);
     }
+}
+
+TEST_CASE("texture decode: a polar texel's vector is its encoding's decode of its codes, every code", "[module][layout]") {
+    const normal_map one{"n", 1, 1, {polar{0.3, 1.1}}};
+    for (const auto& [phi_bits, theta_bits] : std::vector<std::pair<int, int>>{{8, 8}, {6, 10}, {3, 5}, {9, 7}, {12, 12}}) {
+        texture_options o;
+        o.phi_bits = phi_bits;
+        o.theta_bits = theta_bits;
+        const encoded_texture t = encode_normal_map(one, o);
+        const uint32_t phi_step = phi_bits > 8 ? 7 : 1, theta_step = theta_bits > 8 ? 5 : 1;  // about 2^16 codes each
+        for (uint32_t phi = 0; phi < (1u << phi_bits); phi += phi_step)
+            for (uint32_t theta = 0; theta < (1u << theta_bits); theta += theta_step) {
+                const uint64_t raw = phi | (uint64_t{theta} << phi_bits);
+                uint8_t bytes[8] = {};
+                for (int i = 0; i < t.texel_bytes; ++i) bytes[i] = static_cast<uint8_t>(raw >> (8 * i));
+                const polar got = decode_normal(t, bytes), want = t.encoding.decode({phi, theta});
+                REQUIRE(got.phi == want.phi);
+                REQUIRE(got.theta == want.theta);
+            }
+    }
+}
+
+TEST_CASE("modulate: a grey's one product is what each channel's own gives", "[module][shading]") {
+    // The general form: every channel its own product, round(clamp(I * c / 255) * 255).
+    const auto per_channel = [](const rgba8& color, double intensity) {
+        rgba8 out = color;
+        for (int c = 0; c < 3; ++c) out[c] = static_cast<uint8_t>(to_8bit(intensity * (color[c] / 255.0)));
+        return out;
+    };
+    std::vector<double> intensities = {0.0, -0.0, -0.5, 1.0, 1.5, 1.0 / 255, 0.5 / 255, 254.5 / 255,
+                                       std::nan(""), std::numeric_limits<double>::infinity()};
+    for (int i = 0; i <= 4096; ++i) intensities.push_back(i / 4000.0);
+    for (const double intensity : intensities) {
+        for (int c = 0; c < 256; ++c) {
+            const uint8_t g = static_cast<uint8_t>(c);
+            const rgba8 grey{g, g, g, 77}, other{g, static_cast<uint8_t>(255 - c), static_cast<uint8_t>(c / 2), 9};
+            REQUIRE(modulate(grey, intensity) == per_channel(grey, intensity));
+            REQUIRE(modulate(other, intensity) == per_channel(other, intensity));
+        }
+    }
+    CHECK(modulate({255, 255, 255, 255}, 0.5)[1] == 128);
 }
 
 TEST_CASE("texel cache: hits misses and LRU eviction", "[module][cache]") {
