@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
+#include <type_traits>
 #include <utility>
 
 namespace bumpsim {
@@ -179,6 +180,7 @@ struct count_each_op {
 template <class Arith, class Count = count_nothing>
 class basic_datapath {
 public:
+    using arith = Arith;
     using value = typename Arith::value;
 
     explicit basic_datapath(const table_set& tables, Count count = {})
@@ -316,6 +318,221 @@ inline normalised_words normalise(fixed_word big, fixed_word small) {  // big.ra
     const int lead = 63 - __builtin_clzll(static_cast<uint64_t>(big.raw));
     const int e = lead - big.frac;  // big in [2^e, 2^(e+1))
     return {{big.raw, lead}, {small.raw, small.frac + e}};
+}
+
+
+// Conditions and selects of the algorithms, for both number types: a comparator against a
+// constant and a multiplexer (wiring, not counted). Written as selects (both inputs computed)
+// so that the lane arrays below run the same text.
+inline bool above(double x, double c) { return x > c; }
+inline bool above(fixed_word x, double c) { return value_of(x) > c; }
+inline double select(bool c, double a, double b) { return c ? a : b; }
+inline fixed_word select(bool c, fixed_word a, fixed_word b) { return c ? a : b; }
+
+// ---------------------------------------------------------------------------------------------
+// Batch arithmetic: the same algorithm text over a batch of lanes (structure of arrays). A lane
+// array holds one word per lane (the words of one step of the algorithm for `N` fragments); each
+// operation is a loop over the lanes of the scalar operation (a lane's result is the scalar
+// datapath's, bit for bit), a table read a gather, a per-fragment branch a select. Counting: a
+// batch of n lanes counts n calls of the path (the algorithms' path tables).
+constexpr size_t batch_lanes = 2;
+
+// Lanes of bit-accurate words: every operation of a step rounds into one format, so the lanes
+// share one binary point.
+template <size_t N>
+struct word_lanes {
+    static constexpr size_t size = N;
+    using word = fixed_word;
+    std::array<int64_t, N> raw;
+    int frac;
+    [[gnu::always_inline]] fixed_word operator[](size_t i) const { return {raw[i], frac}; }
+    [[gnu::always_inline]] void set(size_t i, fixed_word w) {
+        raw[i] = w.raw;
+        frac = w.frac;
+    }
+};
+template <size_t N>
+struct double_lanes {
+    static constexpr size_t size = N;
+    using word = double;
+    std::array<double, N> v;
+    [[gnu::always_inline]] double operator[](size_t i) const { return v[i]; }
+    [[gnu::always_inline]] void set(size_t i, double x) { v[i] = x; }
+};
+template <size_t N>
+struct lane_mask {
+    std::array<bool, N> m;
+    bool operator[](size_t i) const { return m[i]; }
+};
+
+template <class L>
+struct is_lanes : std::false_type {};
+template <size_t N>
+struct is_lanes<word_lanes<N>> : std::true_type {};
+template <size_t N>
+struct is_lanes<double_lanes<N>> : std::true_type {};
+template <class L, class R = L>
+using if_lanes = std::enable_if_t<is_lanes<L>::value, R>;
+template <class L, class Op>
+[[gnu::always_inline]] inline L lanewise(Op op) {
+    L r;
+    for (size_t i = 0; i < L::size; ++i) r.set(i, op(i));
+    return r;
+}
+template <class V, size_t N>
+struct lanes_of;
+template <size_t N>
+struct lanes_of<double, N> {
+    using type = double_lanes<N>;
+};
+template <size_t N>
+struct lanes_of<fixed_word, N> {
+    using type = word_lanes<N>;
+};
+
+// The arithmetic of `N` lanes of the scalar policy `Scalar` (float_arith, fixed_arith,
+// fixed_arith_paper_formats): its formats and table reads, lane by lane. Inputs enter through
+// input_angles (below), lane by lane through the scalar datapath.
+template <class Scalar, size_t N>
+struct lane_arith : Scalar {
+    using scalar = Scalar;
+    using scalar_value = typename Scalar::value;
+    using value = typename lanes_of<scalar_value, N>::type;
+    static constexpr size_t lanes = N;
+
+    // Written as plain loops (not through lanewise) so that each operation's lanes stay inline.
+    [[gnu::always_inline]] static value constant(double c, const fixed_format& f) {
+        const scalar_value w = Scalar::constant(c, f);
+        value r;
+        for (size_t i = 0; i < N; ++i) r.set(i, w);
+        return r;
+    }
+    [[gnu::always_inline]] static value add(const value& a, const value& b, const fixed_format& f) {
+        value r;
+        for (size_t i = 0; i < N; ++i) r.set(i, Scalar::add(a[i], b[i], f));
+        return r;
+    }
+    [[gnu::always_inline]] static value sub(const value& a, const value& b, const fixed_format& f) {
+        value r;
+        for (size_t i = 0; i < N; ++i) r.set(i, Scalar::sub(a[i], b[i], f));
+        return r;
+    }
+    [[gnu::always_inline]] static value mul(const value& a, const value& b, const fixed_format& f) {
+        value r;
+        for (size_t i = 0; i < N; ++i) r.set(i, Scalar::mul(a[i], b[i], f));
+        return r;
+    }
+    static value div(const value& a, const value& b, const fixed_format& f) {
+        value r;
+        for (size_t i = 0; i < N; ++i) r.set(i, Scalar::div(a[i], b[i], f));
+        return r;
+    }
+    static value sqrt(const value& a, const fixed_format& f) {
+        value r;
+        for (size_t i = 0; i < N; ++i) r.set(i, Scalar::sqrt(a[i], f));
+        return r;
+    }
+    [[gnu::always_inline]] static value read(const lookup_table& t, table_id id, const value& x) {  // a gather
+        value r;
+        for (size_t i = 0; i < N; ++i) r.set(i, Scalar::read(t, id, x[i]));
+        return r;
+    }
+    [[gnu::always_inline]] static std::pair<value, value> read_pair(const table_set& t, table_id a, table_id b, const value& x) {
+        value ra, rb;
+        for (size_t i = 0; i < N; ++i) {
+            const auto [wa, wb] = Scalar::read_pair(t, a, b, x[i]);
+            ra.set(i, wa);
+            rb.set(i, wb);
+        }
+        return {ra, rb};
+    }
+};
+
+// Runs `algorithm(dp)` on the lane datapath of the tables' mode (as with_datapath; counting is
+// the caller's, per path).
+template <size_t N, class F>
+auto with_lane_datapath(const table_set& tables, F&& algorithm) {
+    if (tables.config().float_mode) return algorithm(basic_datapath<lane_arith<float_arith, N>>(tables));
+    if (fixed_arith_paper_formats::fits(tables))
+        return algorithm(basic_datapath<lane_arith<fixed_arith_paper_formats, N>>(tables));
+    return algorithm(basic_datapath<lane_arith<fixed_arith, N>>(tables));
+}
+
+// The wiring and selects above, lane by lane (for the lane types only).
+template <class L>
+inline if_lanes<L> half(const L& x) { return lanewise<L>([&](size_t i) { return half(x[i]); }); }
+template <class L>
+inline if_lanes<L> negate_if(bool c, const L& x) { return lanewise<L>([&](size_t i) { return negate_if(c, x[i]); }); }
+template <class L>
+inline if_lanes<L> negate_if(const lane_mask<L::size>& c, const L& x) {
+    return lanewise<L>([&](size_t i) { return negate_if(c[i], x[i]); });
+}
+template <class L>
+inline if_lanes<L> magnitude(const L& x) { return lanewise<L>([&](size_t i) { return magnitude(x[i]); }); }
+template <class L>
+inline if_lanes<L> offset(const L& x, double c) { return lanewise<L>([&](size_t i) { return offset(x[i], c); }); }
+template <class L>
+inline if_lanes<L> wrap_signed_turns(const L& x) { return lanewise<L>([&](size_t i) { return wrap_signed_turns(x[i]); }); }
+template <class L>
+inline if_lanes<L> wrap_unsigned_turns(const L& x) { return lanewise<L>([&](size_t i) { return wrap_unsigned_turns(x[i]); }); }
+template <size_t N>
+inline double_lanes<N> select(const lane_mask<N>& c, const double_lanes<N>& a, const double_lanes<N>& b) {
+    return lanewise<double_lanes<N>>([&](size_t i) { return select(c[i], a[i], b[i]); });
+}
+// Words of two binary points (e.g. a ROM entry or a sum, a halved word or not) selected into
+// lanes of one: the finer point, the other input's codes shifted to it, exactly (the same values,
+// and every operation's result depends on its operands' values only).
+template <size_t N>
+inline word_lanes<N> select(const lane_mask<N>& c, const word_lanes<N>& a, const word_lanes<N>& b) {
+    word_lanes<N> r;
+    r.frac = a.frac > b.frac ? a.frac : b.frac;
+    const int64_t scale_a = int64_t{1} << (r.frac - a.frac), scale_b = int64_t{1} << (r.frac - b.frac);
+    for (size_t i = 0; i < N; ++i) r.raw[i] = c[i] ? a.raw[i] * scale_a : b.raw[i] * scale_b;
+    return r;
+}
+template <class L>
+inline if_lanes<L> angle_input_word(const L& x, const fixed_format& f) {
+    return lanewise<L>([&](size_t i) { return angle_input_word(x[i], f); });
+}
+template <class L>
+inline if_lanes<L, lane_mask<L::size>> is_negative(const L& x) {
+    lane_mask<L::size> r;
+    for (size_t i = 0; i < L::size; ++i) r.m[i] = is_negative(x[i]);
+    return r;
+}
+template <class L>
+inline if_lanes<L, lane_mask<L::size>> above(const L& x, double c) {
+    lane_mask<L::size> r;
+    for (size_t i = 0; i < L::size; ++i) r.m[i] = above(x[i], c);
+    return r;
+}
+
+// One value's lanes for the code after an algorithm (its outputs): a scalar is one lane.
+inline double lane(double x, size_t) { return x; }
+inline fixed_word lane(fixed_word x, size_t) { return x; }
+template <class L>
+inline if_lanes<L, typename L::word> lane(const L& x, size_t i) { return x[i]; }
+template <class F>
+inline void for_lanes(double, F f) { f(0); }
+template <class F>
+inline void for_lanes(fixed_word, F f) { f(0); }
+template <class L, class F>
+inline if_lanes<L, void> for_lanes(const L&, F f) {
+    for (size_t i = 0; i < L::size; ++i) f(i);
+}
+
+// The input registers of a batch: input_angles lane by lane, through the scalar datapath.
+template <class Scalar, size_t N, class Count>
+[[gnu::always_inline]] inline polar_words<typename lane_arith<Scalar, N>::value> input_angles(
+    const basic_datapath<lane_arith<Scalar, N>, Count>& dp, const std::array<polar, N>& p) {
+    const basic_datapath<Scalar> scalar(dp.tables());
+    polar_words<typename lane_arith<Scalar, N>::value> r;
+    for (size_t i = 0; i < N; ++i) {
+        const auto w = input_angles(scalar, p[i]);
+        r.phi.set(i, w.phi);
+        r.theta.set(i, w.theta);
+    }
+    return r;
 }
 
 }  // namespace bumpsim

@@ -32,6 +32,10 @@ public:
         accumulate_path_ = make_op_counts(0, 2, {});
     }
 
+    // Whether Unit's dot products run on lane arrays (model/datapath.h): a unit that has that
+    // form says so.
+    static constexpr bool batched = false;
+
     // N'.H' (the specular table's address): the same dot product unless a unit says otherwise.
     template <class Dp, class V = typename Dp::value>
     [[gnu::always_inline]] V dot_h(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {
@@ -47,27 +51,72 @@ protected:
     }
     shade_result compute_shade(const polar& l, const polar* h, const polar& n, op_counts* each) override {
         return with_datapath(tables_, each, [&](auto dp) {
-            const Unit& unit = static_cast<const Unit&>(*this);
-            const auto nt = input_angles(dp, n);
             shade_result r;
-            const auto n_dot_l = unit.dot(dp, input_angles(dp, l), nt);
-            const auto diffuse = dp.read(table_id::diffuse, n_dot_l);
-            r.n_dot_l = value_of(n_dot_l);
-            r.diffuse = value_of(diffuse);
-            if (h) {
-                const auto n_dot_h = unit.dot_h(dp, input_angles(dp, *h), nt);
-                const auto specular = dp.read(table_id::specular, n_dot_h);
-                r.n_dot_h = value_of(n_dot_h);
-                r.specular = value_of(specular);
-                r.intensity = value_of(dp.add(diffuse, specular, dp.formats().value));
-            } else {
-                r.intensity = r.diffuse;
-            }
+            shade(dp, l, h, n, [&](size_t, auto n_dot_l, auto diffuse) {
+                r.n_dot_l = n_dot_l;
+                r.diffuse = r.intensity = diffuse;
+            }, [&](size_t, auto n_dot_h, auto specular, auto intensity) {
+                r.n_dot_h = n_dot_h;
+                r.specular = specular;
+                r.intensity = intensity;
+            });
             return r;
         });
     }
+    // The lane arrays of the units whose dot products have that form (Unit::batched).
+    void compute_shade_batch(const polar* l, const polar* h, const polar* n, shade_result* out, size_t count) override {
+        if constexpr (!Unit::batched) {
+            illumination_algorithm::compute_shade_batch(l, h, n, out, count);
+        } else {
+            with_lane_datapath<batch_lanes>(tables_, [&](auto dp) {
+                std::array<polar, batch_lanes> ll, lh, ln;
+                for (size_t first = 0; first < count; first += batch_lanes) {
+                    // the lanes past the batch's end repeat its first fragment (not stored)
+                    const size_t lanes = std::min(batch_lanes, count - first);
+                    for (size_t i = 0; i < batch_lanes; ++i) {
+                        const size_t k = first + (i < lanes ? i : 0);
+                        ll[i] = l[k];
+                        ln[i] = n[k];
+                        if (h) lh[i] = h[k];
+                    }
+                    shade_result* r = out + first;
+                    shade(dp, ll, h ? &lh : nullptr, ln, [&](size_t i, double n_dot_l, double diffuse) {
+                        if (i >= lanes) return;
+                        r[i] = {};
+                        r[i].n_dot_l = n_dot_l;
+                        r[i].diffuse = r[i].intensity = diffuse;
+                    }, [&](size_t i, double n_dot_h, double specular, double intensity) {
+                        if (i >= lanes) return;
+                        r[i].n_dot_h = n_dot_h;
+                        r[i].specular = specular;
+                        r[i].intensity = intensity;
+                    });
+                }
+            });
+        }
+    }
 
 private:
+    // The unit's text, for one fragment (P a polar) or a batch's lanes (an array of them):
+    // diffuse(lane, N'.L', diffuse entry), then, with `h`, specular(lane, N'.H', specular entry,
+    // intensity); without, the intensity is the diffuse entry.
+    template <class Dp, class P, class Diffuse, class Specular>
+    [[gnu::always_inline]] void shade(Dp& dp, const P& l, const P* h, const P& n, Diffuse diffuse_out,
+                                      Specular specular_out) const {
+        const Unit& unit = static_cast<const Unit&>(*this);
+        const auto nt = input_angles(dp, n);
+        const auto n_dot_l = unit.dot(dp, input_angles(dp, l), nt);
+        const auto diffuse = dp.read(table_id::diffuse, n_dot_l);
+        for_lanes(n_dot_l, [&](size_t i) { diffuse_out(i, value_of(lane(n_dot_l, i)), value_of(lane(diffuse, i))); });
+        if (!h) return;
+        const auto n_dot_h = unit.dot_h(dp, input_angles(dp, *h), nt);
+        const auto specular = dp.read(table_id::specular, n_dot_h);
+        const auto intensity = dp.add(diffuse, specular, dp.formats().value);
+        for_lanes(n_dot_h, [&](size_t i) {
+            specular_out(i, value_of(lane(n_dot_h, i)), value_of(lane(specular, i)), value_of(lane(intensity, i)));
+        });
+    }
+
     // What the diffuse table gives a light that does not reach the surface: Ia ka as stored.
     static double dark_entry(const table_set& t) {
         const lookup_table& d = t[table_id::diffuse];
@@ -85,6 +134,7 @@ public:
     paper_illumination(const numeric_config& c, const phong_params& p, bool printed_sign)
         : table_illumination(c, p, make_op_counts(1, 6, {{table_id::cos, 3}})), printed_sign_(printed_sign) {}
     const char* name() const override { return "paper"; }
+    static constexpr bool batched = true;
 
     template <class Dp, class V = typename Dp::value>
     [[gnu::always_inline]] V dot(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {
@@ -113,6 +163,7 @@ public:
     kim_illumination(const numeric_config& c, const phong_params& p)
         : table_illumination(c, p, make_op_counts(3, 2, {{table_id::cos, 3}, {table_id::sin, 2}})) {}
     const char* name() const override { return "kim"; }
+    static constexpr bool batched = true;
 
     template <class Dp, class V = typename Dp::value>
     [[gnu::always_inline]] V dot(Dp& dp, const polar_words<V>& a, const polar_words<V>& n) const {

@@ -48,6 +48,14 @@ public:
         tally_.add(h ? with_h_path : shade_path);
         return r;
     }
+    // A batch: out[i] = shade(l[i], h ? &h[i] : nullptr, n[i]) for i < count, the same results
+    // and counts, computed as lane arrays (model/datapath.h, "Batch arithmetic") where an
+    // algorithm has that form.
+    void shade_batch(const polar* l, const polar* h, const polar* n, shade_result* out, size_t count) {
+        compute_shade_batch(l, h, n, out, count);
+        for (size_t i = 0; i < count; ++i) out[i] = gated(out[i]);
+        tally_.add(h ? with_h_path : shade_path, count);
+    }
     // Several lights (all of intensity Ii): the intensity of light k > 0, from shade(), added
     // to the sum of the lights before it without its ambient term (the diffuse table folds
     // Ia ka into every light): sum + (intensity - Ia ka), two adders.
@@ -106,6 +114,11 @@ protected:
     // The algorithm itself; `each` non-null counts every operation into it.
     virtual shade_result compute_shade(const polar& l, const polar* h, const polar& n, op_counts* each) = 0;
     virtual double compute_accumulate(double sum, double intensity, op_counts* each) = 0;
+    // shade_batch's computation (neither gated nor counted here): compute_shade per fragment
+    // unless an algorithm computes lane arrays.
+    virtual void compute_shade_batch(const polar* l, const polar* h, const polar* n, shade_result* out, size_t count) {
+        for (size_t i = 0; i < count; ++i) out[i] = compute_shade(l[i], h ? &h[i] : nullptr, n[i], nullptr);
+    }
 
     table_set tables_;
     phong_params phong_;

@@ -81,7 +81,7 @@ cycle_count illumination_unit::process(fragment_batch& batch, stage_slot& slot) 
     if (batch.shaded_ahead)
         count_illumination(illumination_, fs.data(), fs.data() + fs.size());
     else
-        for (fragment& f : fs) illuminate_fragment(illumination_.for_object(f.object), f);
+        illuminate_fragments(illumination_, fs.data(), fs.data() + fs.size(), scratch_);
     if (map_mem)
         for (size_t i = 0; i < fs.size(); ++i) ready = std::max(ready, read_light_maps(fs[i], stage_.issue(slot, i)));
     if (tap) tap->shaded(batch);  // fragment tap (traces/fragment_tap.h)

@@ -68,6 +68,7 @@ private:
     int frame_width_;
     memory_port port_, map_port_;  // framebuffer writes, light-map reads
     std::vector<uint8_t> run_;
+    shading_batch scratch_;  // a batch's illuminations as arrays (model/render/shading.h)
     cycle_count last_write_ = 0;
     uint64_t pixels_written_ = 0;
 };

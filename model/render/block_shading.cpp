@@ -63,9 +63,9 @@ void block_shader::shade(const frame_textures& maps, std::vector<fragment>& batc
         } else {
             f.base_color = obj.color;
         }
-        rotate_fragment(*rotation_, f);
-        illuminate_fragment(illumination_.for_object(f.object), f);
+        rotate_fragment(*rotation_, f);  // per fragment: the lane form of the rotation does not pay (docs/numeric_core.md)
     }
+    illuminate_fragments(illumination_, batch.data(), batch.data() + batch.size(), scratch_);
 }
 
 shading_ahead::shading_ahead(const scene_data& scene, const frame_options& options, int threads,

@@ -60,6 +60,7 @@ private:
     bool twist_correction_;
     std::unique_ptr<rotation_algorithm> rotation_;
     illumination_bank illumination_;
+    shading_batch scratch_;  // the batch's illuminations as arrays
     uint64_t bump_samples_ = 0, color_samples_ = 0;
 };
 

@@ -34,6 +34,34 @@ void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
     f.pixel = modulate(f.base_color, intensity);
 }
 
+void illuminate_fragments(illumination_bank& bank, fragment* first, fragment* last, shading_batch& s) {
+    while (first != last) {
+        illumination_algorithm& algorithm = bank.for_object(first->object);
+        const bool specular = first->specular;
+        s.l.clear();
+        s.h.clear();
+        s.normal.clear();
+        fragment* end = first;
+        for (; end != last && &bank.for_object(end->object) == &algorithm && end->specular == specular; ++end) {
+            for (int k = 0; k < end->light_count; ++k) {
+                s.l.push_back(shading_light(*end, k));
+                if (specular) s.h.push_back(shading_half(*end, k));
+                s.normal.push_back(shading_normal(*end));
+            }
+        }
+        s.shades.resize(s.l.size());
+        algorithm.shade_batch(s.l.data(), specular ? s.h.data() : nullptr, s.normal.data(), s.shades.data(), s.l.size());
+        const shade_result* r = s.shades.data();
+        for (; first != end; ++first) {
+            double intensity = 0.0;
+            for (int k = 0; k < first->light_count; ++k, ++r)
+                intensity = k == 0 ? r->intensity : algorithm.accumulate_light(intensity, r->intensity);
+            first->intensity = intensity;
+            first->pixel = modulate(first->base_color, intensity);
+        }
+    }
+}
+
 const polar& shading_normal(const fragment& f) { return f.unrotated ? f.n : f.n_perturbed; }
 const polar& shading_light(const fragment& f, int k) { return f.unrotated ? f.l[k] : f.l_ref[k]; }
 const polar& shading_half(const fragment& f, int k) { return f.unrotated ? f.h[k] : f.h_ref[k]; }

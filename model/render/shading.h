@@ -61,6 +61,17 @@ private:
     std::vector<size_t> of_object_;
 };
 
+// The staging arrays of a batch's illuminations (inputs and results, as arrays for the lane
+// datapath): kept from batch to batch, so that a batch in steady state allocates nothing.
+struct shading_batch {
+    std::vector<polar> l, h, normal;  // of one material: L', H', N'
+    std::vector<shade_result> shades;
+};
+// illuminate_fragment for each fragment of [first, last): the same results and counts, the lights
+// of consecutive fragments of one material and one specular flag shaded together
+// (illumination_algorithm::shade_batch), the lights then accumulated per fragment.
+void illuminate_fragments(illumination_bank& bank, fragment* first, fragment* last, shading_batch& s);
+
 // The operations illuminate_fragment counts for the fragments [first, last) (fragments or their
 // fragment_timing records), without computing: for fragments shaded ahead by other threads
 // (model/render/block_shading.h): each algorithm's path tallies (model/datapath.h, path_tally).

@@ -15,6 +15,7 @@ add_executable(bumpsim_core_tests
   test_illumination.cpp
   test_designs.cpp
   test_counts.cpp
+  test_batch.cpp
   test_bit_accuracy.cpp
   test_stability.cpp
 )

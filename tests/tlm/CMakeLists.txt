@@ -15,6 +15,7 @@ add_executable(bumpsim_tlm_tests
   test_skips.cpp        # work a scene does not need: objects without bump maps, the hierarchical depth test
   test_sample.cpp       # sampled frames (sim.sample): the draw, the estimator, a sampled pipeline
   test_preshaded.cpp    # a frame shaded before the simulation times as the normal run
+  test_batch_shading.cpp  # the illumination of a batch as lane arrays against the per-fragment form
 )
 target_include_directories(bumpsim_tlm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bumpsim_tlm_tests PRIVATE bumpsim_tlm bumpsim_run Catch2::Catch2)
