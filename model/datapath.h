@@ -320,12 +320,8 @@ inline normalised_words normalise(fixed_word big, fixed_word small) {  // big.ra
     return {{big.raw, lead}, {small.raw, small.frac + e}};
 }
 
-
-// Conditions and selects of the algorithms, for both number types: a comparator against a
-// constant and a multiplexer (wiring, not counted). Written as selects (both inputs computed)
-// so that the lane arrays below run the same text.
-inline bool above(double x, double c) { return x > c; }
-inline bool above(fixed_word x, double c) { return value_of(x) > c; }
+// Selects of the algorithms, for both number types: a multiplexer (wiring, not counted). Written
+// as selects (both inputs computed) so that the lane arrays below run the same text.
 inline double select(bool c, double a, double b) { return c ? a : b; }
 inline fixed_word select(bool c, fixed_word a, fixed_word b) { return c ? a : b; }
 
@@ -461,20 +457,6 @@ auto with_lane_datapath(const table_set& tables, F&& algorithm) {
 // The wiring and selects above, lane by lane (for the lane types only).
 template <class L>
 inline if_lanes<L> half(const L& x) { return lanewise<L>([&](size_t i) { return half(x[i]); }); }
-template <class L>
-inline if_lanes<L> negate_if(bool c, const L& x) { return lanewise<L>([&](size_t i) { return negate_if(c, x[i]); }); }
-template <class L>
-inline if_lanes<L> negate_if(const lane_mask<L::size>& c, const L& x) {
-    return lanewise<L>([&](size_t i) { return negate_if(c[i], x[i]); });
-}
-template <class L>
-inline if_lanes<L> magnitude(const L& x) { return lanewise<L>([&](size_t i) { return magnitude(x[i]); }); }
-template <class L>
-inline if_lanes<L> offset(const L& x, double c) { return lanewise<L>([&](size_t i) { return offset(x[i], c); }); }
-template <class L>
-inline if_lanes<L> wrap_signed_turns(const L& x) { return lanewise<L>([&](size_t i) { return wrap_signed_turns(x[i]); }); }
-template <class L>
-inline if_lanes<L> wrap_unsigned_turns(const L& x) { return lanewise<L>([&](size_t i) { return wrap_unsigned_turns(x[i]); }); }
 template <size_t N>
 inline double_lanes<N> select(const lane_mask<N>& c, const double_lanes<N>& a, const double_lanes<N>& b) {
     return lanewise<double_lanes<N>>([&](size_t i) { return select(c[i], a[i], b[i]); });
@@ -491,19 +473,9 @@ inline word_lanes<N> select(const lane_mask<N>& c, const word_lanes<N>& a, const
     return r;
 }
 template <class L>
-inline if_lanes<L> angle_input_word(const L& x, const fixed_format& f) {
-    return lanewise<L>([&](size_t i) { return angle_input_word(x[i], f); });
-}
-template <class L>
 inline if_lanes<L, lane_mask<L::size>> is_negative(const L& x) {
     lane_mask<L::size> r;
     for (size_t i = 0; i < L::size; ++i) r.m[i] = is_negative(x[i]);
-    return r;
-}
-template <class L>
-inline if_lanes<L, lane_mask<L::size>> above(const L& x, double c) {
-    lane_mask<L::size> r;
-    for (size_t i = 0; i < L::size; ++i) r.m[i] = above(x[i], c);
     return r;
 }
 

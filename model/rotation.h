@@ -42,12 +42,6 @@ public:
         tally_.add(only_path, 2);
         return r;
     }
-    // A batch: out[i] = rotate(a[i], n[i]) for i < count, the same results and counts, computed
-    // as lane arrays (model/datapath.h, "Batch arithmetic") where an algorithm has that form.
-    void rotate_batch(const polar* a, const polar* n, polar* out, size_t count) {
-        compute_batch(a, n, out, count);
-        tally_.add(only_path, count);
-    }
     // Counts `calls` rotations that were computed elsewhere on this one's behalf (by the threads
     // that shade ahead, model/render/block_shading.h): the counts of as many rotate() calls.
     void count_calls(uint64_t calls) { tally_.add(only_path, calls); }
@@ -83,12 +77,6 @@ protected:
     virtual std::pair<polar, polar> compute_pair(const polar& a, const polar& b, const polar& n) {
         const polar ra = compute(a, n, nullptr, nullptr);
         return {ra, compute(b, n, nullptr, nullptr)};
-    }
-
-    // rotate_batch's computation (not counted here): compute() per rotation unless an algorithm
-    // computes lane arrays.
-    virtual void compute_batch(const polar* a, const polar* n, polar* out, size_t count) {
-        for (size_t i = 0; i < count; ++i) out[i] = compute(a[i], n[i], nullptr, nullptr);
     }
 
     table_set tables_;

@@ -32,27 +32,9 @@ template <class Dp, class V = typename Dp::value>
             angle_input_word(n.theta, f)};
 }
 
-template <class Dp, class P>
-[[gnu::always_inline]] inline angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const P& a, const P& n) {
+template <class Dp>
+[[gnu::always_inline]] inline angular_inputs<typename Dp::value> read_inputs(const Dp& dp, const polar& a, const polar& n) {
     return inputs_of(dp, input_angles(dp, a), input_angles(dp, n));
-}
-
-// A batch of rotations out[i] = rotation of a[i] about n[i], batch_lanes at a time through the
-// lane datapath: `run(dp, in)` the algorithm's text, returning its output words. The lanes past
-// the batch's end repeat its first rotation (computed, not stored or counted).
-template <class Run>
-void rotate_lanes(const table_set& tables, const polar* a, const polar* n, polar* out, size_t count, Run run) {
-    with_lane_datapath<batch_lanes>(tables, [&](auto dp) {
-        std::array<polar, batch_lanes> la, ln;
-        for (size_t first = 0; first < count; first += batch_lanes) {
-            const size_t lanes = std::min(batch_lanes, count - first);
-            for (size_t i = 0; i < batch_lanes; ++i) {
-                la[i] = a[first + (i < lanes ? i : 0)];
-                ln[i] = n[first + (i < lanes ? i : 0)];
-            }
-            output_angles(run(dp, read_inputs(dp, la, ln)), out + first, lanes);
-        }
-    });
 }
 
 }  // namespace
@@ -74,8 +56,7 @@ paper_rotation::paper_rotation(const numeric_config& config, bool printed_e1_hal
 polar paper_rotation::compute(const polar& a, const polar& n, const polar*, op_counts* each) {
     return with_datapath(tables_, each, [&](auto dp) {
         const auto in = read_inputs(dp, a, n);
-        const auto w = printed_e1_halves_ ? run<true>(dp, in) : run<false>(dp, in);
-        return output_angles(w.phi, w.theta);
+        return printed_e1_halves_ ? run<true>(dp, in) : run<false>(dp, in);
     });
 }
 
@@ -86,23 +67,15 @@ std::pair<polar, polar> paper_rotation::compute_pair(const polar& a, const polar
         return with_datapath(tables_, nullptr, [&](auto dp) {
             const auto nw = input_angles(dp, n);
             const auto in_a = inputs_of(dp, input_angles(dp, a), nw), in_b = inputs_of(dp, input_angles(dp, b), nw);
-            const auto ra = run<printed_e1_halves>(dp, in_a);
-            const auto rb = run<printed_e1_halves>(dp, in_b);
-            return std::pair<polar, polar>{output_angles(ra.phi, ra.theta), output_angles(rb.phi, rb.theta)};
+            const polar ra = run<printed_e1_halves>(dp, in_a);
+            return std::pair<polar, polar>{ra, run<printed_e1_halves>(dp, in_b)};
         });
     };
     return printed_e1_halves_ ? pair(std::true_type{}) : pair(std::false_type{});
 }
 
-void paper_rotation::compute_batch(const polar* a, const polar* n, polar* out, size_t count) {
-    auto batch = [&](auto printed_e1_halves) {
-        rotate_lanes(tables_, a, n, out, count, [&](auto& dp, const auto& in) { return run<printed_e1_halves>(dp, in); });
-    };
-    printed_e1_halves_ ? batch(std::true_type{}) : batch(std::false_type{});
-}
-
 template <bool PrintedE1Halves, class Dp, class In>
-inline polar_words<typename Dp::value> paper_rotation::run(Dp& dp, const In& in) const {
+inline polar paper_rotation::run(Dp& dp, const In& in) const {
     using value = typename Dp::value;
     const auto& f = dp.formats();
 
@@ -123,10 +96,9 @@ inline polar_words<typename Dp::value> paper_rotation::run(Dp& dp, const In& in)
     // E5, hemisphere: asin gives the xz-plane point of A_z's circle x = const on the upper
     // half only. When A_z is below the xy plane (theta_A > 90 deg, the top bit of theta_A) the
     // point is on the lower half: theta_x = +-180 deg - asin(x).
-    const value asin_x = dp.read(table_id::asin, ax);
-    const value mirrored = negate_if(true, asin_x);
-    const value theta_x = select(above(in.theta_a, quarter),
-                                 select(is_negative(ax), offset(mirrored, -0.5), offset(mirrored, 0.5)), asin_x);
+    value theta_x = dp.read(table_id::asin, ax);
+    if (value_of(in.theta_a) > quarter)
+        theta_x = offset(negate_if(true, theta_x), is_negative(ax) ? -0.5 : 0.5);
 
     // Z = theta_x - theta_N (eq. 9), wrapped to [-180, 180) deg by the adder's overflow.
     const value z = wrap_signed_turns(dp.sub(theta_x, in.theta_n, f.angle));  // adder 6
@@ -149,7 +121,7 @@ inline polar_words<typename Dp::value> paper_rotation::run(Dp& dp, const In& in)
     const value to_equator = dp.sub(dp.constant(quarter, f.angle), z_mag, f.angle);  // adder 7
     const value lift = dp.mul(to_equator, prop, f.angle);                              // multiplier 3
     const value theta_out = dp.add(z_mag, lift, f.angle);                              // adder 8
-    return polar_words<value>{phi_out, theta_out};
+    return output_angles(phi_out, theta_out);
 }
 
 // The exact rotation in angles. With x' = T.A, y' = B.A, z' = N.A:
@@ -169,27 +141,6 @@ struct reduced_angle {
     V big;    // max(|num|, |den|)
 };
 
-// small / big (0 <= small <= big) through the reciprocal ROM: one read and one multiply. The
-// divisor is normalised first; both zero give 0, at the same cost.
-template <class Dp, class V>
-[[gnu::always_inline]] inline std::enable_if_t<!is_lanes<V>::value, V> octant_ratio(Dp& dp, V big, V small) {
-    const auto& f = dp.formats();
-    if (value_of(big) > 0.0) {
-        const auto normal = normalise(big, small);
-        return dp.mul(normal.shifted, dp.read(table_id::recip, normal.m), f.ratio);
-    }
-    const auto zero = dp.constant(0.0, f.ratio);
-    (void)dp.mul(zero, dp.read(table_id::recip, dp.constant(1.0, f.value)), f.ratio);
-    return zero;
-}
-// The lanes one by one through the scalar datapath: the normalisation gives each lane its own
-// binary point (the leading one's position), which a lane array does not have.
-template <class Dp, class V>
-[[gnu::always_inline]] inline if_lanes<V, V> octant_ratio(Dp& dp, const V& big, const V& small) {
-    basic_datapath<typename Dp::arith::scalar> scalar(dp.tables());
-    return lanewise<V>([&](size_t i) { return octant_ratio(scalar, big[i], small[i]); });
-}
-
 // One comparator, one reciprocal read, one multiply, one atan read and one subtractor (both
 // octants are computed, the comparator selects): the same count for every input. The divisor
 // is normalised first (leading-one detector and shifters: wiring), so the reciprocal ROM only
@@ -198,12 +149,18 @@ template <class Dp, class V = typename Dp::value>
 [[gnu::always_inline]] inline reduced_angle<V> octant_atan2(Dp& dp, V num, V den) {
     const auto& f = dp.formats();
     const V a = magnitude(num), b = magnitude(den);              // sign-magnitude: wiring
-    const auto steep = above(dp.sub(a, b, f.value), 0.0);  // comparator
-    const V big = select(steep, a, b), small = select(steep, b, a);
-    const V ratio = octant_ratio(dp, big, small);
+    const bool steep = value_of(dp.sub(a, b, f.value)) > 0.0;  // comparator
+    const V big = steep ? a : b, small = steep ? b : a;
+    V ratio = dp.constant(0.0, f.ratio);
+    if (value_of(big) > 0.0) {
+        const auto normal = normalise(big, small);
+        ratio = dp.mul(normal.shifted, dp.read(table_id::recip, normal.m), f.ratio);
+    } else {  // both zero: angle 0, same cost
+        (void)dp.mul(ratio, dp.read(table_id::recip, dp.constant(1.0, f.value)), f.ratio);
+    }
     const V psi = dp.read(table_id::atan_octant, ratio);
     const V complement = dp.sub(dp.constant(quarter, f.angle), psi, f.angle);
-    return {select(steep, complement, psi), psi, big};
+    return {steep ? complement : psi, psi, big};
 }
 
 // The mirror of an angle about a quarter turn's double: half a turn minus it (wiring).
@@ -258,38 +215,30 @@ exact_angular_rotation::exact_angular_rotation(const numeric_config& config) : r
 }
 
 polar exact_angular_rotation::compute(const polar& a, const polar& n, const polar*, op_counts* each) {
-    return with_datapath(tables_, each, [&](auto dp) {
-        const auto w = run(dp, read_inputs(dp, a, n));
-        return output_angles(w.phi, w.theta);
-    });
+    return with_datapath(tables_, each, [&](auto dp) { return run(dp, read_inputs(dp, a, n)); });
 }
 
 std::pair<polar, polar> exact_angular_rotation::compute_pair(const polar& a, const polar& b, const polar& n) {
     return with_datapath(tables_, nullptr, [&](auto dp) {
         const auto nw = input_angles(dp, n);
-        const auto ra = run(dp, inputs_of(dp, input_angles(dp, a), nw));
-        const auto rb = run(dp, inputs_of(dp, input_angles(dp, b), nw));
-        return std::pair<polar, polar>{output_angles(ra.phi, ra.theta), output_angles(rb.phi, rb.theta)};
+        const polar ra = run(dp, inputs_of(dp, input_angles(dp, a), nw));
+        return std::pair<polar, polar>{ra, run(dp, inputs_of(dp, input_angles(dp, b), nw))};
     });
 }
 
-void exact_angular_rotation::compute_batch(const polar* a, const polar* n, polar* out, size_t count) {
-    rotate_lanes(tables_, a, n, out, count, [&](auto& dp, const auto& in) { return run(dp, in); });
-}
-
 template <class Dp, class In>
-inline polar_words<typename Dp::value> exact_angular_rotation::run(Dp& dp, const In& in) const {
+inline polar exact_angular_rotation::run(Dp& dp, const In& in) const {
     using value = typename Dp::value;
     const auto [x_ref, y_ref, z_ref] = components_in_frame(dp, in);
 
     const auto azimuth = octant_atan2(dp, y_ref, x_ref);
     const value phi_out = wrap_unsigned_turns(negate_if(
-        is_negative(y_ref), select(is_negative(x_ref), from_half_turn(azimuth.angle), azimuth.angle)));
+        is_negative(y_ref), is_negative(x_ref) ? from_half_turn(azimuth.angle) : azimuth.angle));
     // rho = max(|x'|, |y'|) / cos(psi), psi in [0, 45 deg]: a ROM of 1/cos over [1, sqrt 2] only.
     const value rho = dp.mul(azimuth.big, dp.read(table_id::sec_octant, azimuth.psi), dp.formats().value);
     const auto polar_angle = octant_atan2(dp, rho, z_ref);
-    const value theta_out = select(is_negative(z_ref), from_half_turn(polar_angle.angle), polar_angle.angle);
-    return polar_words<value>{phi_out, theta_out};
+    const value theta_out = is_negative(z_ref) ? from_half_turn(polar_angle.angle) : polar_angle.angle;
+    return output_angles(phi_out, theta_out);
 }
 
 // angular-xyz (docs/numeric_core.md): exact-angular's x', y', z' and no atan2: A' leaves the unit

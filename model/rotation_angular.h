@@ -10,10 +10,9 @@ namespace bumpsim {
 // atan2 from atan(|num / den|) and the signs; angles in turns, result in [0, 1). Wiring only:
 // a constant subtraction from half a turn and a conditional negation (E5: eq. 10's atan alone
 // loses the quadrant). For both number types (double, fixed_word).
-// Also lane by lane (M a lane_mask, model/datapath.h).
-template <class V, class M>
-[[gnu::always_inline]] inline V quadrant_phi(V atan_magnitude, M num_negative, M den_negative) {
-    const V half_plane = select(den_negative, offset(negate_if(true, atan_magnitude), 0.5), atan_magnitude);
+template <class V>
+V quadrant_phi(V atan_magnitude, bool num_negative, bool den_negative) {
+    const V half_plane = den_negative ? offset(negate_if(true, atan_magnitude), 0.5) : atan_magnitude;
     return wrap_unsigned_turns(negate_if(num_negative, half_plane));
 }
 
@@ -33,11 +32,6 @@ inline polar output_angles(double phi_turns, double theta_turns) {
     const int64_t t = theta_turns.raw < 0 ? 0 : (theta_turns.raw > half_turn ? half_turn : theta_turns.raw);
     return {turns_to_radians(value_of(phi_turns)), turns_to_radians(value_of(fixed_word{t, theta_turns.frac}))};
 }
-// The output angles of a batch's first `count` lanes, into out[0 .. count).
-template <class L>
-[[gnu::always_inline]] inline if_lanes<L, void> output_angles(const polar_words<L>& w, polar* out, size_t count) {
-    for (size_t i = 0; i < count; ++i) out[i] = output_angles(w.phi[i], w.theta[i]);
-}
 
 class paper_rotation final : public rotation_algorithm {
 public:
@@ -47,15 +41,13 @@ public:
 protected:
     polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) override;
     std::pair<polar, polar> compute_pair(const polar& a, const polar& b, const polar& n) override;
-    void compute_batch(const polar* a, const polar* n, polar* out, size_t count) override;
 
 private:
     // Eq. 6 as printed or with E1 as a template parameter, so that X's and Y's binary points
     // stay constants in the datapath of constant formats.
     // Inlined into its callers, so that the input words' binary points stay constants there.
-    // Returns the output angles' words (output_angles).
     template <bool PrintedE1Halves, class Dp, class In>
-    [[gnu::always_inline]] inline polar_words<typename Dp::value> run(Dp& dp, const In& in) const;
+    [[gnu::always_inline]] inline polar run(Dp& dp, const In& in) const;
     bool printed_e1_halves_;
 };
 
@@ -67,11 +59,10 @@ public:
 protected:
     polar compute(const polar& a, const polar& n, const polar* tangent, op_counts* each) override;
     std::pair<polar, polar> compute_pair(const polar& a, const polar& b, const polar& n) override;
-    void compute_batch(const polar* a, const polar* n, polar* out, size_t count) override;
 
 private:
     template <class Dp, class In>
-    [[gnu::always_inline]] inline polar_words<typename Dp::value> run(Dp& dp, const In& in) const;
+    [[gnu::always_inline]] inline polar run(Dp& dp, const In& in) const;
 };
 
 // exact-angular's x', y', z' (2 multipliers), without its two atan2: the vector leaves the unit

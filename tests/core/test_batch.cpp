@@ -1,5 +1,5 @@
-// Batch arithmetic (model/datapath.h, "Batch arithmetic"): rotate_batch and shade_batch give the
-// results and the counts of the scalar calls, bit for bit, for every algorithm, in float and
+// Batch arithmetic (model/datapath.h, "Batch arithmetic"): shade_batch gives the results and the
+// counts of the scalar calls, bit for bit, for every algorithm, in float and
 // bit-accurate mode, at several table widths, for batches shorter than, as long as and longer
 // than the lane arrays, and on the domain edges.
 #include "model/illumination.h"
@@ -16,7 +16,6 @@ using namespace bumpsim::testing;
 namespace {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(const polar& a, const polar& b) { return same_bits(a.phi, b.phi) && same_bits(a.theta, b.theta); }
 bool same_bits(const shade_result& a, const shade_result& b) {
     return same_bits(a.n_dot_l, b.n_dot_l) && same_bits(a.n_dot_h, b.n_dot_h) && same_bits(a.diffuse, b.diffuse) &&
            same_bits(a.specular, b.specular) && same_bits(a.intensity, b.intensity);
@@ -46,38 +45,6 @@ std::vector<numeric_config> configs() {
 std::vector<size_t> batch_lengths() { return {1, batch_lanes - 1, batch_lanes, batch_lanes + 1, 3 * batch_lanes + 1}; }
 
 }  // namespace
-
-TEST_CASE("rotate_batch: the results and counts of rotate(), bit for bit", "[batch]") {
-    const auto inputs = batch_inputs();
-    for (const std::string& name : rotation_algorithm_names()) {
-        for (const numeric_config& config : configs()) {
-            INFO(name << ", " << config.describe());
-            auto scalar = make_rotation(name, config);
-            auto batch = make_rotation(name, config);
-            std::vector<polar> expected;
-            for (const rotation_input& in : inputs) expected.push_back(scalar->rotate(in.a, in.n));
-            std::vector<polar> a, n;
-            for (const rotation_input& in : inputs) {
-                a.push_back(in.a);
-                n.push_back(in.n);
-            }
-            std::vector<polar> out(inputs.size());
-            size_t done = 0;
-            for (size_t k = 0; done < inputs.size(); ++k) {
-                const size_t length = std::min(batch_lengths()[k % batch_lengths().size()], inputs.size() - done);
-                batch->rotate_batch(a.data() + done, n.data() + done, out.data() + done, length);
-                done += length;
-            }
-            size_t mismatches = 0;
-            for (size_t i = 0; i < inputs.size(); ++i) mismatches += !same_bits(out[i], expected[i]);
-            CHECK(mismatches == 0);
-            CHECK(batch->counts() == scalar->counts());
-            for (int t = 0; t < table_count; ++t)
-                CHECK(batch->tables().accesses(static_cast<table_id>(t)) ==
-                      scalar->tables().accesses(static_cast<table_id>(t)));
-        }
-    }
-}
 
 TEST_CASE("shade_batch: the results and counts of shade(), bit for bit", "[batch]") {
     const auto inputs = batch_inputs();
