@@ -101,11 +101,13 @@ constexpr size_t channels_per_vector(interpolation_mode mode) {
 
 // What the depth pass needs of a triangle: its edges, depth and pixel bounding box.
 struct raster_core::triangle_setup {
-    int64_t a[3], b[3], c[3];  // edge i (opposite vertex i): E_i = a X + b Y + c, sub-pixels
+    // Edge i (opposite vertex i) is E_i = a_i X + b_i Y + c_i in sub-pixels, kept as its value at
+    // the centre of pixel (0, 0) and its steps per pixel (the same integers; the record's size
+    // counts: a dense mesh's setups are walked block by block).
     bool owns[3];              // top-left rule: samples exactly on edge i belong to it
     int64_t least_e[3];        // a sample is inside edge i when E_i >= least_e[i] (owns: 0, else 1)
-    int64_t step_x[3];         // E_i's change from one pixel to the next in x: a[i] 2^subpixel_bits
-    int64_t step_y[3];         // and in y: b[i] 2^subpixel_bits
+    int64_t step_x[3];         // E_i's change from one pixel to the next in x: a_i 2^subpixel_bits
+    int64_t step_y[3];         // and in y: b_i 2^subpixel_bits
     int64_t rise_x[3], rise_y[3];  // max(0, step_x[i]), max(0, step_y[i]): E_i's greatest gain per pixel step
     int64_t e_origin[3];       // E_i at the centre of pixel (0, 0): E_i there is e_origin + step_x x + step_y y
     double inv_area2 = 0.0;    // 1 / (twice the signed area), sub-pixel units
@@ -178,17 +180,15 @@ bool set_up(const scene_data& scene, const corners& corner, int object, const ra
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3, k = (i + 2) % 3;  // edge j -> k, opposite vertex i
         const int64_t dx = X[k] - X[j], dy = Y[k] - Y[j];
-        s.a[i] = -dy;
-        s.b[i] = dx;
-        s.c[i] = dy * X[j] - dx * Y[j];
+        const int64_t a = -dy, b = dx, c = dy * X[j] - dx * Y[j];
         s.owns[i] = dy < 0 || (dy == 0 && dx > 0);
         s.least_e[i] = s.owns[i] ? 0 : 1;
-        s.step_x[i] = s.a[i] * (int64_t{1} << o.subpixel_bits);
-        s.step_y[i] = s.b[i] * (int64_t{1} << o.subpixel_bits);
+        s.step_x[i] = a * (int64_t{1} << o.subpixel_bits);
+        s.step_y[i] = b * (int64_t{1} << o.subpixel_bits);
         s.rise_x[i] = std::max<int64_t>(0, s.step_x[i]);
         s.rise_y[i] = std::max<int64_t>(0, s.step_y[i]);
         const int64_t half = int64_t{1} << (o.subpixel_bits - 1);
-        s.e_origin[i] = s.a[i] * half + s.b[i] * half + s.c[i];
+        s.e_origin[i] = a * half + b * half + c;
     }
     s.inv_area2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
     for (int i = 0; i < 3; ++i) {
@@ -462,14 +462,12 @@ int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }
 
 // The samples of triangle s on pixel row y between xa and xb, the same as covers() would find,
 // from the edge functions (no per-sample work): the pixels [lo, hi] (none when lo > hi). On row
-// y edge i is A x + K with A = a_i 2^bits, and a sample is in when A x + K >= (owns_i ? 0 : 1).
-void covered_span(const setup& s, int subpixel_bits, int xa, int xb, int y, int64_t& lo, int64_t& hi) {
-    const int64_t half = int64_t{1} << (subpixel_bits - 1);
-    const int64_t step = int64_t{1} << subpixel_bits;
-    const int64_t Y = int64_t{y} * step + half;
+// y edge i is A x + K with A = its step in x and K its value at (0, y), and a sample is in when
+// A x + K >= (owns_i ? 0 : 1).
+void covered_span(const setup& s, int xa, int xb, int y, int64_t& lo, int64_t& hi) {
     lo = xa, hi = xb;
     for (int i = 0; i < 3 && lo <= hi; ++i) {
-        const int64_t A = s.a[i] * step, K = s.a[i] * half + s.b[i] * Y + s.c[i];
+        const int64_t A = s.step_x[i], K = s.e_origin[i] + s.step_y[i] * y;
         const int64_t need = (s.owns[i] ? 0 : 1) - K;  // A x >= need
         if (A > 0)
             lo = std::max(lo, ceil_div(need, A));
@@ -481,11 +479,11 @@ void covered_span(const setup& s, int subpixel_bits, int xa, int xb, int y, int6
 }
 
 // The samples of triangle s in the pixel rectangle [xa, xb] x [ya, yb], counted row by row.
-uint64_t covered_samples(const setup& s, int subpixel_bits, int xa, int xb, int ya, int yb) {
+uint64_t covered_samples(const setup& s, int xa, int xb, int ya, int yb) {
     uint64_t n = 0;
     for (int y = ya; y <= yb; ++y) {
         int64_t lo, hi;
-        covered_span(s, subpixel_bits, xa, xb, y, lo, hi);
+        covered_span(s, xa, xb, y, lo, hi);
         if (lo <= hi) n += static_cast<uint64_t>(hi - lo + 1);
     }
     return n;
@@ -533,7 +531,6 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
 [[gnu::always_inline]] inline block_result raster_core::depth_pass(const raster_block& blk, int index, uint32_t* depth,
                                                                   std::vector<int32_t>& winner,
                                                                   raster_counts& counts) const {
-    const int sp = options_.subpixel_bits;
     const size_t words = static_cast<size_t>(blk.width) * blk.height;
     winner.resize(words);  // no reallocation once the scratch has held a whole block
     std::fill(winner.begin(), winner.end(), -1);
@@ -548,7 +545,7 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
         const int ya = std::max(s.y0, blk.y0), yb = std::min(s.y1, blk.y0 + blk.height - 1);
         if (hierarchical && wholly_behind(s, xa, xb, ya, yb, greatest)) {
             ++counts.tiles_culled;
-            counts.fragments_culled += covered_samples(s, sp, xa, xb, ya, yb);
+            counts.fragments_culled += covered_samples(s, xa, xb, ya, yb);
             continue;
         }
         const uint32_t updates_before = r.depth_updates;
@@ -586,7 +583,6 @@ block_result raster_core::depth_pass(int index, uint32_t* depth, std::vector<int
 
 raster_core::frame_coverage raster_core::coverage() const {
     if (options_.hierarchical_depth) throw model_bug("raster_core::coverage: not with the hierarchical depth test");
-    const int sp = options_.subpixel_bits;
     const size_t row_words = (static_cast<size_t>(width_) + 63) / 64;
     std::vector<uint64_t> visible(row_words * static_cast<size_t>(height_), 0);  // one bit per pixel
     const auto mark = [&](int y, int64_t x) {
@@ -600,7 +596,7 @@ raster_core::frame_coverage raster_core::coverage() const {
         for (const double d : s.depth) passes_all = passes_all && d >= 0.0 && d <= deepest_passing;
         for (int y = s.y0; y <= s.y1; ++y) {
             int64_t lo, hi;
-            covered_span(s, sp, s.x0, s.x1, y, lo, hi);
+            covered_span(s, s.x0, s.x1, y, lo, hi);
             if (passes_all && lo <= hi) c.depth_tests[static_cast<size_t>(y)] += static_cast<uint32_t>(hi - lo + 1);
             for (int64_t x = lo; x <= hi; ++x) {
                 if (!passes_all) {  // as depth_pass tests the sample
