@@ -180,7 +180,6 @@ struct count_each_op {
 template <class Arith, class Count = count_nothing>
 class basic_datapath {
 public:
-    using arith = Arith;
     using value = typename Arith::value;
 
     explicit basic_datapath(const table_set& tables, Count count = {})
@@ -391,7 +390,6 @@ struct lanes_of<fixed_word, N> {
 // input_angles (below), lane by lane through the scalar datapath.
 template <class Scalar, size_t N>
 struct lane_arith : Scalar {
-    using scalar = Scalar;
     using scalar_value = typename Scalar::value;
     using value = typename lanes_of<scalar_value, N>::type;
     static constexpr size_t lanes = N;
