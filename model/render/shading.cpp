@@ -1,5 +1,6 @@
 #include "model/render/shading.h"
 
+#include <array>
 #include <tuple>
 
 namespace bumpsim {
@@ -23,15 +24,25 @@ void rotate_fragment(rotation_algorithm& rotation, fragment& f) {
     }
 }
 
-void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
+namespace {
+
+// Fragment f's intensity and pixel from the shades of its lights, r[0 .. light_count): the lights
+// after the first accumulated in order.
+void take_shades(illumination_algorithm& illumination, fragment& f, const shade_result* r) {
     double intensity = 0.0;
-    for (int k = 0; k < f.light_count; ++k) {
-        const shade_result r =
-            illumination.shade(shading_light(f, k), f.specular ? &shading_half(f, k) : nullptr, shading_normal(f));
-        intensity = k == 0 ? r.intensity : illumination.accumulate_light(intensity, r.intensity);
-    }
+    for (int k = 0; k < f.light_count; ++k)
+        intensity = k == 0 ? r[k].intensity : illumination.accumulate_light(intensity, r[k].intensity);
     f.intensity = intensity;
     f.pixel = modulate(f.base_color, intensity);
+}
+
+}  // namespace
+
+void illuminate_fragment(illumination_algorithm& illumination, fragment& f) {
+    std::array<shade_result, max_lights> r;
+    for (int k = 0; k < f.light_count; ++k)
+        r[k] = illumination.shade(shading_light(f, k), f.specular ? &shading_half(f, k) : nullptr, shading_normal(f));
+    take_shades(illumination, f, r.data());
 }
 
 void illuminate_fragments(illumination_bank& bank, fragment* first, fragment* last, shading_batch& s) {
@@ -52,13 +63,7 @@ void illuminate_fragments(illumination_bank& bank, fragment* first, fragment* la
         s.shades.resize(s.l.size());
         algorithm.shade_batch(s.l.data(), specular ? s.h.data() : nullptr, s.normal.data(), s.shades.data(), s.l.size());
         const shade_result* r = s.shades.data();
-        for (; first != end; ++first) {
-            double intensity = 0.0;
-            for (int k = 0; k < first->light_count; ++k, ++r)
-                intensity = k == 0 ? r->intensity : algorithm.accumulate_light(intensity, r->intensity);
-            first->intensity = intensity;
-            first->pixel = modulate(first->base_color, intensity);
-        }
+        for (; first != end; r += first->light_count, ++first) take_shades(algorithm, *first, r);
     }
 }
 
